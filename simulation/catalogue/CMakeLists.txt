@@ -1,0 +1,1 @@
+# Owned by the catalogue work; see CONTRIBUTING.md.

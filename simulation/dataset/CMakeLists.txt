@@ -1,0 +1,1 @@
+# Owned by the dataset work; see CONTRIBUTING.md.

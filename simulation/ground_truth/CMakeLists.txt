@@ -1,0 +1,1 @@
+# Owned by the ground_truth work; see CONTRIBUTING.md.

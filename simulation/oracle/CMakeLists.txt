@@ -1,0 +1,1 @@
+# Owned by the oracle work; see CONTRIBUTING.md.

@@ -1,0 +1,1 @@
+# Owned by the physics work; see CONTRIBUTING.md.

@@ -1,0 +1,1 @@
+# Owned by the questions work; see CONTRIBUTING.md.

@@ -1,0 +1,1 @@
+# Owned by the robot work; see CONTRIBUTING.md.

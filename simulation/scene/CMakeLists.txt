@@ -1,0 +1,1 @@
+# Owned by the scene work; see CONTRIBUTING.md.

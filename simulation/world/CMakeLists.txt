@@ -1,0 +1,1 @@
+# Owned by the world work; see CONTRIBUTING.md.
