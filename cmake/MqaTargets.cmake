@@ -58,8 +58,11 @@ function(mqa_cc_test)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
-  set(props TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}"
+  set(props TIMEOUT ${A_TIMEOUT}
       ENVIRONMENT "MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR};MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+  if(A_LABELS)
+    list(APPEND props LABELS "${A_LABELS}")
+  endif()
   if(A_SERIAL)
     list(APPEND props RUN_SERIAL TRUE)
   endif()
