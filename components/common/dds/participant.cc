@@ -1,0 +1,170 @@
+#include "components/common/dds/participant.h"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <memory>
+#include <stdexcept>
+
+namespace mqa::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+Transport ParseTransport(std::string_view text) {
+  if (text == "shm+udp" || text.empty()) return Transport::kShmAndUdp;
+  if (text == "udp") return Transport::kUdp;
+  if (text == "shm") return Transport::kShm;
+  throw std::invalid_argument("transport: expected shm+udp, udp or shm, got '" + std::string(text) +
+                              "'");
+}
+
+namespace {
+
+std::string EnvOr(const char* name, const std::string& fallback) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0' ? std::string(value) : fallback;
+}
+
+// The default server GUID prefix of `fastdds discovery -i 0`.
+constexpr const char* kServerZeroGuidPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
+
+void AddDiscoveryServer(const std::string& address, fdds::DomainParticipantQos& qos) {
+  const size_t colon = address.rfind(':');
+  if (colon == std::string::npos) {
+    throw std::invalid_argument("discovery_server: expected IP:PORT, got '" + address + "'");
+  }
+  const std::string ip = address.substr(0, colon);
+  int port = 0;
+  try {
+    port = std::stoi(address.substr(colon + 1));
+  } catch (const std::exception&) {
+    port = 0;
+  }
+  if (port <= 0 || port > 65535 || !rtps::IPLocator::isIPv4(ip)) {
+    throw std::invalid_argument("discovery_server: expected IPv4:PORT, got '" + address + "'");
+  }
+  rtps::RemoteServerAttributes server;
+  server.ReadguidPrefix(kServerZeroGuidPrefix);
+  rtps::Locator_t locator;
+  rtps::IPLocator::setIPv4(locator, ip);
+  locator.port = static_cast<uint32_t>(port);
+  server.metatrafficUnicastLocatorList.push_back(locator);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  discovery.m_DiscoveryServers.push_back(server);
+}
+
+}  // namespace
+
+Participant::Participant(ParticipantOptions options) : options_(std::move(options)) {
+  // Resolve the environment defaults.
+  domain_id_ =
+      options_.domain_id >= 0 ? options_.domain_id : std::atoi(EnvOr("MQA_DOMAIN_ID", "0").c_str());
+  if (domain_id_ < 0 || domain_id_ > 232) {
+    throw std::invalid_argument("domain_id: expected 0..232, got " + std::to_string(domain_id_));
+  }
+  const Transport transport = options_.transport.has_value()
+                                  ? *options_.transport
+                                  : ParseTransport(EnvOr("MQA_DDS_TRANSPORT", "shm+udp"));
+  const std::string server = EnvOr("MQA_DISCOVERY_SERVER", options_.discovery_server);
+  const std::string xml =
+      options_.profiles_xml.empty() ? EnvOr("MQA_DDS_PROFILES", "") : options_.profiles_xml;
+
+  // XML profiles must be loaded before any default QoS is read, or they are
+  // silently ignored.
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!xml.empty()) {
+    if (factory->load_XML_profiles_file(xml) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("dds: cannot load XML profile file '" + xml +
+                               "' (missing or malformed; Fast DDS logged the line above)");
+    }
+    xml_loaded_ = true;
+  }
+
+  // Participant QoS: name, lease, transports, discovery.
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  if (xml_loaded_) {
+    fdds::DomainParticipantQos from_xml;
+    if (factory->get_participant_qos_from_profile("mqa_participant", from_xml) ==
+        ReturnCode_t::RETCODE_OK) {
+      qos = from_xml;
+    }
+  }
+  qos.name(options_.name);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration =
+      eprosima::fastrtps::Duration_t(options_.lease_duration_s);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(options_.lease_duration_s / 3.0);
+  qos.transport().use_builtin_transports = false;
+  qos.transport().send_socket_buffer_size = 4 * 1024 * 1024;
+  qos.transport().listen_socket_buffer_size = 4 * 1024 * 1024;
+  if (transport != Transport::kUdp) {
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(16 * 1024 * 1024);
+    shm->max_message_size(16 * 1024 * 1024 / 4);
+    qos.transport().user_transports.push_back(shm);
+  }
+  if (transport != Transport::kShm) {
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->sendBufferSize = 4 * 1024 * 1024;
+    udp->receiveBufferSize = 4 * 1024 * 1024;
+    udp->maxMessageSize = 65500;
+    qos.transport().user_transports.push_back(udp);
+  }
+  if (!server.empty()) AddDiscoveryServer(server, qos);
+
+  // The participant and one publisher and subscriber for all our endpoints.
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
+  if (participant_ == nullptr) {
+    throw std::runtime_error("dds: cannot create participant '" + options_.name + "' on domain " +
+                             std::to_string(domain_id_));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw std::runtime_error("dds: cannot create publisher/subscriber");
+  }
+}
+
+Participant::~Participant() {
+  // Deleting the participant sends the "participant dropped" announcement.
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic& Participant::FindOrCreateTopic(const std::string& topic_name, fdds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = topics_.find(topic_name); it != topics_.end()) return *it->second;
+  if (participant_->find_type(type.get_type_name()).empty()) {
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("dds: cannot register type " + type.get_type_name());
+    }
+  }
+  fdds::Topic* topic =
+      participant_->create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) {
+    throw std::runtime_error("dds: cannot create topic " + topic_name + " of type " +
+                             type.get_type_name() + " (another type already uses this name?)");
+  }
+  topics_.emplace(topic_name, topic);
+  return *topic;
+}
+
+fdds::DataWriterQos Participant::CalcWriterQos(QosProfile profile) {
+  fdds::DataWriterQos qos = BuiltinWriterQos(profile);
+  if (xml_loaded_) publisher_->get_datawriter_qos_from_profile(XmlProfileName(profile), qos);
+  return qos;
+}
+
+fdds::DataReaderQos Participant::CalcReaderQos(QosProfile profile) {
+  fdds::DataReaderQos qos = BuiltinReaderQos(profile);
+  if (xml_loaded_) subscriber_->get_datareader_qos_from_profile(XmlProfileName(profile), qos);
+  return qos;
+}
+
+}  // namespace mqa::dds

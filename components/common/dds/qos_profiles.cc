@@ -1,0 +1,92 @@
+#include "components/common/dds/qos_profiles.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace mqa::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+std::string_view ProfileName(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::kSensorData:
+      return "sensor_data";
+    case QosProfile::kCommand:
+      return "command";
+    case QosProfile::kLatestState:
+      return "latest_state";
+  }
+  return "unknown";
+}
+
+std::string XmlProfileName(QosProfile profile) {
+  return "mqa_" + std::string(ProfileName(profile));
+}
+
+QosProfile ParseProfile(std::string_view name) {
+  for (QosProfile p : {QosProfile::kSensorData, QosProfile::kCommand, QosProfile::kLatestState}) {
+    if (name == ProfileName(p) || name == XmlProfileName(p)) return p;
+  }
+  throw std::invalid_argument("unknown QoS profile '" + std::string(name) +
+                              "' (expected sensor_data, command or latest_state)");
+}
+
+namespace {
+
+// The policies both ends of a profile must agree on.
+template <class Qos>
+void ApplyProfile(QosProfile profile, Qos& qos) {
+  const eprosima::fastrtps::Duration_t lease(kLivelinessLeaseS);
+  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  qos.liveliness().lease_duration = lease;
+  qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(kLivelinessLeaseS / 3.0);
+  switch (profile) {
+    case QosProfile::kSensorData:
+      qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+      qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 5;
+      break;
+    case QosProfile::kCommand:
+      qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 10;
+      break;
+    case QosProfile::kLatestState:
+      qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 1;
+      break;
+  }
+}
+
+}  // namespace
+
+fdds::DataWriterQos BuiltinWriterQos(QosProfile profile) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  ApplyProfile(profile, qos);
+  // Large samples (images) are sent asynchronously so write() never blocks on
+  // fragmentation; the SHM and 4 MB UDP buffers carry them.
+  qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+  // Our types have strings and sequences (not plain), so data-sharing cannot apply;
+  // turning it off explicitly avoids the AUTO probing.
+  qos.data_sharing().off();
+  if (profile == QosProfile::kSensorData) {
+    qos.endpoint().history_memory_policy =
+        eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  }
+  return qos;
+}
+
+fdds::DataReaderQos BuiltinReaderQos(QosProfile profile) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  ApplyProfile(profile, qos);
+  qos.data_sharing().off();
+  qos.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+}  // namespace mqa::dds

@@ -1,0 +1,36 @@
+#pragma once
+// Named QoS profiles, defined once (here) and overridable by an XML profile file.
+//
+//   kSensorData   best effort, keep last 5, volatile     (images, joint states, health)
+//   kCommand      reliable, keep last 10, volatile       (questions, answers, actions)
+//   kLatestState  reliable, keep last 1, transient local (scene graph, camera info, status)
+//
+// Every writer and reader also gets an automatic liveliness lease, so a peer
+// that dies without saying goodbye is noticed after kLivelinessLeaseS.
+//
+// XML override: when an XML file is loaded (ParticipantOptions::profiles_xml or
+// env MQA_DDS_PROFILES), a data_writer / data_reader profile named
+// "mqa_sensor_data", "mqa_command" or "mqa_latest_state" replaces the built-in
+// QoS of that profile. See deploy/dds/profiles.xml.
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string_view>
+
+#include "components/common/dds/topics.h"
+
+namespace mqa::dds {
+
+inline constexpr double kLivelinessLeaseS = 3.0;
+
+// "sensor_data", "command", "latest_state".
+std::string_view ProfileName(QosProfile profile);
+// The XML profile name, e.g. "mqa_sensor_data".
+std::string XmlProfileName(QosProfile profile);
+// Throws std::invalid_argument naming the value for an unknown name.
+QosProfile ParseProfile(std::string_view name);
+
+eprosima::fastdds::dds::DataWriterQos BuiltinWriterQos(QosProfile profile);
+eprosima::fastdds::dds::DataReaderQos BuiltinReaderQos(QosProfile profile);
+
+}  // namespace mqa::dds
