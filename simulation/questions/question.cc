@@ -1,0 +1,139 @@
+#include "simulation/questions/question.h"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+namespace mqa::questions {
+
+std::string_view TypeName(QuestionType type) {
+  switch (type) {
+    case QuestionType::kExist:
+      return "EXIST";
+    case QuestionType::kCount:
+      return "COUNT";
+    case QuestionType::kSpatialYesNo:
+      return "SPATIAL_YESNO";
+    case QuestionType::kSpatialWhat:
+      return "SPATIAL_WHAT";
+  }
+  return "EXIST";
+}
+
+QuestionType ParseTypeName(std::string_view name) {
+  for (const QuestionType t : kAllQuestionTypes) {
+    if (TypeName(t) == name) return t;
+  }
+  throw std::invalid_argument("unknown question type '" + std::string(name) +
+                              "' (expected EXIST, COUNT, SPATIAL_YESNO or SPATIAL_WHAT)");
+}
+
+int ArgumentCount(QuestionType type) { return type == QuestionType::kSpatialYesNo ? 2 : 1; }
+
+std::string Program::Key() const {
+  std::string key(TypeName(type));
+  key += "(" + a;
+  if (!b.empty()) key += "," + b;
+  key += ")";
+  return key;
+}
+
+std::vector<int> InstancesOf(const sim::FrameTruth& truth, std::string_view category) {
+  std::vector<int> ids;
+  for (const sim::ObjectTruth& o : truth.objects) {
+    if (o.category == category) ids.push_back(o.id);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+bool IsUnder(const sim::FrameTruth& truth, int lower, int upper) {
+  for (const sim::RelationTruth& r : truth.relations) {
+    if (r.relation == sim::Relation::kBelow && r.src == lower && r.dst == upper) return true;
+    if (r.relation == sim::Relation::kAbove && r.src == upper && r.dst == lower) return true;
+  }
+  return false;
+}
+
+bool AreStacked(const sim::FrameTruth& truth, int x, int y) {
+  return IsUnder(truth, x, y) || IsUnder(truth, y, x);
+}
+
+std::vector<int> ObjectsUnder(const sim::FrameTruth& truth, int upper) {
+  std::set<int> ids;
+  for (const sim::RelationTruth& r : truth.relations) {
+    if (r.relation == sim::Relation::kBelow && r.dst == upper) ids.insert(r.src);
+    if (r.relation == sim::Relation::kAbove && r.src == upper) ids.insert(r.dst);
+  }
+  return {ids.begin(), ids.end()};
+}
+
+namespace {
+const sim::ObjectTruth* Find(const sim::FrameTruth& truth, int id) {
+  for (const sim::ObjectTruth& o : truth.objects) {
+    if (o.id == id) return &o;
+  }
+  return nullptr;
+}
+
+std::vector<int> ReferenceInstances(const sim::FrameTruth& truth, const std::string& category,
+                                    const Program& program) {
+  std::vector<int> ids = InstancesOf(truth, category);
+  if (ids.empty()) {
+    throw std::invalid_argument("question " + program.Key() + " refers to 'the " + category +
+                                "' but the scene has none");
+  }
+  return ids;
+}
+}  // namespace
+
+std::string ComputeAnswer(const Program& program, const sim::FrameTruth& truth) {
+  switch (program.type) {
+    case QuestionType::kExist:
+      return std::string(InstancesOf(truth, program.a).empty() ? kAnswerNo : kAnswerYes);
+    case QuestionType::kCount:
+      return std::to_string(InstancesOf(truth, program.a).size());
+    case QuestionType::kSpatialYesNo: {
+      const std::vector<int> uppers = ReferenceInstances(truth, program.b, program);
+      for (const int lower : InstancesOf(truth, program.a)) {
+        for (const int upper : uppers) {
+          if (IsUnder(truth, lower, upper)) return std::string(kAnswerYes);
+        }
+      }
+      return std::string(kAnswerNo);
+    }
+    case QuestionType::kSpatialWhat: {
+      std::vector<int> under;
+      for (const int upper : ReferenceInstances(truth, program.a, program)) {
+        for (const int id : ObjectsUnder(truth, upper)) under.push_back(id);
+      }
+      if (under.empty()) return std::string(kAnswerNothing);
+      const sim::ObjectTruth* o = Find(truth, *std::min_element(under.begin(), under.end()));
+      return o != nullptr ? o->category : std::string(kAnswerNothing);
+    }
+  }
+  return "";
+}
+
+bool IsWellPosed(const Program& program, const sim::FrameTruth& truth) {
+  switch (program.type) {
+    case QuestionType::kExist:
+    case QuestionType::kCount:
+      return !program.a.empty() && program.b.empty();
+    case QuestionType::kSpatialYesNo:
+      return !program.a.empty() && program.a != program.b &&
+             InstancesOf(truth, program.b).size() == 1;
+    case QuestionType::kSpatialWhat: {
+      const std::vector<int> refs = InstancesOf(truth, program.a);
+      if (refs.size() != 1 || !program.b.empty()) return false;
+      std::set<std::string> categories;
+      for (const int id : ObjectsUnder(truth, refs[0])) {
+        if (const sim::ObjectTruth* o = Find(truth, id)) categories.insert(o->category);
+      }
+      return categories.size() <= 1;
+    }
+  }
+  return false;
+}
+
+}  // namespace mqa::questions

@@ -1,0 +1,83 @@
+#pragma once
+// A question is a small program over the scene: a type and its object
+// arguments (catalogue category names). Its ground-truth answer is computed
+// from the WHOLE scene (hidden objects count), never from what is visible.
+//
+// Programs:
+//   EXIST(A)            "Is there a <A> in the bin?"        -> "yes" | "no"
+//   COUNT(A)            "How many <A>s are in the bin?"     -> "0", "1", ...
+//   SPATIAL_YESNO(A, B) "Is there a <A> under the <B>?"     -> "yes" | "no"
+//   SPATIAL_WHAT(A)     "What is under the <A>?"            -> category | "nothing"
+//
+// "Under" is the 3-D ground-truth relation: x is under y when the truth lists
+// (x kBelow y) or (y kAbove x). SPATIAL questions name their B (resp. A) with
+// "the", so the generator only asks them when that category has exactly one
+// instance; ComputeAnswer itself accepts any instance.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "simulation/ground_truth/ground_truth.h"
+
+namespace mqa::questions {
+
+enum class QuestionType { kExist, kCount, kSpatialYesNo, kSpatialWhat };
+
+inline constexpr QuestionType kAllQuestionTypes[] = {QuestionType::kExist, QuestionType::kCount,
+                                                     QuestionType::kSpatialYesNo,
+                                                     QuestionType::kSpatialWhat};
+
+// "EXIST", "COUNT", "SPATIAL_YESNO", "SPATIAL_WHAT" (as in idl/mqa/msg/Answer.idl).
+std::string_view TypeName(QuestionType type);
+// Throws std::invalid_argument naming the bad value.
+QuestionType ParseTypeName(std::string_view name);
+// Number of object arguments: 2 for SPATIAL_YESNO, 1 otherwise.
+int ArgumentCount(QuestionType type);
+
+struct Program {
+  QuestionType type = QuestionType::kExist;
+  std::string a;  // first object argument (category)
+  std::string b;  // second argument, SPATIAL_YESNO only ("the <B>"); empty otherwise
+
+  // "EXIST(pen)", "SPATIAL_YESNO(pen,notebook)": the key of the blind baseline.
+  std::string Key() const;
+  bool operator==(const Program&) const = default;
+};
+
+inline constexpr std::string_view kAnswerYes = "yes";
+inline constexpr std::string_view kAnswerNo = "no";
+inline constexpr std::string_view kAnswerNothing = "nothing";
+
+struct Question {
+  Program program;
+  std::string template_id;  // id in deploy/question_templates.yaml
+  int phrasing = 0;         // index into that template's phrasings
+  std::string text;         // rendered natural language
+  std::string answer;       // ground truth from the whole scene
+  bool operator==(const Question&) const = default;
+};
+
+// Scene queries on ground truth.
+std::vector<int> InstancesOf(const sim::FrameTruth& truth, std::string_view category);
+// True when object `lower` is directly under object `upper`.
+bool IsUnder(const sim::FrameTruth& truth, int lower, int upper);
+// True when the two objects are above/below one another, either way.
+bool AreStacked(const sim::FrameTruth& truth, int x, int y);
+// Ids directly under `upper`, sorted.
+std::vector<int> ObjectsUnder(const sim::FrameTruth& truth, int upper);
+
+// The ground-truth answer of `program` on `truth` (all objects, hidden or not).
+// SPATIAL_WHAT with objects of several categories under A answers with the
+// category name of the lowest id (the generator never asks such a question,
+// see IsWellPosed). Throws std::invalid_argument if a SPATIAL question's
+// reference object (B, resp. A) is absent from the scene.
+std::string ComputeAnswer(const Program& program, const sim::FrameTruth& truth);
+
+// Whether the question reads naturally and has one answer on this scene:
+// the "the <X>" object exists exactly once, A != B, and for SPATIAL_WHAT the
+// objects under A are of at most one category.
+bool IsWellPosed(const Program& program, const sim::FrameTruth& truth);
+
+}  // namespace mqa::questions
