@@ -11,19 +11,24 @@
 #   {A+} = plural of A; the same with B. EXIST and COUNT and SPATIAL_WHAT use A,
 #   SPATIAL_YESNO uses A and B.
 version: 1
+# nouns: the 16 categories of deploy/catalogue.yaml.
 nouns:
+  book: {singular: book, plural: books}
   bottle: {singular: bottle, plural: bottles}
+  calculator: {singular: calculator, plural: calculators}
+  can: {singular: can, plural: cans}
   clock: {singular: clock, plural: clocks}
   cup: {singular: cup, plural: cups}
   eraser: {singular: eraser, plural: erasers, article: an}
   key: {singular: key, plural: keys}
   keyboard: {singular: keyboard, plural: keyboards}
+  mouse: {singular: mouse, plural: mice, aliases: [computer mouse]}
   notebook: {singular: notebook, plural: notebooks}
   pen: {singular: pen, plural: pens}
   phone: {singular: phone, plural: phones}
   scissors: {singular: pair of scissors, plural: pairs of scissors, aliases: [scissors]}
-  stapler: {singular: stapler, plural: staplers}
-  tape: {singular: roll of tape, plural: rolls of tape, aliases: [tape]}
+  screwdriver: {singular: screwdriver, plural: screwdrivers}
+  wallet: {singular: wallet, plural: wallets}
 templates:
   - id: exist
     type: EXIST
