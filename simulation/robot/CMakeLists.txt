@@ -1,1 +1,13 @@
 # Owned by the robot work; see CONTRIBUTING.md.
+mqa_cc_library(NAME mqa_arm_model SRCS arm_model.cc HDRS arm_model.h
+  DEPS Eigen3::Eigen PRIVATE_DEPS mqa::urdfdom)
+target_compile_definitions(mqa_arm_model PRIVATE MQA_ROBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+mqa_cc_library(NAME mqa_kinematics SRCS kinematics.cc HDRS kinematics.h DEPS mqa_arm_model)
+mqa_cc_library(NAME mqa_simbody_arm SRCS simbody_arm.cc HDRS simbody_arm.h
+  DEPS mqa_arm_model PRIVATE_DEPS mqa::simbody)
+# Simbody 3.7's headers are not valid C++20 for g++ 12 (ambiguous reversed operator==).
+set_source_files_properties(simbody_arm.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+
+mqa_cc_test(NAME arm_model_test SRCS test/arm_model_test.cc DEPS mqa_arm_model mqa_random)
+mqa_cc_test(NAME kinematics_test SRCS test/kinematics_test.cc DEPS mqa_kinematics mqa_random)
+mqa_cc_test(NAME simbody_arm_test SRCS test/simbody_arm_test.cc DEPS mqa_simbody_arm mqa_random)
