@@ -1,1 +1,7 @@
 # Owned by the ground_truth work; see CONTRIBUTING.md.
+mqa_cc_library(NAME mqa_ground_truth SRCS ground_truth.cc HDRS ground_truth.h DEPS Eigen3::Eigen)
+mqa_cc_library(NAME mqa_ground_truth_calculator SRCS ground_truth_calculator.cc
+  HDRS ground_truth_calculator.h
+  DEPS mqa_ground_truth mqa_renderer mqa_object_geometry Eigen3::Eigen)
+mqa_cc_test(NAME ground_truth_calculator_test SRCS test/ground_truth_calculator_test.cc
+  DEPS mqa_ground_truth_calculator)

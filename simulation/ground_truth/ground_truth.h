@@ -20,8 +20,11 @@ struct ObjectTruth {
   double visible_fraction = 0.0;
   // Visible-pixel bounding box in the image (px, x right, y down); empty when not visible.
   int bbox_x = 0, bbox_y = 0, bbox_w = 0, bbox_h = 0;
-  // Ids of the objects covering pixels this object would show when alone.
+  // Ids of the objects covering pixels this object would show when alone,
+  // ascending. The bin (id 0) is never listed, though its walls can hide pixels.
   std::vector<int> occluders;
+  // occluder_pixels[i]: how many of this object's alone pixels occluders[i] covers.
+  std::vector<int> occluder_pixels;
 };
 
 enum class Relation { kAbove, kBelow, kNearby };
