@@ -1,0 +1,52 @@
+#pragma once
+// ToyWorld: a fast, deterministic 2.5-D stand-in for the Simbody world.
+// Objects are flat oriented boxes stacked in layers (a higher layer lies on
+// every lower object it overlaps); rendering is a per-pixel top-most test in
+// the 224 x 224 top-down view; a push sweeps a 4 px tool 56 px along the
+// direction from the cell centre and translates every object it meets by the
+// rest of the stroke (kept inside the bin). Ground truth (visible fraction,
+// occluders, above/below/nearby) is computed from the renders as
+// simulation/ground_truth does. Scenes: easy 5-8 objects, hard 10-15, placed
+// around 1-3 cluster centres so that objects overlap.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "simulation/dataset/episode_world.h"
+
+namespace mqa::dataset {
+
+struct ToyObject {
+  int id = 0;
+  std::string category;
+  double u = 0, v = 0;    // centre (px)
+  double hu = 0, hv = 0;  // half sizes (px) before rotation
+  double angle = 0;       // rad
+  int layer = 0;          // stacking order, higher is on top
+  double height_m = 0.02;
+};
+
+class ToyWorld : public EpisodeWorld {
+ public:
+  explicit ToyWorld(std::vector<std::string> categories);
+  void Reset(uint64_t seed, Difficulty difficulty) override;
+  void SaveState() override { saved_ = objects_; }
+  void RestoreState() override { objects_ = saved_; }
+  oracle::Observation Observe() override;
+  oracle::PushResult Push(const oracle::PushAction& action) override;
+  const Frame& LastFrame() const override { return frame_; }
+  std::string BackendName() const override { return "toy"; }
+
+  // For tests: replace the scene.
+  void SetObjects(std::vector<ToyObject> objects) { objects_ = std::move(objects); }
+  const std::vector<ToyObject>& objects() const { return objects_; }
+  static oracle::Footprint FootprintOf(const ToyObject& o);
+
+ private:
+  std::vector<std::string> categories_;
+  std::vector<ToyObject> objects_, saved_;
+  Frame frame_;
+};
+
+}  // namespace mqa::dataset
