@@ -1,0 +1,134 @@
+#pragma once
+// Contact forces between sphere-cluster proxies, the bin (floor and 4 walls) and a
+// kinematic tool (a vertical capsule). Pure Eigen, no Simbody: physics_world.h calls it
+// from a SimTK::Force::Custom.
+//
+// Model, per contact between a proxy sphere and another sphere, a plane or the tool:
+//  - normal: linear spring + damper, clamped to push only. Stiffness and damping are
+//    scaled by the contact's effective mass m_eff (from both bodies' mass and inertia at
+//    the contact point) and divided by the number n of contacts between the same pair:
+//      k = w0^2 m_eff / n,   d = 2 zeta w0 m_eff / n
+//    so every body pair behaves like one spring of natural frequency w0 and damping
+//    ratio zeta, whatever its masses or proxy resolution (bounded stiffness: a fixed
+//    step of 1 ms is stable, and 10 g objects under heavy ones do not make it stiff);
+//  - friction: Coulomb, limited to the force that stops the sliding in one step
+//    (limiter_gain * m_eff |v_t| / (dt n)), so sticking needs no tiny regularisation velocity;
+//  - rolling resistance: a torque opposing the relative spin, mu_roll * Fn * r, limited
+//    likewise, so lines of spheres (pens, cans) do not roll forever.
+// Sleeping bodies are static obstacles: only pairs with an awake body are evaluated.
+// Broadphase: uniform grid over the bin (cells of one sphere diameter, counting sort),
+// rebuilt every call into buffers reused between calls: no allocation after warm-up.
+// Walls are half-spaces of unlimited height (nothing can leave the bin).
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "simulation/scene/object_geometry.h"
+
+namespace mqa::sim {
+
+struct ContactParams {
+  double natural_frequency_rad_s = 700.0;  // w0
+  double damping_ratio = 0.7;              // zeta
+  double friction = 0.5;
+  double tool_friction = 0.2;
+  double rolling_resistance = 0.15;  // mu_roll (dimensionless, times sphere radius)
+  double max_tool_force_n = 60.0;    // per body pair
+  double wake_speed_m_s = 0.05;
+  // Friction and rolling resistance stop at most this fraction of the sliding / spin in one
+  // step (1 = all; < 1 keeps bodies pinned between several partners from chattering).
+  double limiter_gain = 0.4;  // an awake body touching a sleeper this fast wakes it
+};
+
+struct BinGeometry {
+  double half_x_m = 0.25;
+  double half_y_m = 0.25;
+  double wall_height_m = 0.12;  // for export and rendering; physics walls are unlimited
+};
+
+struct BodyMotion {
+  Eigen::Matrix3d R_WO = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();  // angular velocity (rad/s)
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  // velocity of O (m/s)
+};
+
+// The tool: a capsule from the tip p_WT up along +z_W, moving with v_W.
+struct ToolState {
+  bool active = false;
+  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  double radius_m = 0.01;
+  double length_m = 0.3;
+};
+
+struct BodyWrench {
+  Eigen::Vector3d torque_W = Eigen::Vector3d::Zero();  // about O
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();
+};
+
+class SphereContactModel {
+ public:
+  struct Body {
+    std::vector<ProxySphere> proxy;
+    double mass_kg = 1.0;
+    Eigen::Vector3d inertia_diag_kgm2 = Eigen::Vector3d::Ones();
+  };
+
+  SphereContactModel(std::vector<Body> bodies, const BinGeometry& bin, const ContactParams& params);
+
+  int num_bodies() const { return static_cast<int>(bodies_.size()); }
+  const ContactParams& params() const { return params_; }
+
+  // Contact wrenches on every body (zero for sleeping bodies) for time step dt_s.
+  // wake[b] is set to 1 for a sleeping body that the tool touches or that an awake body
+  // hits faster than wake_speed. tool_touched[b] is set to 1 for any body touching the tool.
+  void Compute(const std::vector<BodyMotion>& motion, const std::vector<uint8_t>& awake,
+               const ToolState& tool, double dt_s, std::vector<BodyWrench>* wrench,
+               std::vector<uint8_t>* wake);
+
+  // Deepest overlap (m) between proxy spheres of different bodies, and of a sphere into
+  // the floor or a wall. Brute force, for tests.
+  double CalcMaxPenetration(const std::vector<BodyMotion>& motion) const;
+
+ private:
+  struct Contact {
+    int a = 0;            // sphere on an awake body
+    int b = -1;           // other sphere, or -1 - plane index (0 floor, 1..4 walls), or kTool
+    int slot = 0;         // pair-count slot
+    Eigen::Vector3d n_W;  // unit normal pushing a's body
+    double depth = 0;
+  };
+  static constexpr int kTool = -100;
+
+  void UpdateSpheres(const std::vector<BodyMotion>& motion);
+  void BuildGrid();
+  int CellOf(const Eigen::Vector3d& p, int* ix, int* iy, int* iz) const;
+  int& PairCount(int body_a, int partner);  // partner: body, or nb + plane, or nb + 5 (tool)
+  double InverseMass(int body, const Eigen::Vector3d& r_W, const Eigen::Vector3d& dir_W,
+                     const std::vector<BodyMotion>& motion) const;
+
+  std::vector<Body> bodies_;
+  BinGeometry bin_;
+  ContactParams params_;
+  // Spheres, flattened.
+  std::vector<int> sphere_body_;
+  std::vector<Eigen::Vector3d> sphere_p_O_;
+  std::vector<double> sphere_r_;
+  std::vector<Eigen::Vector3d> sphere_p_W_;
+  double max_r_ = 0;
+  // Grid.
+  double cell_ = 0;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  double z_max_ = 0.8;
+  std::vector<int> cell_of_;
+  std::vector<int> cell_start_;
+  std::vector<int> sorted_;
+  // Reused per call.
+  std::vector<Contact> contacts_;
+  std::vector<int> pair_count_;  // nb x (nb + 6)
+  std::vector<int> touched_slots_;
+};
+
+}  // namespace mqa::sim

@@ -1,0 +1,104 @@
+#include "simulation/physics/physics_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "simulation/scene/contact_proxy.h"
+
+namespace mqa::sim {
+namespace {
+
+ObjectGeometry Box(int id, double hx, double hy, double hz, double mass) {
+  ObjectGeometry g;
+  g.id = id;
+  g.category = "box";
+  Shape s;
+  s.kind = ShapeKind::kBox;
+  s.size = Eigen::Vector3d(hx, hy, hz);
+  g.shapes = {s};
+  g.mass_kg = mass;
+  CompleteGeometry(g);
+  return g;
+}
+
+Eigen::Isometry3d At(double x, double y, double z, double yaw = 0) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+TEST(PhysicsWorldTest, DroppedBoxRestsAtItsHalfHeight) {
+  PhysicsWorld world({Box(1, 0.05, 0.04, 0.02, 0.3)}, PhysicsParams{});
+  world.SetPoses({At(0.01, -0.02, 0.08, 0.3)});
+  const SettleStats stats = world.Settle(3.0);
+  EXPECT_TRUE(stats.settled);
+  EXPECT_GT(stats.steps, 10);
+  const Eigen::Isometry3d X = world.CalcPoses()[0];
+  EXPECT_NEAR(X.translation().z(), 0.02, 1e-3);
+  EXPECT_NEAR(X.translation().x(), 0.01, 2e-3);
+  EXPECT_NEAR(X.translation().y(), -0.02, 2e-3);
+  EXPECT_GT(X.linear()(2, 2), std::cos(1.0 * M_PI / 180));  // still flat
+}
+
+TEST(PhysicsWorldTest, HeavyBoxOnLightBoxStaysStackedWithoutDeepPenetration) {
+  PhysicsWorld world({Box(1, 0.05, 0.05, 0.01, 0.01), Box(2, 0.08, 0.06, 0.015, 0.6)},
+                     PhysicsParams{});
+  world.SetPoses({At(0, 0, 0.011), At(0, 0, 0.037, 0.4)});
+  const SettleStats stats = world.Settle(4.0);
+  EXPECT_TRUE(stats.settled);
+  const auto X = world.CalcPoses();
+  EXPECT_NEAR(X[1].translation().z(), 0.02 + 0.015, 3e-3);
+  EXPECT_LT(world.CalcMaxPenetration(), 3e-3);
+}
+
+TEST(PhysicsWorldTest, ToolPushesAnObjectAlongThePathAndLeavesAFarOneStill) {
+  PhysicsWorld world({Box(1, 0.03, 0.03, 0.02, 0.2), Box(2, 0.03, 0.03, 0.02, 0.2)},
+                     PhysicsParams{});
+  world.SetPoses({At(0, 0, 0.02), At(0.15, 0.15, 0.02)});
+  ASSERT_TRUE(world.Settle(3.0).settled);
+  const auto before = world.CalcPoses();
+  world.FollowToolPath(
+      {{0.0, Eigen::Vector3d(-0.1, 0, 0.01)}, {1.0, Eigen::Vector3d(0.05, 0, 0.01)}});
+  world.WakeAll();
+  world.Settle(3.0);
+  const auto after = world.CalcPoses();
+  const Eigen::Vector3d moved = after[0].translation() - before[0].translation();
+  EXPECT_GT(moved.x(), 0.05);
+  EXPECT_LT(std::abs(moved.y()), 0.02);
+  EXPECT_LT((after[1].translation() - before[1].translation()).norm(), 1e-4);
+}
+
+TEST(PhysicsWorldTest, SaveRestoreReproducesTheFuture) {
+  PhysicsWorld world({Box(1, 0.03, 0.03, 0.02, 0.2), Box(2, 0.04, 0.02, 0.01, 0.1)},
+                     PhysicsParams{});
+  world.SetPoses({At(0, 0, 0.05), At(0.01, 0.0, 0.1)});
+  for (int i = 0; i < 50; ++i) world.Step(true);
+  const PhysicsState saved = world.Save();
+  for (int i = 0; i < 100; ++i) world.Step(true);
+  const auto first = world.CalcPoses();
+  world.Restore(saved);
+  for (int i = 0; i < 100; ++i) world.Step(true);
+  const auto second = world.CalcPoses();
+  for (size_t b = 0; b < first.size(); ++b) {
+    EXPECT_LT((first[b].matrix() - second[b].matrix()).norm(), 1e-9);
+  }
+}
+
+TEST(PhysicsWorldTest, BadInputThrows) {
+  PhysicsWorld world({Box(1, 0.03, 0.03, 0.02, 0.2)}, PhysicsParams{});
+  Eigen::Isometry3d bad = At(0, 0, 0.1);
+  bad.translation().x() = std::nan("");
+  EXPECT_THROW(world.SetPoses({bad}), std::invalid_argument);
+  EXPECT_THROW(world.SetPoses({}), std::invalid_argument);
+  EXPECT_THROW(world.FollowToolPath({}), std::invalid_argument);
+  EXPECT_THROW(
+      world.FollowToolPath({{1.0, Eigen::Vector3d::Zero()}, {0.5, Eigen::Vector3d::Zero()}}),
+      std::invalid_argument);
+  ObjectGeometry incomplete;
+  EXPECT_THROW(PhysicsWorld({incomplete}, PhysicsParams{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mqa::sim
