@@ -11,3 +11,9 @@ set_source_files_properties(simbody_arm.cc PROPERTIES COMPILE_OPTIONS "-std=c++1
 mqa_cc_test(NAME arm_model_test SRCS test/arm_model_test.cc DEPS mqa_arm_model mqa_random)
 mqa_cc_test(NAME kinematics_test SRCS test/kinematics_test.cc DEPS mqa_kinematics mqa_random)
 mqa_cc_test(NAME simbody_arm_test SRCS test/simbody_arm_test.cc DEPS mqa_simbody_arm mqa_random)
+
+mqa_cc_library(NAME mqa_joint_trajectory SRCS joint_trajectory.cc HDRS joint_trajectory.h
+  DEPS Eigen3::Eigen)
+mqa_cc_library(NAME mqa_push_planner SRCS push_planner.cc HDRS push_planner.h
+  DEPS mqa_kinematics mqa_joint_trajectory mqa_camera_model)
+mqa_cc_test(NAME push_planner_test SRCS test/push_planner_test.cc DEPS mqa_push_planner)
