@@ -21,6 +21,7 @@ set(MQA_IDL_FILES
   mqa/msg/ComponentHealth.idl
   mqa/msg/GroundTruth.idl
   mqa/msg/SimStatus.idl
+  mqa/msg/BenchSample.idl
 )
 
 set(gen_root ${CMAKE_BINARY_DIR}/generated/idl)

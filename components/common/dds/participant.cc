@@ -117,7 +117,8 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   if (!server.empty()) AddDiscoveryServer(server, qos);
 
   // The participant and one publisher and subscriber for all our endpoints.
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
+                                             options_.listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("dds: cannot create participant '" + options_.name + "' on domain " +
                              std::to_string(domain_id_));

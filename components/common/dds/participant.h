@@ -12,6 +12,7 @@
 // after the lease. Publishers and Subscribers must not outlive their Participant.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -40,6 +41,9 @@ struct ParticipantOptions {
   std::string discovery_server;
   // How long peers keep us after we vanish without a goodbye (s).
   double lease_duration_s = 5.0;
+  // Optional discovery listener (not owned; must outlive the Participant), e.g.
+  // for `mqa topic list`.
+  eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
 };
 
 // Parses "shm+udp", "udp", "shm"; throws std::invalid_argument naming the value.

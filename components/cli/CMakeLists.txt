@@ -1,0 +1,28 @@
+# The `mqa` command line: one binary, subcommands. Module-owned subcommands are
+# linked when their library exists in this build (see CONTRIBUTING.md).
+
+mqa_cc_library(NAME mqa_cli_args SRCS cli_args.cc HDRS cli_args.h)
+mqa_cc_library(NAME mqa_wire_format SRCS wire_format.cc HDRS wire_format.h
+  DEPS mqa_idl nlohmann_json::nlohmann_json)
+mqa_cc_library(NAME mqa_typed_echo SRCS typed_echo.cc HDRS typed_echo.h DEPS mqa_dds mqa_wire_format)
+mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
+  DEPS mqa_typed_echo mqa_cli_args mqa_signals)
+mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
+  DEPS mqa_dds mqa_wire_format mqa_cli_args)
+mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
+  DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json)
+
+mqa_cc_binary(NAME mqa SRCS main.cc
+  DEPS mqa_topic_command mqa_ask_command mqa_bench_dds_command)
+foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUSH
+             bench_sim:MQA_HAVE_BENCH_SIM dataset:MQA_HAVE_DATASET)
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 name)
+  list(GET pair 1 define)
+  # Resolved at generate time so the subcommand libraries may be declared later.
+  target_link_libraries(mqa PRIVATE $<TARGET_NAME_IF_EXISTS:mqa_${name}_command>)
+  target_compile_definitions(mqa PRIVATE $<$<TARGET_EXISTS:mqa_${name}_command>:${define}>)
+endforeach()
+
+mqa_cc_test(NAME cli_args_test SRCS test/cli_args_test.cc DEPS mqa_cli_args)
+mqa_cc_test(NAME wire_format_test SRCS test/wire_format_test.cc DEPS mqa_wire_format)

@@ -1,0 +1,137 @@
+#include "components/cli/ask_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+#include "components/cli/cli_args.h"
+#include "components/cli/wire_format.h"
+#include "components/common/dds/publisher.h"
+#include "components/common/dds/subscriber.h"
+#include "mqa/msg/AnswerPubSubTypes.h"
+#include "mqa/msg/QuestionPubSubTypes.h"
+#include "mqa/msg/SceneGraphPubSubTypes.h"
+
+namespace mqa::cli {
+
+namespace {
+// Unique per process and call; not random (nothing depends on its value).
+std::string MakeQuestionId() {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  return "q-" + std::to_string(getpid()) + "-" + std::to_string(ns);
+}
+}  // namespace
+
+int RunAskCommand(const std::vector<std::string>& raw) {
+  const CliArgs args(raw, {"--timeout", "--episode", "--max-steps"}, {"--json"});
+  if (args.positional().size() != 1) {
+    throw std::invalid_argument(
+        "usage: mqa ask \"QUESTION\" [--timeout S] [--episode ID] "
+        "[--max-steps N] (exactly one quoted question)");
+  }
+  const std::string text = args.positional()[0];
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw std::invalid_argument(
+        "mqa ask: the question is empty; try \"Is there a key in the bin?\"");
+  }
+  const double timeout_s = args.GetDouble("--timeout", 60.0, 0.0, 86400.0);
+
+  mqa::msg::Question question;
+  question.question_id(MakeQuestionId());
+  question.episode_id(args.Get("--episode", ""));
+  question.text(text);
+  question.max_steps(static_cast<uint32_t>(args.GetInt("--max-steps", 5, 0, 100)));
+
+  // Listen for our answer before asking, so it cannot be missed.
+  std::mutex m;
+  std::condition_variable cv;
+  std::optional<mqa::msg::Answer> answer;
+  dds::ParticipantOptions o;
+  o.name = "mqa-ask";
+  dds::Participant participant(o);
+  dds::Subscriber<mqa::msg::AnswerPubSubType> sub(
+      participant, dds::topics::kAnswer, [&](const mqa::msg::Answer& a, const dds::ReceiveInfo&) {
+        if (a.question_id() != question.question_id()) return;
+        std::lock_guard<std::mutex> lock(m);
+        answer = a;
+        cv.notify_all();
+      });
+  dds::Publisher<mqa::msg::QuestionPubSubType> pub(participant, dds::topics::kQuestion);
+
+  // Reliable, volatile: a QA service must be matched before the question is sent.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  if (!pub.WaitForSubscribers(1, timeout_s)) {
+    std::fprintf(stderr,
+                 "mqa ask: no answer within %.1f s: no QA service subscribes to %s on domain %d "
+                 "(start it, e.g. ./deploy/demo.sh, or check MQA_DOMAIN_ID)\n",
+                 timeout_s, std::string(dds::topics::kQuestion).c_str(), participant.domain_id());
+    return 3;
+  }
+  pub.Publish(question);
+  std::unique_lock<std::mutex> lock(m);
+  if (!cv.wait_until(lock, deadline, [&] { return answer.has_value(); })) {
+    std::fprintf(stderr,
+                 "mqa ask: no answer to %s within %.1f s (the QA service is matched but "
+                 "did not answer)\n",
+                 question.question_id().c_str(), timeout_s);
+    return 3;
+  }
+  if (args.Has("--json")) {
+    std::printf(
+        "{\"question_id\": \"%s\", \"status\": \"%s\", \"type\": \"%s\", \"answer\": "
+        "\"%s\", \"steps\": %u, \"error\": \"%s\"}\n",
+        answer->question_id().c_str(),
+        answer->status() == mqa::msg::ANSWER_STATUS_OK ? "OK" : "ERROR",
+        answer->question_type().c_str(), answer->answer_text().c_str(), answer->steps_used(),
+        answer->error_message().c_str());
+  } else if (answer->status() == mqa::msg::ANSWER_STATUS_OK) {
+    std::printf("%s\n", answer->answer_text().c_str());
+    std::fprintf(stderr, "(%s, %u steps)\n", answer->question_type().c_str(), answer->steps_used());
+  } else {
+    std::fprintf(stderr, "mqa ask: error: %s\n", answer->error_message().c_str());
+  }
+  return answer->status() == mqa::msg::ANSWER_STATUS_OK ? 0 : 1;
+}
+
+int RunGraphCommand(const std::vector<std::string>& raw) {
+  const CliArgs args(raw, {"--format", "--timeout"}, {});
+  const std::string format = args.Get("--format", "json");
+  if (format != "json" && format != "dot") {
+    throw std::invalid_argument("--format: expected json or dot, got '" + format + "'");
+  }
+  const double timeout_s = args.GetDouble("--timeout", 5.0, 0.0, 86400.0);
+  std::mutex m;
+  std::condition_variable cv;
+  std::optional<mqa::msg::SceneGraph> graph;
+  dds::ParticipantOptions o;
+  o.name = "mqa-graph";
+  dds::Participant participant(o);
+  // Transient local: the latest graph arrives as soon as we match the store.
+  dds::Subscriber<mqa::msg::SceneGraphPubSubType> sub(
+      participant, dds::topics::kSceneGraph,
+      [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) {
+        std::lock_guard<std::mutex> lock(m);
+        graph = g;
+        cv.notify_all();
+      });
+  std::unique_lock<std::mutex> lock(m);
+  if (!cv.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                   [&] { return graph.has_value(); })) {
+    std::fprintf(stderr, "mqa graph: no scene graph on %s within %.1f s (%d publishers)\n",
+                 std::string(dds::topics::kSceneGraph).c_str(), timeout_s,
+                 sub.matched_publishers());
+    return 3;
+  }
+  std::printf("%s\n",
+              (format == "json" ? SceneGraphToJson(*graph) : SceneGraphToDot(*graph)).c_str());
+  return 0;
+}
+
+}  // namespace mqa::cli

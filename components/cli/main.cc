@@ -1,0 +1,130 @@
+// mqa: the command line of the system. One binary, subcommands:
+//   mqa topic list|echo|hz ...   inspect the DDS topics
+//   mqa ask "QUESTION"           ask the QA service and print the answer
+//   mqa graph                    print the latest scene graph (JSON or DOT)
+//   mqa launch FILE              start the components of a launch file
+//   mqa bench dds|sim            benchmarks
+//   mqa sim snapshot|push        simulation pictures
+//   mqa dataset generate|stats|show
+// Global option: --domain-id N (else env MQA_DOMAIN_ID, else 0).
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "components/cli/ask_command.h"
+#include "components/cli/bench_dds_command.h"
+#include "components/cli/topic_command.h"
+#ifdef MQA_HAVE_LAUNCH
+#include "components/launch/launch_command.h"
+#endif
+#ifdef MQA_HAVE_SNAPSHOT
+#include "simulation/render/snapshot_command.h"
+#endif
+#ifdef MQA_HAVE_PUSH
+#include "simulation/robot/push_command.h"
+#endif
+#ifdef MQA_HAVE_BENCH_SIM
+#include "simulation/world/bench_sim_command.h"
+#endif
+#ifdef MQA_HAVE_DATASET
+#include "simulation/dataset/dataset_command.h"
+#endif
+
+namespace {
+
+void Usage() {
+  std::printf(
+      "usage: mqa [--domain-id N] COMMAND ...\n"
+      "  topic list|echo TOPIC|hz TOPIC   inspect DDS topics\n"
+      "  ask \"QUESTION\" [--timeout S]      ask the QA service\n"
+      "  graph [--format json|dot]         latest scene graph\n"
+      "  launch FILE                       start components from a launch file\n"
+      "  bench dds|sim [--quick] [--json]  benchmarks\n"
+      "  sim snapshot|push ...             simulation pictures\n"
+      "  dataset generate|stats|show ...   datasets\n");
+}
+
+int NotBuilt(const std::string& what) {
+  std::fprintf(stderr, "mqa %s: not part of this build\n", what.c_str());
+  return 2;
+}
+
+int Dispatch(const std::vector<std::string>& args) {
+  const std::string& cmd = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  auto rest_after = [&](size_t n) {
+    return std::vector<std::string>(args.begin() + std::min(n, args.size()), args.end());
+  };
+  const std::string sub = args.size() > 1 ? args[1] : "";
+  if (cmd == "topic") return mqa::cli::RunTopicCommand(rest);
+  if (cmd == "ask") return mqa::cli::RunAskCommand(rest);
+  if (cmd == "graph") return mqa::cli::RunGraphCommand(rest);
+  if (cmd == "launch") {
+#ifdef MQA_HAVE_LAUNCH
+    return mqa::cli::RunLaunchCommand(rest);
+#else
+    return NotBuilt("launch");
+#endif
+  }
+  if (cmd == "bench" && sub == "dds") return mqa::cli::RunBenchDdsCommand(rest_after(2));
+  if (cmd == "bench" && sub == "sim") {
+#ifdef MQA_HAVE_BENCH_SIM
+    return mqa::cli::RunBenchSimCommand(rest_after(2));
+#else
+    return NotBuilt("bench sim");
+#endif
+  }
+  if (cmd == "sim" && sub == "snapshot") {
+#ifdef MQA_HAVE_SNAPSHOT
+    return mqa::cli::RunSnapshotCommand(rest_after(2));
+#else
+    return NotBuilt("sim snapshot");
+#endif
+  }
+  if (cmd == "sim" && sub == "push") {
+#ifdef MQA_HAVE_PUSH
+    return mqa::cli::RunPushCommand(rest_after(2));
+#else
+    return NotBuilt("sim push");
+#endif
+  }
+  if (cmd == "dataset") {
+#ifdef MQA_HAVE_DATASET
+    return mqa::cli::RunDatasetCommand(rest);
+#else
+    return NotBuilt("dataset");
+#endif
+  }
+  std::fprintf(stderr, "mqa: unknown command '%s'\n",
+               (cmd + (sub.empty() ? "" : " " + sub)).c_str());
+  Usage();
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  // Global options come before the command.
+  while (!args.empty() && args[0] == "--domain-id") {
+    if (args.size() < 2) {
+      std::fprintf(stderr, "mqa: --domain-id: missing value\n");
+      return 2;
+    }
+    setenv("MQA_DOMAIN_ID", args[1].c_str(), 1);
+    args.erase(args.begin(), args.begin() + 2);
+  }
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    Usage();
+    return args.empty() ? 2 : 0;
+  }
+  try {
+    return Dispatch(args);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mqa %s: error: %s\n", args[0].c_str(), e.what());
+    return 2;
+  }
+}
