@@ -17,3 +17,5 @@ mqa_cc_library(NAME mqa_joint_trajectory SRCS joint_trajectory.cc HDRS joint_tra
 mqa_cc_library(NAME mqa_push_planner SRCS push_planner.cc HDRS push_planner.h
   DEPS mqa_kinematics mqa_joint_trajectory mqa_camera_model)
 mqa_cc_test(NAME push_planner_test SRCS test/push_planner_test.cc DEPS mqa_push_planner)
+mqa_cc_library(NAME mqa_sim_push SRCS sim_push.cc HDRS sim_push.h DEPS mqa_push_planner)
+mqa_cc_test(NAME sim_push_test SRCS test/sim_push_test.cc DEPS mqa_sim_push)

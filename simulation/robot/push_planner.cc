@@ -186,6 +186,7 @@ PushPlan PushPlanner::Plan(const PushCommand& command, const sim::DepthImage& de
   plan.transit_height_m =
       std::max({options_.transit_height_m, bin_top + options_.transit_over_surface_m,
                 tip_z + options_.transit_over_surface_m});
+  plan.object_top_m = bin_top;
   plan.p_WT_start = Eigen::Vector3d(start_xy.x(), start_xy.y(), tip_z);
 
   // The push, clipped so the rod stays inside the walls.

@@ -70,7 +70,7 @@ struct PushPlannerOptions {
   Eigen::VectorXd q_seed =
       (Eigen::VectorXd(6) << -M_PI / 2, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0).finished();
   double transit_speed_m_s = 0.5;
-  double approach_speed_m_s = 0.25;  // descend and lift
+  double approach_speed_m_s = 0.4;  // descend and lift
   double push_speed_m_s = 0.25;
   double transit_spacing_m = 0.02;  // waypoint spacing
   double contact_spacing_m = 0.01;
@@ -91,6 +91,7 @@ struct PushPlan {
   Eigen::Vector2d direction_W = Eigen::Vector2d::UnitX();  // unit, in the floor plane
   double push_length_m = 0.0;                              // after clipping at the walls
   double transit_height_m = 0.0;
+  double object_top_m = 0.0;  // highest surface seen over the bin floor (>= 0)
 
   // The whole motion, home to home; tool_path[k] is FK of joint_trajectory.points[k].
   std::vector<ToolWaypoint> tool_path;

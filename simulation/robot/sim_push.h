@@ -6,9 +6,9 @@
 // 1. plans the push from the current depth image (PushPlanner: validation, pixel -> world,
 //    out-of-bin, IK; rejections carry REJECT_* codes and reasons);
 // 2. turns the joint trajectory into a tool path by forward kinematics, sampled every
-//    sample_dt_s, keeping only the contact phase (from above the start, down, the push, up to
-//    above the end; everything else is above every object and cannot touch anything), times
-//    rebased to 0;
+//    sample_dt_s, keeping only the part where the tip is lower than object_top_m +
+//    contact_margin_m (plus one sample before and after): above that the tool cannot touch
+//    anything, so the world need not simulate it. Times rebased to 0;
 // 3. calls world.ExecuteToolPath(path), which drives the kinematic tool rod through the
 //    objects, re-settles and returns the ids that moved.
 // A stop is accepted with no motion. Exceptions from the world become kExecutionFailed.
@@ -35,6 +35,7 @@ class ToolPathExecutor {
 
 struct SimPushOptions {
   double sample_dt_s = 0.02;  // tool path sampling of the joint trajectory
+  double contact_margin_m = 0.01;
 };
 
 struct PushTimings {
@@ -56,7 +57,7 @@ struct PushOutcome {
 
 // Contact phase of a planned push as a tool path sampled by FK from the joint trajectory.
 std::vector<ToolWaypoint> ContactToolPath(const PushPlanner& planner, const PushPlan& plan,
-                                          double sample_dt_s);
+                                          const SimPushOptions& options = {});
 
 PushOutcome SimPush(const PushPlanner& planner, const PushCommand& command,
                     const sim::DepthImage& depth, ToolPathExecutor& world,
