@@ -14,3 +14,8 @@ mqa_cc_library(NAME mqa_snapshot_command SRCS snapshot_command.cc HDRS snapshot_
 mqa_cc_binary(NAME mqa-snapshot SRCS snapshot_main.cc DEPS mqa_snapshot_command)
 mqa_cc_test(NAME snapshot_command_test SRCS test/snapshot_command_test.cc
   DEPS mqa_snapshot_command nlohmann_json::nlohmann_json)
+mqa_cc_library(NAME mqa_render_bench SRCS render_bench.cc HDRS render_bench.h DEPS mqa_renderer)
+mqa_cc_test(NAME render_bench_test SRCS test/render_bench_test.cc DEPS mqa_render_bench)
+# Prints render timings for the preview scenes (a benchmark, not a test).
+mqa_cc_binary(NAME mqa-render-bench SRCS render_bench_main.cc
+  DEPS mqa_render_bench mqa_snapshot_command mqa_catalogue)

@@ -28,9 +28,9 @@ struct Vertex {
 };
 static_assert(sizeof(Vertex) == 32);
 
-constexpr int kCylinderSegments = 32;
-constexpr int kSphereStacks = 12;
-constexpr int kSphereSlices = 24;
+constexpr int kCylinderSegments = 24;
+constexpr int kSphereStacks = 8;
+constexpr int kSphereSlices = 16;
 constexpr int kSilhouetteBatch = 64;  // tiles per silhouette pass (64 * 224 rows < 16384)
 constexpr int kNoiseTableSize = 1 << 16;
 

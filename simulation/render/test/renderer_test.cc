@@ -149,8 +149,9 @@ TEST_F(RendererTest, CylindersAndSpheres) {
   const auto top = camera_.WorldToPixel({-0.1, 0, 0});
   EXPECT_NEAR(frame_.depth_m.at(top->x(), top->y()), 0.88, 1e-3);
   const auto pole = camera_.WorldToPixel({0.1, 0, 0});
-  // Sphere tessellation: the pole vertex is exact, nearby facets within 1 mm.
-  EXPECT_NEAR(frame_.depth_m.at(pole->x(), pole->y()), 0.92, 1.5e-3);
+  // Sphere tessellation (8 stacks): the pole vertex is exact, the facets around
+  // it sag by under 2.5 mm at this pixel.
+  EXPECT_NEAR(frame_.depth_m.at(pole->x(), pole->y()), 0.92, 2.5e-3);
   EXPECT_EQ(frame_.ids.at(top->x(), top->y()), 4);
   EXPECT_EQ(frame_.ids.at(pole->x(), pole->y()), 5);
 }

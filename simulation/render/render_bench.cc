@@ -1,0 +1,53 @@
+#include "simulation/render/render_bench.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace mqa::sim {
+namespace {
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+}  // namespace
+
+RenderBenchResult BenchRender(const std::vector<ObjectGeometry>& objects,
+                              const std::vector<Eigen::Isometry3d>& X_WO, int frames,
+                              int silhouette_frames, const RendererOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  Renderer renderer(CameraModel::DefaultTopDown(), options);
+  renderer.SetObjects(objects);
+  RenderedFrame frame;
+  Silhouettes silhouettes;
+  std::vector<Eigen::Isometry3d> poses = X_WO;
+  std::vector<double> times, silhouette_times;
+  times.reserve(frames);
+  for (int f = -3; f < frames; ++f) {
+    // A sub-millimetre shift per frame: the same work, nothing reused.
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      poses[k].translation() = X_WO[k].translation() + Eigen::Vector3d(1e-4 * (f % 5), 0, 0);
+    }
+    const auto t0 = Clock::now();
+    renderer.Render(poses, &frame);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (f >= 0) times.push_back(ms);
+  }
+  for (int f = 0; f < silhouette_frames; ++f) {
+    const auto t0 = Clock::now();
+    renderer.RenderSilhouettes(poses, &silhouettes);
+    silhouette_times.push_back(
+        std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  RenderBenchResult result;
+  result.frames = frames;
+  result.median_ms = Percentile(times, 0.5);
+  result.p90_ms = Percentile(times, 0.9);
+  result.silhouettes_median_ms = Percentile(silhouette_times, 0.5);
+  return result;
+}
+
+}  // namespace mqa::sim

@@ -1,0 +1,27 @@
+#pragma once
+// Render timing for `mqa bench sim` (not a test): RGB + depth + ids of one
+// scene over many frames, the poses jittered a little each frame so that
+// nothing is cached. Wall-clock, so run it on an otherwise idle machine.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "simulation/render/renderer.h"
+#include "simulation/scene/object_geometry.h"
+
+namespace mqa::sim {
+
+struct RenderBenchResult {
+  int frames = 0;
+  double median_ms = 0.0;  // Render(): draw + read back RGB, depth, ids
+  double p90_ms = 0.0;
+  double silhouettes_median_ms = 0.0;  // RenderSilhouettes() of every object
+};
+
+// Renders `frames` frames (plus 3 warm-up frames) and times each; also times
+// `silhouette_frames` silhouette passes (0 to skip).
+RenderBenchResult BenchRender(const std::vector<ObjectGeometry>& objects,
+                              const std::vector<Eigen::Isometry3d>& X_WO, int frames = 100,
+                              int silhouette_frames = 10, const RendererOptions& options = {});
+
+}  // namespace mqa::sim
