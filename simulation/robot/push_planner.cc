@@ -210,15 +210,20 @@ PushPlan PushPlanner::Plan(const PushCommand& command, const sim::DepthImage& de
   above_start.z() = above_end.z() = plan.transit_height_m;
   AppendLine(o.p_WT_home, above_start, o.transit_spacing_m, o.transit_speed_m_s, &pts, &speeds);
   plan.contact_begin = static_cast<int>(pts.size()) - 1;
+  plan.key_points = {0, plan.contact_begin};
   AppendLine(above_start, plan.p_WT_start, o.contact_spacing_m, o.approach_speed_m_s, &pts,
              &speeds);
+  plan.key_points.push_back(static_cast<int>(pts.size()) - 1);
   if (s > 1e-6) {
     AppendLine(plan.p_WT_start, plan.p_WT_end, o.contact_spacing_m, o.push_speed_m_s, &pts,
                &speeds);
   }
+  plan.key_points.push_back(static_cast<int>(pts.size()) - 1);
   AppendLine(plan.p_WT_end, above_end, o.contact_spacing_m, o.approach_speed_m_s, &pts, &speeds);
   plan.contact_end = static_cast<int>(pts.size()) - 1;
+  plan.key_points.push_back(plan.contact_end);
   AppendLine(above_end, o.p_WT_home, o.transit_spacing_m, o.transit_speed_m_s, &pts, &speeds);
+  plan.key_points.push_back(static_cast<int>(pts.size()) - 1);
 
   const IkPathResult ik = kinematics_.SolveToolDownPath(pts, q_home_, o.ik);
   if (!ik.ok()) {

@@ -100,6 +100,9 @@ struct PushPlan {
   // the start, down, the push, and up to above the end. Only this part can touch objects.
   int contact_begin = 0;
   int contact_end = -1;
+  // Indices of the segment ends: home, above start, start, end, above end, home (the
+  // targets of a movel program).
+  std::vector<int> key_points;
 };
 
 class PushPlanner {

@@ -69,6 +69,10 @@ TEST_F(PushPlannerTest, CentrePushOnTheFloor) {
   EXPECT_NEAR(plan.tool_path[plan.contact_begin].p_WT.z(), plan.transit_height_m, 1e-4);
   EXPECT_NEAR(plan.tool_path[plan.contact_end].p_WT.z(), plan.transit_height_m, 1e-4);
   EXPECT_LT(traj.duration_s(), 10.0);
+  ASSERT_EQ(plan.key_points.size(), 6u);
+  EXPECT_LT((plan.tool_path[plan.key_points[2]].p_WT - plan.p_WT_start).norm(), 1e-4);
+  EXPECT_LT((plan.tool_path[plan.key_points[3]].p_WT - plan.p_WT_end).norm(), 1e-4);
+  EXPECT_EQ(plan.key_points[5] + 1, static_cast<int>(plan.tool_path.size()));
 }
 
 TEST_F(PushPlannerTest, DirectionsFollowTheImageConvention) {
