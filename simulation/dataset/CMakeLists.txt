@@ -1,5 +1,17 @@
-# Dataset tool: episodes of (question, oracle pushes, frames, ground truth).
+# Dataset tool: episodes of (question, oracle pushes, frames, ground truth). FORMAT.md.
 mqa_cc_library(NAME mqa_toy_world SRCS toy_world.cc HDRS toy_world.h episode_world.h
   DEPS mqa_oracle mqa_random mqa::opencv)
+mqa_cc_library(NAME mqa_dataset_format SRCS dataset_format.cc HDRS dataset_format.h
+  DEPS mqa_toy_world mqa_question nlohmann_json::nlohmann_json)
+mqa_cc_library(NAME mqa_dataset_generator SRCS dataset_generator.cc HDRS dataset_generator.h
+  DEPS mqa_dataset_format mqa_question_generator mqa_oracle)
+mqa_cc_library(NAME mqa_dataset_stats SRCS dataset_stats.cc HDRS dataset_stats.h
+  DEPS mqa_dataset_format mqa_oracle_footprint)
+mqa_cc_library(NAME mqa_dataset_command SRCS dataset_command.cc HDRS dataset_command.h
+  DEPS mqa_dataset_generator mqa_dataset_stats mqa_question_templates)
+mqa_cc_binary(NAME mqa-dataset SRCS main.cc DEPS mqa_dataset_command)
 
 mqa_cc_test(NAME toy_world_test SRCS test/toy_world_test.cc DEPS mqa_toy_world)
+mqa_cc_test(NAME dataset_format_test SRCS test/dataset_format_test.cc DEPS mqa_dataset_format)
+mqa_cc_test(NAME dataset_command_test SRCS test/dataset_command_test.cc
+  DEPS mqa_dataset_command mqa_dataset_format)

@@ -1,0 +1,75 @@
+#pragma once
+// The on-disk dataset format, version 1 (documented in FORMAT.md): JSON
+// records and the PNG frames of each episode, seeds of the splits.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "simulation/dataset/episode_world.h"
+#include "simulation/ground_truth/ground_truth.h"
+#include "simulation/oracle/oracle.h"
+#include "simulation/questions/question.h"
+
+namespace mqa::dataset {
+
+inline constexpr int kFormatVersion = 1;
+
+enum class Split { kTrain = 0, kVal = 1, kTest = 2 };
+std::string_view SplitName(Split s);
+Split ParseSplit(std::string_view name);  // throws std::invalid_argument
+
+// Scene seed of (split, base seed, scene index): SplitMix64 of the packed
+// (base_seed << 40 | index << 2 | split). SplitMix64 is a bijection, so seeds
+// of different (split, base seed, index) never coincide: the splits are
+// disjoint. Requires base_seed < 2^24 and index < 2^38.
+uint64_t SceneSeed(Split split, uint64_t base_seed, uint64_t index);
+inline constexpr uint64_t kMaxBaseSeed = (1ULL << 24) - 1;
+
+std::string SceneId(int scene_index);                        // "s000012"
+std::string EpisodeId(int scene_index, int question_index);  // "s000012_q3"
+
+struct GenerateConfig {
+  Split split = Split::kTrain;
+  Difficulty difficulty = Difficulty::kEasy;
+  int scenes = 0;
+  int questions_per_scene = 0;
+  uint64_t seed = 0;
+  int max_steps = 5;
+  double seen_threshold = questions::kDefaultSeenThreshold;
+  std::string backend = "toy";
+  std::string templates_fingerprint;
+  int block_scenes = 8;  // balancing granularity, part of the format
+};
+
+// manifest.json
+struct Manifest {
+  GenerateConfig config;
+  bool complete = false;
+  std::vector<std::string> episodes;  // sorted ids, when complete
+};
+nlohmann::json ToJson(const Manifest& m);
+// Throws std::runtime_error naming the field for a corrupt manifest.
+Manifest ManifestFromJson(const nlohmann::json& j);
+Manifest ReadManifest(const std::string& dir);
+// Field name of the first difference, or "" when equal.
+std::string ConfigDifference(const GenerateConfig& a, const GenerateConfig& b);
+
+// Ground truth <-> JSON (poses as p_WO [m] and q_WO [w, x, y, z]).
+nlohmann::json ToJson(const sim::FrameTruth& t);
+sim::FrameTruth FrameTruthFromJson(const nlohmann::json& j);
+nlohmann::json ToJson(const questions::Question& q);
+questions::Question QuestionFromJson(const nlohmann::json& j);
+
+// Reads any JSON file; std::runtime_error naming the file when unreadable or corrupt.
+nlohmann::json ReadJsonFile(const std::string& path);
+// Writes `j` (2-space indent, trailing newline) to `path` via a temp file + rename.
+void WriteJsonFileAtomic(const std::string& path, const nlohmann::json& j);
+
+// Depth (metres, float) <-> 16-bit PNG in millimetres (0 = no return).
+cv::Mat DepthToMillimetres(const cv::Mat& depth_m);
+cv::Mat DepthFromMillimetres(const cv::Mat& depth_mm);
+
+}  // namespace mqa::dataset

@@ -1,0 +1,44 @@
+#pragma once
+// `mqa dataset generate`: seeded scenes, balanced questions, oracle episodes.
+//
+// Scenes are processed in blocks of config.block_scenes. The balancer state
+// used for every scene of block b is the answer counts of all questions of
+// blocks < b (in scene order), so questions do not depend on how the work
+// was shared out. Within a block the scenes are dealt to W worker processes
+// (fork; each dies with the parent). A worker settles a scene once, saves its
+// state, and for each of the scene's questions restores it, runs the oracle
+// and writes the episode to episodes/.tmp-<id>-<pid>/ before renaming it to
+// episodes/<id>/: an episode directory is whole or absent. When all of a
+// scene's episodes are written, scenes/<scene>.json records its questions; a
+// rerun skips finished scenes and episodes and removes stale temp dirs, so an
+// interrupted run resumes. The output is byte-identical whatever W; timings go
+// to log/generate.log only.
+
+#include <functional>
+#include <string>
+
+#include "simulation/dataset/dataset_format.h"
+#include "simulation/questions/question_templates.h"
+
+namespace mqa::dataset {
+
+struct GenerateOptions {
+  GenerateConfig config;
+  std::string out_dir;
+  int workers = 1;
+  bool progress = true;  // progress bar with ETA on stderr
+};
+
+struct GenerateSummary {
+  int episodes_total = 0;
+  int episodes_written = 0;  // by this run (the rest existed)
+  double wall_s = 0.0;
+};
+
+// Throws std::invalid_argument / std::runtime_error with a clear message for
+// bad options, an unwritable directory, a manifest of another dataset, or a
+// failed worker.
+GenerateSummary Generate(const GenerateOptions& options,
+                         const questions::QuestionTemplates& templates);
+
+}  // namespace mqa::dataset

@@ -1,0 +1,216 @@
+#include "simulation/dataset/dataset_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "simulation/dataset/dataset_format.h"
+#include "simulation/oracle/footprint.h"
+
+namespace mqa::dataset {
+using nlohmann::json;
+
+namespace {
+
+double Quantile(std::vector<int> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos));
+  const size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+json Steps(const std::vector<int>& v) {
+  return {{"n", v.size()},
+          {"q1", Quantile(v, 0.25)},
+          {"median", Quantile(v, 0.5)},
+          {"q3", Quantile(v, 0.75)}};
+}
+
+struct Loaded {
+  Manifest manifest;
+  std::vector<json> episodes;
+  std::vector<json> scenes;
+};
+
+Loaded Load(const std::string& dir) {
+  Loaded l;
+  l.manifest = ReadManifest(dir);
+  if (!l.manifest.complete) {
+    throw std::runtime_error(dir + ": the dataset is incomplete (rerun generate to resume)");
+  }
+  for (const std::string& id : l.manifest.episodes) {
+    l.episodes.push_back(ReadJsonFile(dir + "/episodes/" + id + "/episode.json"));
+  }
+  for (int s = 0; s < l.manifest.config.scenes; ++s) {
+    l.scenes.push_back(ReadJsonFile(dir + "/scenes/" + SceneId(s) + ".json"));
+  }
+  return l;
+}
+
+template <typename K, typename V>
+std::pair<K, V> Top(const std::map<K, V>& m) {
+  std::pair<K, V> best{};
+  for (const auto& kv : m) {
+    if (kv.second > best.second) best = kv;
+  }
+  return best;
+}
+
+}  // namespace
+
+json ComputeStats(const std::string& dir, const std::string& train_dir) {
+  const Loaded l = Load(dir);
+  json s;
+  s["split"] = SplitName(l.manifest.config.split);
+  s["difficulty"] = DifficultyName(l.manifest.config.difficulty);
+  s["scenes"] = l.scenes.size();
+  s["episodes"] = l.episodes.size();
+  std::map<std::string, int> types;
+  std::map<std::string, std::map<std::string, int>> answers;
+  std::map<std::string, std::vector<int>> steps;
+  std::vector<int> all_steps;
+  int answerable = 0;
+  for (const json& e : l.episodes) {
+    const std::string type = e.at("question").at("type").get<std::string>();
+    ++types[type];
+    ++answers[type][e.at("question").at("answer").get<std::string>()];
+    const int pushes = e.at("oracle").at("pushes").get<int>();
+    steps[type].push_back(pushes);
+    all_steps.push_back(pushes);
+    answerable += e.at("oracle").at("answerable").get<bool>();
+  }
+  s["question_types"] = types;
+  s["answers"] = answers;
+  s["oracle_answerable_fraction"] =
+      l.episodes.empty() ? 0.0 : static_cast<double>(answerable) / l.episodes.size();
+  json st = {{"all", Steps(all_steps)}};
+  for (const auto& [t, v] : steps) st[t] = Steps(v);
+  s["oracle_pushes"] = st;
+  std::map<int, int> objects;
+  std::vector<int> bins(10, 0);
+  for (const json& sc : l.scenes) {
+    ++objects[sc.at("objects").get<int>()];
+    for (const double f : sc.at("visible_fractions").get<std::vector<double>>()) {
+      ++bins[static_cast<size_t>(std::clamp(static_cast<int>(f * 10), 0, 9))];
+    }
+  }
+  json obj = json::object();
+  for (const auto& [n, c] : objects) obj[std::to_string(n)] = c;
+  s["objects_per_scene"] = obj;
+  s["visible_fraction_hist_10bins"] = bins;
+  // Normalized answer entropy per type (1 = uniform over the answers seen).
+  json entropy;
+  for (const auto& [t, m] : answers) {
+    double h = 0, n = 0;
+    for (const auto& kv : m) n += kv.second;
+    for (const auto& kv : m) h -= kv.second / n * std::log(kv.second / n);
+    entropy[t] = m.size() > 1 ? h / std::log(static_cast<double>(m.size())) : 0.0;
+  }
+  s["answer_entropy_normalized"] = entropy;
+  if (!train_dir.empty()) {
+    const Loaded train = Load(train_dir);
+    std::map<std::string, std::map<std::string, int>> by_program, by_type;
+    for (const json& e : train.episodes) {
+      const json& q = e.at("question");
+      ++by_program[q.at("program").get<std::string>()][q.at("answer").get<std::string>()];
+      ++by_type[q.at("type").get<std::string>()][q.at("answer").get<std::string>()];
+    }
+    std::map<std::string, std::pair<int, int>> score;  // type -> (correct, total)
+    int correct = 0;
+    for (const json& e : l.episodes) {
+      const json& q = e.at("question");
+      const std::string program = q.at("program").get<std::string>();
+      const std::string type = q.at("type").get<std::string>();
+      std::string guess;
+      if (by_program.count(program)) {
+        guess = Top(by_program[program]).first;
+      } else if (by_type.count(type)) {
+        guess = Top(by_type[type]).first;
+      }
+      const bool ok = guess == q.at("answer").get<std::string>();
+      correct += ok;
+      ++score[type].second;
+      score[type].first += ok;
+    }
+    json b = {
+        {"train", train_dir},
+        {"accuracy", l.episodes.empty() ? 0.0 : static_cast<double>(correct) / l.episodes.size()}};
+    for (const auto& [t, cs] : score)
+      b["accuracy_" + t] = static_cast<double>(cs.first) / cs.second;
+    s["blind_baseline"] = b;
+  }
+  return s;
+}
+
+std::string FormatStats(const json& s) {
+  std::ostringstream out;
+  out << "split " << s["split"].get<std::string>() << ", difficulty "
+      << s["difficulty"].get<std::string>() << ": " << s["scenes"] << " scenes, " << s["episodes"]
+      << " episodes\n";
+  out << "question types:";
+  for (const auto& [t, n] : s["question_types"].items()) out << " " << t << "=" << n;
+  out << "\nanswers:\n";
+  for (const auto& [t, m] : s["answers"].items()) {
+    out << "  " << t << " (entropy " << s["answer_entropy_normalized"].value(t, 0.0) << "):";
+    for (const auto& [a, n] : m.items()) out << " " << a << "=" << n;
+    out << "\n";
+  }
+  out << "objects per scene:";
+  for (const auto& [n, c] : s["objects_per_scene"].items()) out << " " << n << ":" << c;
+  out << "\nvisible fraction (10 bins, frame 0): " << s["visible_fraction_hist_10bins"].dump()
+      << "\n";
+  out << "oracle pushes (q1/median/q3):\n";
+  for (const auto& [t, v] : s["oracle_pushes"].items()) {
+    out << "  " << t << ": " << v["q1"] << " / " << v["median"] << " / " << v["q3"]
+        << " (n=" << v["n"] << ")\n";
+  }
+  out << "oracle answerable: " << s["oracle_answerable_fraction"] << "\n";
+  if (s.contains("blind_baseline")) out << "blind baseline: " << s["blind_baseline"].dump() << "\n";
+  return out.str();
+}
+
+void ShowEpisode(const std::string& dir, const std::string& id, const std::string& out_png) {
+  const std::string edir = dir + "/episodes/" + id;
+  const json e = ReadJsonFile(edir + "/episode.json");
+  const json& frames = e.at("frames");
+  const json& actions = e.at("actions");
+  constexpr int kScale = 2;
+  const int n = static_cast<int>(frames.size());
+  cv::Mat strip(oracle::kImagePx * kScale + 40, n * (oracle::kImagePx * kScale + 8), CV_8UC3,
+                cv::Scalar(255, 255, 255));
+  for (int k = 0; k < n; ++k) {
+    cv::Mat img =
+        cv::imread(edir + "/" + frames[static_cast<size_t>(k)].at("rgb").get<std::string>());
+    if (img.empty()) throw std::runtime_error("cannot read a frame of episode '" + id + "'");
+    cv::resize(img, img, {}, kScale, kScale, cv::INTER_NEAREST);
+    if (k < static_cast<int>(actions.size()) &&
+        !actions[static_cast<size_t>(k)].at("stop").get<bool>()) {
+      const json& a = actions[static_cast<size_t>(k)];
+      const Eigen::Vector2d p0(8.0 * a.at("grid_x").get<int>() + 4,
+                               8.0 * a.at("grid_y").get<int>() + 4);
+      const Eigen::Vector2d p1 =
+          p0 + oracle::kPushPx * oracle::DirectionPx(a.at("direction").get<int>());
+      cv::arrowedLine(
+          img, cv::Point(static_cast<int>(p0.x() * kScale), static_cast<int>(p0.y() * kScale)),
+          cv::Point(static_cast<int>(p1.x() * kScale), static_cast<int>(p1.y() * kScale)),
+          cv::Scalar(0, 0, 255), 3, cv::LINE_AA, 0, 0.2);
+    }
+    img.copyTo(strip(cv::Rect(k * (img.cols + 8), 40, img.cols, img.rows)));
+    cv::putText(strip, "step " + std::to_string(k), {k * (img.cols + 8) + 4, 28},
+                cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(0, 0, 0), 2);
+  }
+  cv::Mat out(strip.rows + 40, strip.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+  strip.copyTo(out(cv::Rect(0, 0, strip.cols, strip.rows)));
+  const json& q = e.at("question");
+  cv::putText(out, q.at("text").get<std::string>() + "  ->  " + q.at("answer").get<std::string>(),
+              {4, strip.rows + 28}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1);
+  if (!cv::imwrite(out_png, out)) throw std::runtime_error("cannot write '" + out_png + "'");
+}
+
+}  // namespace mqa::dataset

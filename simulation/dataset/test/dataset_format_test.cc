@@ -1,0 +1,100 @@
+#include "simulation/dataset/dataset_format.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace mqa::dataset {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(DatasetFormatTest, SplitSeedsAreDisjoint) {
+  std::set<uint64_t> seen;
+  for (const Split s : {Split::kTrain, Split::kVal, Split::kTest}) {
+    for (uint64_t base : {0u, 1u, 7u}) {
+      for (uint64_t i = 0; i < 2000; ++i) EXPECT_TRUE(seen.insert(SceneSeed(s, base, i)).second);
+    }
+  }
+  EXPECT_EQ(SceneSeed(Split::kTest, 3, 5), SceneSeed(Split::kTest, 3, 5));
+  EXPECT_THROW(ParseSplit("dev"), std::invalid_argument);
+  EXPECT_EQ(EpisodeId(12, 3), "s000012_q3");
+}
+
+TEST(DatasetFormatTest, TruthAndQuestionRoundTrip) {
+  sim::FrameTruth t;
+  sim::ObjectTruth o;
+  o.id = 4;
+  o.category = "pen";
+  o.X_WO =
+      Eigen::Translation3d(0.1, -0.05, 0.01) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  o.visible_pixels = 10, o.alone_pixels = 40, o.visible_fraction = 0.25;
+  o.bbox_x = 1, o.bbox_y = 2, o.bbox_w = 3, o.bbox_h = 4;
+  o.occluders = {2, 7};
+  t.objects.push_back(o);
+  t.relations.push_back({4, 2, sim::Relation::kBelow});
+  const sim::FrameTruth back = FrameTruthFromJson(nlohmann::json::parse(ToJson(t).dump()));
+  ASSERT_EQ(back.objects.size(), 1u);
+  EXPECT_EQ(back.objects[0].occluders, o.occluders);
+  EXPECT_TRUE(back.objects[0].X_WO.isApprox(o.X_WO, 1e-12));
+  EXPECT_EQ(back.relations[0].relation, sim::Relation::kBelow);
+  EXPECT_EQ(ToJson(back).dump(), ToJson(t).dump());
+  questions::Question q{{questions::QuestionType::kSpatialYesNo, "pen", "book"},
+                        "spatial_yesno",
+                        1,
+                        "Is there a pen below the book?",
+                        "yes"};
+  EXPECT_EQ(QuestionFromJson(ToJson(q)), q);
+}
+
+TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
+  Manifest m;
+  m.config.scenes = 3;
+  m.config.split = Split::kTest;
+  m.config.templates_fingerprint = "abc";
+  m.complete = true;
+  m.episodes = {"s000000_q0"};
+  const Manifest back = ManifestFromJson(ToJson(m));
+  EXPECT_EQ(ConfigDifference(back.config, m.config), "");
+  EXPECT_EQ(back.episodes, m.episodes);
+  nlohmann::json j = ToJson(m);
+  j.erase("scenes");
+  EXPECT_THAT(
+      [&] {
+        try {
+          ManifestFromJson(j);
+        } catch (const std::runtime_error& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      HasSubstr("'scenes'"));
+  j = ToJson(m);
+  j["version"] = 99;
+  EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
+  const std::string dir = ::testing::TempDir() + "/corrupt_manifest";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/manifest.json") << "{\"format\": \"mqa-dataset\", \"vers";
+  try {
+    ReadManifest(dir);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("corrupt JSON"));
+    EXPECT_THAT(e.what(), HasSubstr("manifest.json"));
+  }
+}
+
+TEST(DatasetFormatTest, DepthMillimetres) {
+  cv::Mat d(2, 2, CV_32FC1, cv::Scalar(0.9876f));
+  d.at<float>(0, 0) = 0.0f;
+  const cv::Mat mm = DepthToMillimetres(d);
+  EXPECT_EQ(mm.at<uint16_t>(0, 0), 0);
+  EXPECT_EQ(mm.at<uint16_t>(1, 1), 988);
+  EXPECT_NEAR(DepthFromMillimetres(mm).at<float>(1, 1), 0.988f, 1e-6);
+}
+
+}  // namespace
+}  // namespace mqa::dataset
