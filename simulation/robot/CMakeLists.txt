@@ -19,3 +19,10 @@ mqa_cc_library(NAME mqa_push_planner SRCS push_planner.cc HDRS push_planner.h
 mqa_cc_test(NAME push_planner_test SRCS test/push_planner_test.cc DEPS mqa_push_planner)
 mqa_cc_library(NAME mqa_sim_push SRCS sim_push.cc HDRS sim_push.h DEPS mqa_push_planner)
 mqa_cc_test(NAME sim_push_test SRCS test/sim_push_test.cc DEPS mqa_sim_push)
+
+# Wired to the Simbody world and the renderer (declared before this folder).
+if(TARGET mqa_world AND TARGET mqa_renderer)
+  mqa_cc_library(NAME mqa_world_push SRCS world_push.cc HDRS world_push.h
+    DEPS mqa_sim_push mqa_world mqa_renderer)
+  mqa_cc_test(NAME world_push_test SRCS test/world_push_test.cc DEPS mqa_world_push)
+endif()

@@ -169,12 +169,14 @@ PushPlan PushPlanner::Plan(const PushCommand& command, const sim::DepthImage& de
   const double r = options_.tool_radius_m + 0.002;
   double footprint_top = p_surface->z();
   double bin_top = 0.0;
+  const double wall_in = half - 0.005;
   for (int vv = 0; vv < depth.height; ++vv) {
     for (int uu = 0; uu < depth.width; ++uu) {
       const float d = depth.at(uu, vv);
       if (!std::isfinite(d) || d <= 0.0f) continue;
       const Eigen::Vector3d p = camera_.Unproject(uu, vv, d);
-      if (std::abs(p.x()) > half || std::abs(p.y()) > half) continue;
+      // Inside the walls only: the camera sees the walls' inner faces near |x|, |y| = half.
+      if (std::abs(p.x()) > wall_in || std::abs(p.y()) > wall_in) continue;
       bin_top = std::max(bin_top, p.z());
       if ((p.head<2>() - start_xy).squaredNorm() <= r * r) {
         footprint_top = std::max(footprint_top, p.z());
