@@ -51,3 +51,14 @@ add_library(mqa::urdfdom ALIAS mqa_urdfdom)
 # --- OSMesa (offscreen OpenGL on llvmpipe) -------------------------------------
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(mqa::osmesa ALIAS PkgConfig::OSMESA)
+
+# Simbody 3.7's headers are not C++20-clean: comparisons of its unique index
+# types (e.g. ContactGeometryTypeId) become ambiguous with C++20's reversed
+# operator candidates, which is a hard error. Source files that include a
+# Simbody header are therefore compiled as C++17; name them here:
+#   mqa_simbody_sources(physics_world.cc)
+# Keep Simbody out of headers where you can, so the rest stays C++20.
+function(mqa_simbody_sources)
+  set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    PROPERTIES COMPILE_OPTIONS "-std=c++17")
+endfunction()

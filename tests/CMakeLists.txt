@@ -1,1 +1,22 @@
+# Cross-cutting tests: multi-process DDS, two hosts in network namespaces,
+# formatting, and the Simbody NDEBUG guard.
 
+mqa_cc_binary(NAME dds_peer SRCS dds_peer.cc DEPS mqa_dds mqa_dds_conversions mqa_signals)
+set_target_properties(dds_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+mqa_cc_test(NAME dds_multiprocess_test SRCS dds_multiprocess_test.cc
+  DEPS mqa_dds mqa_dds_conversions LABELS dds)
+add_dependencies(dds_multiprocess_test dds_peer)
+set_property(TEST dds_multiprocess_test APPEND PROPERTY ENVIRONMENT
+  "MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
+
+mqa_simbody_sources(simbody_ndebug_test.cc)
+mqa_cc_test(NAME simbody_ndebug_test SRCS simbody_ndebug_test.cc DEPS mqa::simbody)
+
+add_test(NAME two_hosts_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_hosts_test.sh)
+set_tests_properties(two_hosts_test PROPERTIES TIMEOUT 180 LABELS "dds;netns"
+  ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
+
+add_test(NAME format_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh)
+set_tests_properties(format_test PROPERTIES TIMEOUT 120
+  ENVIRONMENT "MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

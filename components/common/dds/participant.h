@@ -44,6 +44,13 @@ struct ParticipantOptions {
   // Optional discovery listener (not owned; must outlive the Participant), e.g.
   // for `mqa topic list`.
   eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
+
+  // Defaults (environment-driven) with a participant name.
+  static ParticipantOptions Named(std::string participant_name) {
+    ParticipantOptions o;
+    o.name = std::move(participant_name);
+    return o;
+  }
 };
 
 // Parses "shm+udp", "udp", "shm"; throws std::invalid_argument naming the value.
