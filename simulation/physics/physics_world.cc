@@ -175,6 +175,7 @@ void PhysicsWorld::SetPoses(const std::vector<Eigen::Isometry3d>& X_WO) {
     impl_->SetBody(static_cast<int>(b), X_WO[b].linear(), X_WO[b].translation(),
                    Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   }
+  impl_->shared.model.ResetCountMemory();
   WakeAll();
 }
 
@@ -331,6 +332,7 @@ PhysicsState PhysicsWorld::Save() const {
   impl_->ReadMotion(&s.motion);
   s.awake = impl_->shared.awake;
   s.calm_s = impl_->calm_s;
+  s.contact_count_memory = impl_->shared.model.count_memory();
   return s;
 }
 
@@ -342,6 +344,7 @@ void PhysicsWorld::Restore(const PhysicsState& s) {
   }
   impl_->shared.awake = s.awake;
   impl_->calm_s = s.calm_s;
+  impl_->shared.model.set_count_memory(s.contact_count_memory);
   impl_->state.updTime() = s.time_s;
 }
 

@@ -60,6 +60,7 @@ struct PhysicsState {
   std::vector<BodyMotion> motion;
   std::vector<uint8_t> awake;
   std::vector<double> calm_s;
+  std::vector<int> contact_count_memory;
 };
 
 class PhysicsWorld {

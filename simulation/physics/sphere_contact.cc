@@ -29,10 +29,9 @@ SphereContactModel::SphereContactModel(std::vector<Body> bodies, const BinGeomet
   ny_ = std::max(1, static_cast<int>(std::ceil(2 * bin_.half_y_m / cell_)));
   nz_ = std::max(1, static_cast<int>(std::ceil(z_max_ / cell_)));
   cell_start_.assign(static_cast<size_t>(nx_) * ny_ * nz_ + 1, 0);
-  const size_t nb = bodies_.size();
-  pair_count_.assign(nb * (nb + 6), 0);
+  body_count_.assign(bodies_.size(), 0);
+  count_max_.assign(bodies_.size(), 1);
   contacts_.reserve(8 * n + 64);
-  touched_slots_.reserve(8 * n + 64);
 }
 
 int SphereContactModel::CellOf(const Eigen::Vector3d& p, int* ix, int* iy, int* iz) const {
@@ -67,13 +66,6 @@ void SphereContactModel::BuildGrid() {
   cell_start_[0] = 0;
 }
 
-int& SphereContactModel::PairCount(int body_a, int partner) {
-  const int nb = num_bodies();
-  int row = body_a, col = partner;
-  if (partner < nb && partner < body_a) std::swap(row, col);
-  return pair_count_[static_cast<size_t>(row) * (nb + 6) + col];
-}
-
 double SphereContactModel::InverseMass(int body, const Eigen::Vector3d& r_W,
                                        const Eigen::Vector3d& dir_W,
                                        const std::vector<BodyMotion>& motion) const {
@@ -95,21 +87,15 @@ void SphereContactModel::Compute(const std::vector<BodyMotion>& motion,
   UpdateSpheres(motion);
   BuildGrid();
   contacts_.clear();
-  auto add = [&](int a, int b, int partner, const Eigen::Vector3d& n, double depth) {
+  std::fill(body_count_.begin(), body_count_.end(), 0);
+  auto add = [&](int a, int b, const Eigen::Vector3d& n, double depth) {
     Contact c;
     c.a = a;
     c.b = b;
     c.n_W = n;
     c.depth = depth;
-    int& count = PairCount(sphere_body_[a], partner);
-    if (count == 0) {
-      const int nb6 = nb + 6;
-      int row = sphere_body_[a], col = partner;
-      if (partner < nb && partner < row) std::swap(row, col);
-      touched_slots_.push_back(row * nb6 + col);
-    }
-    ++count;
-    c.slot = static_cast<int>(&count - pair_count_.data());
+    ++body_count_[sphere_body_[a]];
+    if (b >= 0) ++body_count_[sphere_body_[b]];
     contacts_.push_back(c);
   };
 
@@ -136,7 +122,7 @@ void SphereContactModel::Compute(const std::vector<BodyMotion>& motion,
             const double dist = std::sqrt(d2);
             const Eigen::Vector3d n =
                 dist > 1e-12 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
-            add(static_cast<int>(i), j, bj, n, rr - dist);
+            add(static_cast<int>(i), j, n, rr - dist);
           }
         }
       }
@@ -149,7 +135,7 @@ void SphereContactModel::Compute(const std::vector<BodyMotion>& motion,
                                                -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                                -Eigen::Vector3d::UnitY()};
     for (int p = 0; p < 5; ++p) {
-      if (depth[p] > 0) add(static_cast<int>(i), -1 - p, nb + p, kNormal[p], depth[p]);
+      if (depth[p] > 0) add(static_cast<int>(i), -1 - p, kNormal[p], depth[p]);
     }
   }
   if (tool.active) {
@@ -167,10 +153,13 @@ void SphereContactModel::Compute(const std::vector<BodyMotion>& motion,
       }
       const double dist = d.norm();
       const Eigen::Vector3d n = dist > 1e-12 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitX();
-      add(static_cast<int>(i), kTool, nb + 5, n, rr - dist);
+      add(static_cast<int>(i), kTool, n, rr - dist);
     }
   }
 
+  // Contact counts only ever grow (per scene): a stiffness that jumped up when a contact
+  // is lost would pump energy into rocking bodies.
+  for (int b = 0; b < nb; ++b) count_max_[b] = std::max(count_max_[b], body_count_[b]);
   // Forces.
   const double w0 = params_.natural_frequency_rad_s;
   const double zeta = params_.damping_ratio;
@@ -198,36 +187,42 @@ void SphereContactModel::Compute(const std::vector<BodyMotion>& motion,
     } else if (c.b == kTool) {
       v_rel -= tool.v_W;
     }
-    const double n_pair = pair_count_[c.slot];
-    auto inv_mass = [&](const Eigen::Vector3d& dir) {
-      double w = InverseMass(ba, arm_a, dir, motion);
-      if (bb >= 0) w += InverseMass(bb, arm_b, dir, motion);
-      return w;
+    // Each body's share: k = w0^2 / (N_a w_a + N_b w_b) bounds the sum over a body's
+    // contacts of k * w by w0^2 (w: inverse effective mass at the contact, N: the body's
+    // contact count), whatever the masses, lever arms or number of contacts.
+    // Sleeping partners keep their share (a partner falling asleep must not stiffen the
+    // contact either), but receive no force.
+    const int bs = c.b >= 0 ? sphere_body_[c.b] : -1;
+    const double na = count_max_[ba];
+    const double nbb = bs >= 0 ? count_max_[bs] : 0.0;
+    Eigen::Vector3d arm_s = arm_b;
+    if (bs >= 0 && bb < 0) arm_s = p - motion[bs].p_WO;
+    auto share = [&](const Eigen::Vector3d& dir) {
+      double w = na * InverseMass(ba, arm_a, dir, motion);
+      if (bs >= 0) w += nbb * InverseMass(bs, arm_s, dir, motion);
+      return 1.0 / w;
     };
-    const double m_eff = 1.0 / inv_mass(c.n_W);
+    const double m_share = share(c.n_W);
     const double vn = v_rel.dot(c.n_W);
-    double fn = (w0 * w0 * c.depth - 2.0 * zeta * w0 * vn) * m_eff / n_pair;
+    double fn = (w0 * w0 * c.depth - 2.0 * zeta * w0 * vn) * m_share;
     if (fn <= 0) continue;
     const bool is_tool = c.b == kTool;
-    if (is_tool) fn = std::min(fn, params_.max_tool_force_n / n_pair);
+    if (is_tool) fn = std::min(fn, params_.max_tool_force_n / na);
     Eigen::Vector3d f = fn * c.n_W;
     const Eigen::Vector3d vt = v_rel - vn * c.n_W;
     const double vt_norm = vt.norm();
     if (vt_norm > 1e-9) {
       const Eigen::Vector3d t = vt / vt_norm;
       const double mu = is_tool ? params_.tool_friction : params_.friction;
-      const double limit = params_.limiter_gain * vt_norm / (inv_mass(t) * dt_s * n_pair);
+      const double limit = params_.limiter_gain * vt_norm * share(t) / dt_s;
       f -= std::min(mu * fn, limit) * t;
     }
     Eigen::Vector3d tau_roll = Eigen::Vector3d::Zero();
     const double w_norm = w_rel.norm();
     if (w_norm > 1e-9 && !is_tool) {
-      double i_min = bodies_[ba].inertia_diag_kgm2.minCoeff();
-      if (bb >= 0) {
-        const double ib = bodies_[bb].inertia_diag_kgm2.minCoeff();
-        i_min = i_min * ib / (i_min + ib);
-      }
-      const double limit = params_.limiter_gain * i_min * w_norm / (dt_s * n_pair);
+      double inv_i = na / bodies_[ba].inertia_diag_kgm2.minCoeff();
+      if (bs >= 0) inv_i += nbb / bodies_[bs].inertia_diag_kgm2.minCoeff();
+      const double limit = params_.limiter_gain * w_norm / (inv_i * dt_s);
       tau_roll = -std::min(params_.rolling_resistance * fn * ra, limit) / w_norm * w_rel;
     }
     BodyWrench& wa = (*wrench)[ba];
@@ -239,8 +234,6 @@ void SphereContactModel::Compute(const std::vector<BodyMotion>& motion,
       wb.torque_W -= arm_b.cross(f) + tau_roll;
     }
   }
-  for (int slot : touched_slots_) pair_count_[slot] = 0;
-  touched_slots_.clear();
 }
 
 double SphereContactModel::CalcMaxPenetration(const std::vector<BodyMotion>& motion) const {

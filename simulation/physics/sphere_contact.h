@@ -4,15 +4,17 @@
 // from a SimTK::Force::Custom.
 //
 // Model, per contact between a proxy sphere and another sphere, a plane or the tool:
-//  - normal: linear spring + damper, clamped to push only. Stiffness and damping are
-//    scaled by the contact's effective mass m_eff (from both bodies' mass and inertia at
-//    the contact point) and divided by the number n of contacts between the same pair:
-//      k = w0^2 m_eff / n,   d = 2 zeta w0 m_eff / n
-//    so every body pair behaves like one spring of natural frequency w0 and damping
-//    ratio zeta, whatever its masses or proxy resolution (bounded stiffness: a fixed
-//    step of 1 ms is stable, and 10 g objects under heavy ones do not make it stiff);
-//  - friction: Coulomb, limited to the force that stops the sliding in one step
-//    (limiter_gain * m_eff |v_t| / (dt n)), so sticking needs no tiny regularisation velocity;
+//  - normal: linear spring + damper, clamped to push only, with per-contact stiffness
+//      k = w0^2 / (N_a w_a + N_b w_b),   d = 2 zeta w0 / (N_a w_a + N_b w_b)
+//    where w is a body's inverse effective mass at the contact point along the normal
+//    (mass and inertia, lever arm included; 0 for sleeping bodies and the bin) and N the
+//    most contacts the body has had in this scene (never decreasing, so that stiffness
+//    cannot jump up and pump energy). The sum of k * w over any body's contacts is
+//    then at most w0^2: every body's contact frequency is bounded by w0 whatever its
+//    mass, proxy resolution or number of neighbours, so a fixed 1 ms step is stable and
+//    10 g objects under heavy ones do not make the system stiff;
+//  - friction: Coulomb, limited to the force that stops limiter_gain of the sliding in one
+//    step (same shares), so sticking needs no tiny regularisation velocity;
 //  - rolling resistance: a torque opposing the relative spin, mu_roll * Fn * r, limited
 //    likewise, so lines of spheres (pens, cans) do not roll forever.
 // Sleeping bodies are static obstacles: only pairs with an awake body are evaluated.
@@ -21,6 +23,7 @@
 // Walls are half-spaces of unlimited height (nothing can leave the bin).
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -30,7 +33,7 @@ namespace mqa::sim {
 
 struct ContactParams {
   double natural_frequency_rad_s = 700.0;  // w0
-  double damping_ratio = 0.7;              // zeta
+  double damping_ratio = 0.8;              // zeta
   double friction = 0.5;
   double tool_friction = 0.2;
   double rolling_resistance = 0.15;  // mu_roll (dimensionless, times sphere radius)
@@ -38,7 +41,7 @@ struct ContactParams {
   double wake_speed_m_s = 0.05;
   // Friction and rolling resistance stop at most this fraction of the sliding / spin in one
   // step (1 = all; < 1 keeps bodies pinned between several partners from chattering).
-  double limiter_gain = 0.4;  // an awake body touching a sleeper this fast wakes it
+  double limiter_gain = 0.7;  // an awake body touching a sleeper this fast wakes it
 };
 
 struct BinGeometry {
@@ -88,6 +91,12 @@ class SphereContactModel {
                const ToolState& tool, double dt_s, std::vector<BodyWrench>* wrench,
                std::vector<uint8_t>* wake);
 
+  // The contact-count memory (part of the physics state; see the .cc). Reset for a new
+  // scene, saved and restored with the bodies' motion.
+  const std::vector<int>& count_memory() const { return count_max_; }
+  void set_count_memory(const std::vector<int>& counts) { count_max_ = counts; }
+  void ResetCountMemory() { std::fill(count_max_.begin(), count_max_.end(), 1); }
+
   // Deepest overlap (m) between proxy spheres of different bodies, and of a sphere into
   // the floor or a wall. Brute force, for tests.
   double CalcMaxPenetration(const std::vector<BodyMotion>& motion) const;
@@ -105,7 +114,6 @@ class SphereContactModel {
   void UpdateSpheres(const std::vector<BodyMotion>& motion);
   void BuildGrid();
   int CellOf(const Eigen::Vector3d& p, int* ix, int* iy, int* iz) const;
-  int& PairCount(int body_a, int partner);  // partner: body, or nb + plane, or nb + 5 (tool)
   double InverseMass(int body, const Eigen::Vector3d& r_W, const Eigen::Vector3d& dir_W,
                      const std::vector<BodyMotion>& motion) const;
 
@@ -127,8 +135,8 @@ class SphereContactModel {
   std::vector<int> sorted_;
   // Reused per call.
   std::vector<Contact> contacts_;
-  std::vector<int> pair_count_;  // nb x (nb + 6)
-  std::vector<int> touched_slots_;
+  std::vector<int> body_count_;  // contacts per body this call
+  std::vector<int> count_max_;   // most contacts per body seen (state)
 };
 
 }  // namespace mqa::sim

@@ -1,1 +1,10 @@
 # Owned by the world work; see CONTRIBUTING.md.
+mqa_cc_library(NAME mqa_world SRCS world.cc HDRS world.h
+  DEPS mqa_catalogue mqa_scene_generator mqa_physics_world PRIVATE_DEPS nlohmann_json::nlohmann_json)
+mqa_cc_binary(NAME mqa-sim-determinism-helper SRCS test/determinism_helper.cc DEPS mqa_world)
+mqa_cc_test(NAME world_test SRCS test/world_test.cc DEPS mqa_world)
+add_dependencies(world_test mqa-sim-determinism-helper)
+
+mqa_cc_library(NAME mqa_bench_sim_command SRCS bench_sim_command.cc HDRS bench_sim_command.h
+  PRIVATE_DEPS mqa_world nlohmann_json::nlohmann_json)
+mqa_cc_binary(NAME mqa-bench-sim SRCS bench_sim_main.cc DEPS mqa_bench_sim_command)

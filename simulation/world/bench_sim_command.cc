@@ -1,0 +1,127 @@
+#include "simulation/world/bench_sim_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "components/common/random/random.h"
+#include "simulation/world/world.h"
+
+namespace mqa::cli {
+namespace {
+
+struct Series {
+  std::vector<double> wall_s;
+  std::vector<double> sim_s;
+  int settled = 0;
+  double objects = 0;
+
+  double Median(const std::vector<double>& v) const {
+    std::vector<double> s = v;
+    std::sort(s.begin(), s.end());
+    const size_t n = s.size();
+    return n == 0 ? 0.0 : (n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]));
+  }
+  double P90(const std::vector<double>& v) const {
+    std::vector<double> s = v;
+    std::sort(s.begin(), s.end());
+    if (s.empty()) return 0.0;
+    const size_t k = static_cast<size_t>(std::ceil(0.9 * s.size())) - 1;
+    return s[std::min(k, s.size() - 1)];
+  }
+  nlohmann::json Json() const {
+    return {{"median_s", Median(wall_s)},
+            {"p90_s", P90(wall_s)},
+            {"sim_median_s", Median(sim_s)},
+            {"settled", settled},
+            {"runs", static_cast<int>(wall_s.size())},
+            {"mean_objects", wall_s.empty() ? 0.0 : objects / wall_s.size()}};
+  }
+  void Print(const char* name) const {
+    std::printf(
+        "%-10s median %7.3f s  p90 %7.3f s  (sim median %.2f s, settled %d/%zu, %.1f objects)\n",
+        name, Median(wall_s), P90(wall_s), Median(sim_s), settled, wall_s.size(),
+        wall_s.empty() ? 0.0 : objects / wall_s.size());
+  }
+};
+
+void Add(Series* s, const sim::ResetStats& r) {
+  s->wall_s.push_back(r.wall_time_s);
+  s->sim_s.push_back(r.sim_time_s);
+  s->settled += r.settled;
+  s->objects += r.num_objects;
+}
+
+int Usage() {
+  std::fprintf(stderr, "usage: mqa bench sim [--seeds N] [--json] [--quick]\n");
+  return 2;
+}
+
+}  // namespace
+
+int RunBenchSimCommand(const std::vector<std::string>& args) {
+  try {
+    int seeds = 8;
+    bool json = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+      if (args[i] == "--json") {
+        json = true;
+      } else if (args[i] == "--quick") {
+        seeds = 8;
+      } else if (args[i] == "--seeds" && i + 1 < args.size()) {
+        seeds = std::stoi(args[++i]);
+        if (seeds < 1) return Usage();
+      } else {
+        return Usage();
+      }
+    }
+    sim::World world;
+    Series easy, hard, resettle;
+    for (int s = 1; s <= seeds; ++s) {
+      Add(&easy, world.Reset(static_cast<uint64_t>(s), sim::Difficulty::kEasy));
+      Add(&hard, world.Reset(static_cast<uint64_t>(s), sim::Difficulty::kHard));
+      // Displace one (seeded) object: lift it 6 cm and shift it 3 cm, then re-settle.
+      Rng rng = Rng(static_cast<uint64_t>(s)).Fork("bench-displace");
+      const auto poses = world.CalcPoses();
+      const int index = static_cast<int>(rng.UniformInt(0, static_cast<int64_t>(poses.size()) - 1));
+      Eigen::Isometry3d X = poses[index];
+      X.translation().x() = std::clamp(X.translation().x() + 0.03, -0.15, 0.15);
+      X.translation().z() += 0.06;
+      Add(&resettle, world.DisplaceObject(world.objects()[index].id, X));
+    }
+    const unsigned cores = std::thread::hardware_concurrency();
+    const double hard_median = hard.Median(hard.wall_s), easy_median = easy.Median(easy.wall_s);
+    if (json) {
+      nlohmann::json out{{"seeds", seeds},
+                         {"cores", cores},
+                         {"settle_easy", easy.Json()},
+                         {"settle_hard", hard.Json()},
+                         {"resettle_hard_displaced", resettle.Json()},
+                         {"render", nullptr},
+                         {"push_step", nullptr},
+                         {"targets",
+                          {{"settle_hard_median_le_2s", hard_median <= 2.0},
+                           {"settle_easy_median_le_0_5s", easy_median <= 0.5}}}};
+      std::printf("%s\n", out.dump().c_str());
+    } else {
+      std::printf("mqa bench sim: %d seeds, %u cores (wall time per scene)\n", seeds, cores);
+      easy.Print("easy");
+      hard.Print("hard");
+      resettle.Print("re-settle");
+      std::printf("render     not measured (TODO: link simulation/render when it exists)\n");
+      std::printf("push step  not measured (TODO: link simulation/robot when it exists)\n");
+      std::printf("targets: hard median <= 2 s: %s; easy median <= 0.5 s: %s\n",
+                  hard_median <= 2.0 ? "met" : "NOT met", easy_median <= 0.5 ? "met" : "NOT met");
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mqa bench sim: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace mqa::cli

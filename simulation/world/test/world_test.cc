@@ -1,0 +1,163 @@
+#include "simulation/world/world.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace mqa::sim {
+namespace {
+
+ObjectGeometry Box(int id, double hx, double hy, double hz, double mass) {
+  ObjectGeometry g;
+  g.id = id;
+  g.category = "box";
+  Shape s;
+  s.kind = ShapeKind::kBox;
+  s.size = Eigen::Vector3d(hx, hy, hz);
+  g.shapes = {s};
+  g.mass_kg = mass;
+  return g;
+}
+
+Eigen::Isometry3d At(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+std::string RunCommand(const std::string& command) {
+  std::string out;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return out;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
+  return out;
+}
+
+TEST(WorldTest, EasySceneSettlesInsideTheBinWithoutDeepOverlap) {
+  World world;
+  const ResetStats stats = world.Reset(3, Difficulty::kEasy);
+  EXPECT_TRUE(stats.settled);
+  EXPECT_GE(stats.num_objects, 8);
+  EXPECT_GT(stats.steps, 0);
+  EXPECT_TRUE(world.IsSettled());
+  const auto poses = world.CalcPoses();
+  ASSERT_EQ(poses.size(), world.objects().size());
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d p = poses[i].translation();
+    EXPECT_LT(std::abs(p.x()), 0.25) << world.objects()[i].category;
+    EXPECT_LT(std::abs(p.y()), 0.25);
+    EXPECT_GT(p.z(), 0.0);
+    EXPECT_LT(p.z(), 0.3);
+  }
+  EXPECT_LT(world.CalcMaxPenetration(), 0.005);
+}
+
+TEST(WorldTest, SameSeedGivesIdenticalPosesTwiceAndInTwoProcesses) {
+  World a, b;
+  a.Reset(5, Difficulty::kEasy);
+  b.Reset(5, Difficulty::kEasy);
+  const auto pa = a.CalcPoses(), pb = b.CalcPoses();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_EQ(pa[i].matrix(), pb[i].matrix());
+  World c;
+  c.Reset(6, Difficulty::kEasy);
+  EXPECT_NE(c.CalcPoses()[0].matrix(), pa[0].matrix());
+
+  const char* bin = std::getenv("MQA_BIN_DIR");
+  ASSERT_NE(bin, nullptr);
+  const std::string cmd = std::string(bin) + "/mqa-sim-determinism-helper 5 easy";
+  const std::string first = RunCommand(cmd), second = RunCommand(cmd);
+  EXPECT_GT(first.size(), 100u);
+  EXPECT_EQ(first, second);
+  // And the same as this process.
+  char line[64];
+  std::snprintf(line, sizeof line, " %a", pa[0].matrix()(0, 3));
+  EXPECT_NE(first.find(line), std::string::npos);
+}
+
+TEST(WorldTest, ToolPushMovesTheObjectInThePushDirectionAndNotAFarOne) {
+  World world;
+  world.ResetWith({Box(1, 0.04, 0.03, 0.02, 0.2), Box(7, 0.03, 0.03, 0.015, 0.1)},
+                  {At(0, 0, 0.021), At(0.17, 0.17, 0.016)}, true);
+  const auto before = world.CalcPoses();
+  const WorldState saved = world.SaveState();
+  const ToolPathResult r = world.ExecuteToolPath({{0.0, Eigen::Vector3d(-0.12, 0, 0.15)},
+                                                  {0.3, Eigen::Vector3d(-0.12, 0, 0.01)},
+                                                  {1.3, Eigen::Vector3d(0.06, 0, 0.01)},
+                                                  {1.6, Eigen::Vector3d(0.06, 0, 0.15)}});
+  const auto after = world.CalcPoses();
+  EXPECT_GT(after[0].translation().x() - before[0].translation().x(), 0.05);
+  EXPECT_LT(std::abs(after[0].translation().y() - before[0].translation().y()), 0.02);
+  EXPECT_LT((after[1].translation() - before[1].translation()).norm(), 1e-4);
+  EXPECT_EQ(r.moved_ids, std::vector<int>{1});
+  EXPECT_TRUE(r.settle.settled);
+  // Restoring the saved state puts everything back.
+  world.RestoreState(saved);
+  const auto restored = world.CalcPoses();
+  EXPECT_LT((restored[0].translation() - before[0].translation()).norm(), 1e-12);
+}
+
+TEST(WorldTest, JsonRoundTripKeepsShapesAndPoses) {
+  World world;
+  world.Reset(2, Difficulty::kEasy);
+  const std::string json = world.ExportSceneJson();
+  World other;
+  other.LoadSceneJson(json);
+  ASSERT_EQ(other.objects().size(), world.objects().size());
+  const auto pa = world.CalcPoses(), pb = other.CalcPoses();
+  for (size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(other.objects()[i].category, world.objects()[i].category);
+    EXPECT_EQ(other.objects()[i].shapes.size(), world.objects()[i].shapes.size());
+    EXPECT_LT((pa[i].matrix() - pb[i].matrix()).norm(), 1e-9);
+  }
+  EXPECT_NE(json.find("\"format\": \"mqa.scene/1\""), std::string::npos);
+  try {
+    other.LoadSceneJson(R"({"format": "mqa.scene/1", "objects": [{"id": 1}]})");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "scene json: objects[0]: category: missing");
+  }
+}
+
+TEST(WorldTest, DisplaceObjectResettles) {
+  World world;
+  world.Reset(4, Difficulty::kEasy);
+  Eigen::Isometry3d X = world.CalcPoses()[0];
+  X.translation().z() += 0.05;
+  const ResetStats r = world.DisplaceObject(world.objects()[0].id, X);
+  EXPECT_TRUE(r.settled);
+  EXPECT_LT(world.CalcPoses()[0].translation().z(), X.translation().z() - 0.01);
+  EXPECT_THROW(world.DisplaceObject(999, X), std::invalid_argument);
+}
+
+TEST(WorldTest, BadInputThrowsWithAClearMessage) {
+  World world;
+  Eigen::Isometry3d bad = At(0, 0, 0.1);
+  bad.translation().z() = INFINITY;
+  try {
+    world.ResetWith({Box(1, 0.03, 0.03, 0.02, 0.2)}, {bad}, false);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "world: object 1: X_WO: not finite");
+  }
+  EXPECT_THROW(world.ResetWith({Box(1, 0.03, 0.03, 0.02, 0.2)}, {}, false), std::invalid_argument);
+  EXPECT_THROW(world.ResetWith({Box(0, 0.03, 0.03, 0.02, 0.2)}, {At(0, 0, 0.1)}, false),
+               std::invalid_argument);
+  EXPECT_THROW(world.ResetWith({Box(1, -0.03, 0.03, 0.02, 0.2)}, {At(0, 0, 0.1)}, false),
+               std::invalid_argument);
+  EXPECT_THROW(world.Reset(1, ParseDifficulty("impossible")), std::invalid_argument);
+  EXPECT_THROW(world.ExecuteToolPath({}), std::invalid_argument);
+  WorldOptions options;
+  options.catalogue_path = "/nonexistent.yaml";
+  EXPECT_THROW(World{options}, std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mqa::sim
