@@ -39,7 +39,6 @@ for side in a b; do
   ip -n "$ns" link set "$veth" up multicast on
   ip -n "$ns" route add 224.0.0.0/4 dev "$veth"
 done
-ip netns exec "$ns_b" ping -c 1 -W 5 "$addr_a" >/dev/null
 
 export MQA_DDS_TRANSPORT=udp MQA_DOMAIN_ID=74
 
