@@ -10,8 +10,9 @@ std::vector<std::string> BalanceState::Families(const Program& p) {
   const std::string type(TypeName(p.type));
   switch (p.type) {
     case QuestionType::kExist:
-    case QuestionType::kSpatialYesNo:
       return {type + ":" + p.a};
+    case QuestionType::kSpatialYesNo:
+      return {type, type + ":" + p.a};  // "yes" is rare: cap the type as a whole too
     case QuestionType::kCount:
       return {type, type + ":" + p.a};
     case QuestionType::kSpatialWhat:

@@ -6,7 +6,7 @@
 // about (A, B) with B present once, SPATIAL_WHAT about A present once.
 //
 // Balance (as the entropy filtering of EmbodiedQA / CLEVR): answers are
-// counted per family (EXIST:<A>, COUNT:<A>, COUNT, SPATIAL_YESNO:<A>,
+// counted per family (EXIST:<A>, COUNT:<A>, COUNT, SPATIAL_YESNO, SPATIAL_YESNO:<A>,
 // SPATIAL_WHAT); a candidate is rejected when, once added, its answer would
 // hold more than `max_share_yesno` (yes/no families) or `max_share_open`
 // (COUNT:<A> does not count; COUNT and SPATIAL_WHAT families) of its family,

@@ -71,7 +71,7 @@ TEST(QuestionGeneratorTest, BalancedAnswers) {
     }
   }
   for (const auto& [type, n] : types)
-    EXPECT_GT(n, 120) << type;  // of 1600; skewed scenes make EXIST rare
+    EXPECT_GT(n, 100) << type;  // of 1600; skewed scenes make EXIST rare
   for (const auto& [cat, answers] : exist) {
     const int yes = answers.count("yes") ? answers.at("yes") : 0;
     const int no = answers.count("no") ? answers.at("no") : 0;

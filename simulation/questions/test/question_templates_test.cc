@@ -31,7 +31,8 @@ TEST(QuestionTemplatesTest, RendersArticlesAndPlurals) {
   EXPECT_EQ(t.Render({QuestionType::kExist, "scissors", ""}, 0),
             "Is there a pair of scissors in the bin?");
   EXPECT_EQ(t.Render({QuestionType::kCount, "pen", ""}, 0), "How many pens are there in the bin?");
-  EXPECT_EQ(t.Render({QuestionType::kCount, "mouse", ""}, 0), "How many mice are there in the bin?");
+  EXPECT_EQ(t.Render({QuestionType::kCount, "mouse", ""}, 0),
+            "How many mice are there in the bin?");
   EXPECT_EQ(t.Render({QuestionType::kCount, "scissors", ""}, 1),
             "How many pairs of scissors are in the bin?");
   EXPECT_EQ(t.Render({QuestionType::kSpatialYesNo, "pen", "notebook"}, 0),
