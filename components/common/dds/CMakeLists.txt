@@ -7,3 +7,4 @@ mqa_cc_library(NAME mqa_dds_conversions SRCS conversions.cc HDRS conversions.h D
 mqa_cc_test(NAME topics_test SRCS test/topics_test.cc DEPS mqa_dds_topics)
 mqa_cc_test(NAME idl_roundtrip_test SRCS test/idl_roundtrip_test.cc DEPS mqa_dds_conversions mqa_idl)
 mqa_cc_test(NAME pubsub_test SRCS test/pubsub_test.cc DEPS mqa_dds LABELS dds)
+mqa_cc_test(NAME xml_profile_test SRCS test/xml_profile_test.cc DEPS mqa_dds LABELS dds)

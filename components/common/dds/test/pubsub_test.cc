@@ -6,6 +6,7 @@
 
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <vector>
@@ -134,6 +135,20 @@ TEST(PubSubTest, MalformedXmlProfileIsAnError) {
   }
   o.profiles_xml = "/nonexistent/profiles.xml";
   EXPECT_THROW(Participant{o}, std::runtime_error);
+}
+
+TEST(PubSubTest, XmlProfileOverridesBuiltinQos) {
+  // The shipped file restates the built-in values.
+  ParticipantOptions shipped = Options("shipped");
+  shipped.profiles_xml = std::string(std::getenv("MQA_SOURCE_DIR")) + "/deploy/dds/profiles.xml";
+  {
+    Participant p(shipped);
+    EXPECT_TRUE(p.has_xml_profiles());
+    Publisher<mqa::msg::QuestionPubSubType> pub(p, topics::kQuestion);
+    EXPECT_EQ(pub.writer().get_qos().history().depth, 10);
+    EXPECT_EQ(pub.writer().get_qos().reliability().kind,
+              eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
+  }
 }
 
 TEST(PubSubTest, BadOptionsNameTheField) {
