@@ -62,14 +62,14 @@ TEST_F(MultiProcessTest, EveryMessageKindCrosses) {
     got.insert(kind);
   };
   // Each subscriber compares the sample with the known one before counting it.
-#define MQA_EXPECT_TOPIC(Type, topic, make, kind)                                     \
-  dds::Subscriber<Type##PubSubType> sub_##kind(                                        \
-      p, topic, [&](const Type& msg, const dds::ReceiveInfo&) {                         \
-        if (msg == make()) mark(#kind);                                                 \
-      })
+#define MQA_EXPECT_TOPIC(Type, topic, make, kind)                                              \
+  dds::Subscriber<Type##PubSubType> sub_##kind(p, topic,                                       \
+                                               [&](const Type& msg, const dds::ReceiveInfo&) { \
+                                                 if (msg == make()) mark(#kind);               \
+                                               })
   MQA_EXPECT_TOPIC(sensor_msgs::msg::Image, dds::topics::kColorImage, testmsg::Image, image);
-  MQA_EXPECT_TOPIC(sensor_msgs::msg::CameraInfo, dds::topics::kColorCameraInfo,
-                   testmsg::CameraInfo, camera_info);
+  MQA_EXPECT_TOPIC(sensor_msgs::msg::CameraInfo, dds::topics::kColorCameraInfo, testmsg::CameraInfo,
+                   camera_info);
   MQA_EXPECT_TOPIC(sensor_msgs::msg::JointState, dds::topics::kJointStates, testmsg::JointState,
                    joint_state);
   MQA_EXPECT_TOPIC(mqa::msg::Question, dds::topics::kQuestion, testmsg::Question, question);
@@ -78,10 +78,9 @@ TEST_F(MultiProcessTest, EveryMessageKindCrosses) {
   MQA_EXPECT_TOPIC(mqa::msg::ActionResult, dds::topics::kActionResult, testmsg::ActionResult,
                    result);
   MQA_EXPECT_TOPIC(mqa::msg::SceneGraph, dds::topics::kSceneGraph, testmsg::SceneGraph, graph);
-  MQA_EXPECT_TOPIC(mqa::msg::Detections, dds::topics::kDetections, testmsg::Detections,
-                   detections);
-  MQA_EXPECT_TOPIC(mqa::msg::EpisodeControl, dds::topics::kEpisodeControl,
-                   testmsg::EpisodeControl, control);
+  MQA_EXPECT_TOPIC(mqa::msg::Detections, dds::topics::kDetections, testmsg::Detections, detections);
+  MQA_EXPECT_TOPIC(mqa::msg::EpisodeControl, dds::topics::kEpisodeControl, testmsg::EpisodeControl,
+                   control);
   MQA_EXPECT_TOPIC(mqa::msg::JointTrajectory, dds::topics::kJointTrajectory,
                    testmsg::JointTrajectory, trajectory);
   MQA_EXPECT_TOPIC(mqa::msg::ComponentHealth, dds::topics::kHealth, testmsg::ComponentHealth,
@@ -109,17 +108,17 @@ TEST_F(MultiProcessTest, RgbdStreamAt30HzArrivesComplete) {
   std::set<int> rgb_frames, depth_frames;
   size_t bad = 0;
   auto on = [&](std::set<int>& frames, size_t expected_bytes, const std::string& encoding) {
-    return [&, expected_bytes, encoding](const sensor_msgs::msg::Image& img,
-                                        const dds::ReceiveInfo&) {
-      std::lock_guard<std::mutex> lock(m);
-      if (img.data().size() != expected_bytes || img.encoding() != encoding) {
-        ++bad;
-        return;
-      }
-      int index = 0;
-      std::memcpy(&index, img.data().data(), sizeof(index));
-      frames.insert(index);
-    };
+    return
+        [&, expected_bytes, encoding](const sensor_msgs::msg::Image& img, const dds::ReceiveInfo&) {
+          std::lock_guard<std::mutex> lock(m);
+          if (img.data().size() != expected_bytes || img.encoding() != encoding) {
+            ++bad;
+            return;
+          }
+          int index = 0;
+          std::memcpy(&index, img.data().data(), sizeof(index));
+          frames.insert(index);
+        };
   };
   dds::Subscriber<sensor_msgs::msg::ImagePubSubType> rgb(p, dds::topics::kColorImage,
                                                          on(rgb_frames, 224 * 224 * 3, "rgb8"));
