@@ -32,7 +32,7 @@
 namespace mqa::sim {
 
 struct ContactParams {
-  double natural_frequency_rad_s = 700.0;  // w0
+  double natural_frequency_rad_s = 850.0;  // w0
   double damping_ratio = 0.8;              // zeta
   double friction = 0.5;
   double tool_friction = 0.2;

@@ -26,7 +26,7 @@ struct ProxyOptions {
 // Mass and inertia floors: very light objects under heavy ones make the contact
 // system stiff; floored values keep every body's contact frequency bounded.
 struct MassFloor {
-  double min_mass_kg = 0.04;
+  double min_mass_kg = 0.06;
   double min_radius_of_gyration_m = 0.008;
 };
 

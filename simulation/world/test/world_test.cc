@@ -59,6 +59,21 @@ TEST(WorldTest, EasySceneSettlesInsideTheBinWithoutDeepOverlap) {
   EXPECT_LT(world.CalcMaxPenetration(), 0.005);
 }
 
+TEST(WorldTest, HardSceneSettlesIntoAPileInsideTheBin) {
+  World world;
+  const ResetStats stats = world.Reset(1, Difficulty::kHard);
+  EXPECT_TRUE(stats.settled);
+  EXPECT_GE(stats.num_objects, 20);
+  double top = 0;
+  for (const Eigen::Isometry3d& X : world.CalcPoses()) {
+    EXPECT_LT(X.translation().head<2>().cwiseAbs().maxCoeff(), 0.25);
+    EXPECT_GT(X.translation().z(), 0.0);
+    top = std::max(top, X.translation().z());
+  }
+  EXPECT_GT(top, 0.05);  // stacked
+  EXPECT_LT(world.CalcMaxPenetration(), 0.006);
+}
+
 TEST(WorldTest, SameSeedGivesIdenticalPosesTwiceAndInTwoProcesses) {
   World a, b;
   a.Reset(5, Difficulty::kEasy);
