@@ -29,4 +29,7 @@ if(TARGET mqa_world AND TARGET mqa_renderer)
     DEPS mqa_world_push mqa_cli_args mqa::opencv nlohmann_json::nlohmann_json)
   mqa_cc_binary(NAME mqa-sim-push SRCS push_main.cc DEPS mqa_push_command)
   mqa_cc_test(NAME push_command_test SRCS test/push_command_test.cc DEPS mqa_push_command)
+  mqa_cc_library(NAME mqa_push_bench SRCS push_bench.cc HDRS push_bench.h
+    DEPS mqa_scene_generator PRIVATE_DEPS mqa_world_push mqa_random)
+  mqa_cc_binary(NAME mqa-bench-push SRCS push_bench_main.cc DEPS mqa_push_bench)
 endif()

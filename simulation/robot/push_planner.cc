@@ -166,21 +166,36 @@ PushPlan PushPlanner::Plan(const PushCommand& command, const sim::DepthImage& de
   const Eigen::Vector2d start_xy = p_surface->head<2>().cwiseMax(-lim).cwiseMin(lim);
 
   // Highest surface under the tool's footprint, and over the whole bin (for the transit).
-  const double r = options_.tool_radius_m + 0.002;
-  double footprint_top = p_surface->z();
-  double bin_top = 0.0;
-  const double wall_in = half - 0.005;
-  for (int vv = 0; vv < depth.height; ++vv) {
-    for (int uu = 0; uu < depth.width; ++uu) {
+  // A pixel counts at most as high as its highest 4-neighbour, so single-pixel depth spikes
+  // do not lift the tool.
+  const int w = depth.width, h = depth.height;
+  std::vector<double>& height = height_scratch_;
+  std::vector<Eigen::Vector2d>& xy = xy_scratch_;
+  height.assign(static_cast<size_t>(w) * h, -1.0);
+  xy.resize(height.size());
+  for (int vv = 0; vv < h; ++vv) {
+    for (int uu = 0; uu < w; ++uu) {
       const float d = depth.at(uu, vv);
       if (!std::isfinite(d) || d <= 0.0f) continue;
       const Eigen::Vector3d p = camera_.Unproject(uu, vv, d);
-      // Inside the walls only: the camera sees the walls' inner faces near |x|, |y| = half.
-      if (std::abs(p.x()) > wall_in || std::abs(p.y()) > wall_in) continue;
-      bin_top = std::max(bin_top, p.z());
-      if ((p.head<2>() - start_xy).squaredNorm() <= r * r) {
-        footprint_top = std::max(footprint_top, p.z());
-      }
+      const size_t i = static_cast<size_t>(vv) * w + uu;
+      height[i] = p.z();
+      xy[i] = p.head<2>();
+    }
+  }
+  const double r = options_.tool_radius_m + 0.002;
+  const double wall_in = half - 0.005;  // the camera sees the walls' inner faces near half
+  double footprint_top = 0.0;  // the floor; the start pixel itself is in the footprint
+  double bin_top = 0.0;
+  for (int vv = 1; vv + 1 < h; ++vv) {
+    for (int uu = 1; uu + 1 < w; ++uu) {
+      const size_t i = static_cast<size_t>(vv) * w + uu;
+      if (height[i] < -0.5) continue;
+      if (std::abs(xy[i].x()) > wall_in || std::abs(xy[i].y()) > wall_in) continue;
+      const double nb = std::max({height[i - 1], height[i + 1], height[i - w], height[i + w]});
+      const double z = std::min(height[i], nb);
+      bin_top = std::max(bin_top, z);
+      if ((xy[i] - start_xy).squaredNorm() <= r * r) footprint_top = std::max(footprint_top, z);
     }
   }
   const double tip_z =

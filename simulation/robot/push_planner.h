@@ -112,6 +112,7 @@ class PushPlanner {
   PushPlanner(Kinematics kinematics, sim::CameraModel camera, PushPlannerOptions options = {});
 
   // Never throws for bad commands or images: they come back rejected with a reason.
+  // Not thread safe (reuses scratch buffers); use one planner per thread.
   PushPlan Plan(const PushCommand& command, const sim::DepthImage& depth) const;
 
   // The cell's pixel, and validation of the command alone (code kNone when valid).
@@ -133,6 +134,9 @@ class PushPlanner {
   PushPlannerOptions options_;
   Eigen::VectorXd q_home_;
   double push_length_m_ = 0.0;
+  // Per-plan scratch (heights and floor coordinates of every pixel): Plan is not thread safe.
+  mutable std::vector<double> height_scratch_;
+  mutable std::vector<Eigen::Vector2d> xy_scratch_;
 };
 
 // The MQA setup: ur5.urdf at X_WB = (0, -0.52, 0), the default top-down camera.

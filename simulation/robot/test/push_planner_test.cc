@@ -233,3 +233,21 @@ TEST(PushPlannerReachTest, FarCellsOfADistantArmAreUnreachable) {
 
 }  // namespace
 }  // namespace mqa::robot
+
+namespace mqa::robot {
+namespace {
+
+TEST(PushPlannerSpikeTest, SinglePixelDepthSpikesAreIgnored) {
+  const PushPlanner planner = MakeDefaultPushPlanner();
+  sim::DepthImage depth(224, 224, 1.0f);
+  depth.at(116, 116) = 0.5f;  // a one-pixel spike at the start cell
+  depth.at(60, 60) = 0.4f;    // and one elsewhere
+  const PushPlan plan = planner.Plan({14, 14, 0, false}, depth);
+  ASSERT_TRUE(plan.accepted) << plan.reason;
+  EXPECT_NEAR(plan.p_WT_start.z(), 0.005, 1e-9);
+  EXPECT_NEAR(plan.object_top_m, 0.0, 1e-9);
+  EXPECT_NEAR(plan.transit_height_m, planner.options().transit_height_m, 1e-9);
+}
+
+}  // namespace
+}  // namespace mqa::robot
