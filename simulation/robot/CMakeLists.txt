@@ -19,6 +19,10 @@ mqa_cc_library(NAME mqa_push_planner SRCS push_planner.cc HDRS push_planner.h
 mqa_cc_test(NAME push_planner_test SRCS test/push_planner_test.cc DEPS mqa_push_planner)
 mqa_cc_library(NAME mqa_sim_push SRCS sim_push.cc HDRS sim_push.h DEPS mqa_push_planner)
 mqa_cc_test(NAME sim_push_test SRCS test/sim_push_test.cc DEPS mqa_sim_push)
+mqa_cc_library(NAME mqa_trajectory_playback SRCS trajectory_playback.cc HDRS trajectory_playback.h
+  DEPS mqa_simbody_arm mqa_joint_trajectory)
+mqa_cc_test(NAME trajectory_playback_test SRCS test/trajectory_playback_test.cc
+  DEPS mqa_trajectory_playback mqa_push_planner)
 
 # Wired to the Simbody world and the renderer (declared before this folder).
 if(TARGET mqa_world AND TARGET mqa_renderer)

@@ -185,7 +185,7 @@ PushPlan PushPlanner::Plan(const PushCommand& command, const sim::DepthImage& de
   }
   const double r = options_.tool_radius_m + 0.002;
   const double wall_in = half - 0.005;  // the camera sees the walls' inner faces near half
-  double footprint_top = 0.0;  // the floor; the start pixel itself is in the footprint
+  double footprint_top = 0.0;           // the floor; the start pixel itself is in the footprint
   double bin_top = 0.0;
   for (int vv = 1; vv + 1 < h; ++vv) {
     for (int uu = 1; uu + 1 < w; ++uu) {
