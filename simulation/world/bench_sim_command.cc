@@ -10,6 +10,12 @@
 
 #include "components/common/random/random.h"
 #include "simulation/world/world.h"
+#ifdef MQA_HAVE_RENDER_BENCH
+#include "simulation/render/render_bench.h"
+#endif
+#ifdef MQA_HAVE_PUSH_BENCH
+#include "simulation/robot/push_bench.h"
+#endif
 
 namespace mqa::cli {
 namespace {
@@ -81,9 +87,15 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
     }
     sim::World world;
     Series easy, hard, resettle;
+    std::vector<double> render_median_ms, render_p90_ms;
     for (int s = 1; s <= seeds; ++s) {
       Add(&easy, world.Reset(static_cast<uint64_t>(s), sim::Difficulty::kEasy));
       Add(&hard, world.Reset(static_cast<uint64_t>(s), sim::Difficulty::kHard));
+#ifdef MQA_HAVE_RENDER_BENCH
+      const sim::RenderBenchResult rb = sim::BenchRender(world.objects(), world.CalcPoses(), 30, 0);
+      render_median_ms.push_back(rb.median_ms);
+      render_p90_ms.push_back(rb.p90_ms);
+#endif
       // Displace one (seeded) object: lift it 6 cm and shift it 3 cm, then re-settle.
       Rng rng = Rng(static_cast<uint64_t>(s)).Fork("bench-displace");
       const auto poses = world.CalcPoses();
@@ -93,6 +105,37 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
       X.translation().z() += 0.06;
       Add(&resettle, world.DisplaceObject(world.objects()[index].id, X));
     }
+    nlohmann::json render_json = nullptr, push_json = nullptr;
+    std::string render_line =
+        "render     not measured (simulation/render's mqa_render_bench not built)";
+    std::string push_line = "push step  not measured (simulation/robot's mqa_push_bench not built)";
+    if (!render_median_ms.empty()) {
+      Series r;
+      const double med = r.Median(render_median_ms), p90 = r.Median(render_p90_ms);
+      render_json = {{"median_ms", med}, {"p90_ms", p90}, {"scenes", render_median_ms.size()}};
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "render     median %7.3f ms p90 %7.3f ms (RGB+depth+ids, hard scenes, "
+                    "median over scenes of per-scene figures, 30 frames each)",
+                    med, p90);
+      render_line = buf;
+    }
+#ifdef MQA_HAVE_PUSH_BENCH
+    {
+      const robot::PushStepBench pb = robot::BenchPushStep(seeds, sim::Difficulty::kHard);
+      push_json = {{"median_s", pb.step.median_s},
+                   {"p90_s", pb.step.p90_s},
+                   {"execute_median_s", pb.execute.median_s},
+                   {"accepted", pb.accepted},
+                   {"runs", pb.step.count}};
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "push step  median %7.3f s  p90 %7.3f s  (hard; plan+tool+re-settle+render; "
+                    "execute median %.3f s; %d accepted)",
+                    pb.step.median_s, pb.step.p90_s, pb.execute.median_s, pb.accepted);
+      push_line = buf;
+    }
+#endif
     const unsigned cores = std::thread::hardware_concurrency();
     const double hard_median = hard.Median(hard.wall_s), easy_median = easy.Median(easy.wall_s);
     if (json) {
@@ -101,8 +144,8 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
                          {"settle_easy", easy.Json()},
                          {"settle_hard", hard.Json()},
                          {"resettle_hard_displaced", resettle.Json()},
-                         {"render", nullptr},
-                         {"push_step", nullptr},
+                         {"render", render_json},
+                         {"push_step", push_json},
                          {"targets",
                           {{"settle_hard_median_le_2s", hard_median <= 2.0},
                            {"settle_easy_median_le_0_5s", easy_median <= 0.5}}}};
@@ -112,8 +155,7 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
       easy.Print("easy");
       hard.Print("hard");
       resettle.Print("re-settle");
-      std::printf("render     not measured (TODO: link simulation/render when it exists)\n");
-      std::printf("push step  not measured (TODO: link simulation/robot when it exists)\n");
+      std::printf("%s\n%s\n", render_line.c_str(), push_line.c_str());
       std::printf("targets: hard median <= 2 s: %s; easy median <= 0.5 s: %s\n",
                   hard_median <= 2.0 ? "met" : "NOT met", easy_median <= 0.5 ? "met" : "NOT met");
     }
