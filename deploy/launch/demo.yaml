@@ -9,14 +9,14 @@ restart_backoff_s: 0.5   # first restart delay, doubled per restart (at most 5 s
 components:
   - name: sim
     executable: mqa-sim-node
-    args: []
+    args: ["--config", "deploy/sim.yaml"]
     restart: on-failure
     max_restarts: 3
     required: true
 
   - name: ur_driver
     executable: mqa-ur-driver-node
-    args: []
+    args: ["--config", "deploy/ur_driver.yaml"]
     restart: on-failure
     max_restarts: 3
     required: true

@@ -3,6 +3,8 @@ mqa_cc_library(NAME mqa_dds_qos SRCS qos_profiles.cc HDRS qos_profiles.h DEPS mq
 mqa_cc_library(NAME mqa_dds_participant SRCS participant.cc HDRS participant.h DEPS mqa_dds_qos fastrtps)
 mqa_cc_library(NAME mqa_dds HDRS publisher.h subscriber.h DEPS mqa_dds_participant mqa_idl)
 mqa_cc_library(NAME mqa_dds_conversions SRCS conversions.cc HDRS conversions.h DEPS mqa_idl)
+mqa_cc_library(NAME mqa_trajectory_wire SRCS trajectory_wire.cc HDRS trajectory_wire.h
+  DEPS mqa_dds_conversions mqa_joint_trajectory mqa_idl)
 
 mqa_cc_test(NAME topics_test SRCS test/topics_test.cc DEPS mqa_dds_topics)
 mqa_cc_test(NAME idl_roundtrip_test SRCS test/idl_roundtrip_test.cc DEPS mqa_dds_conversions mqa_idl)

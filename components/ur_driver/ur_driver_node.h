@@ -1,0 +1,76 @@
+#pragma once
+// UrDriverNode: the UR driver on DDS, a thin shell around UrDriverCore.
+//
+// Subscribes  rt/mqa/push_action, rt/camera/depth/image_raw (the latest settled
+//             depth frame), rt/mqa/sim/status (sim backend: when the motion settled)
+// Publishes   rt/mqa/action_result (accepted, or rejected with a reason),
+//             rt/mqa/joint_trajectory (sim backend)
+// The urscript backend sends the program to robot_host:robot_port instead.
+// A push that arrives before any depth frame is rejected ("no depth image yet").
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "components/common/config/config.h"
+#include "components/common/dds/publisher.h"
+#include "components/common/dds/subscriber.h"
+#include "components/common/node/component_main.h"
+#include "components/common/node/node.h"
+#include "components/common/node/work_queue.h"
+#include "components/ur_driver/core/ur_driver_core.h"
+#include "mqa/msg/ActionResultPubSubTypes.h"
+#include "mqa/msg/JointTrajectoryPubSubTypes.h"
+#include "mqa/msg/PushActionPubSubTypes.h"
+#include "mqa/msg/SimStatusPubSubTypes.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+
+namespace mqa::ur_driver {
+
+struct UrDriverNodeOptions {
+  NodeOptions node;
+  UrDriverOptions driver;
+  double sim_timeout_s = 60.0;  // a trajectory with no SETTLED/ERROR status by then fails
+
+  // deploy/ur_driver.yaml: `dds:` and `driver:` (backend, robot_host, robot_port,
+  // connect_timeout_ms, send_timeout_ms, sim_timeout_s, joint_speed_rad_s, ...).
+  static UrDriverNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
+};
+
+class UrDriverNode : public Node {
+ public:
+  explicit UrDriverNode(UrDriverNodeOptions options);
+  ~UrDriverNode() override;
+
+ private:
+  void OnPush(const mqa::msg::PushAction& action);
+  void OnSimStatus(const mqa::msg::SimStatus& status);
+  void WatchdogLoop();
+  void Publish(const ActionResultCore& result);
+
+  UrDriverNodeOptions options_;
+  dds::Publisher<mqa::msg::ActionResultPubSubType> result_pub_;
+  dds::Publisher<mqa::msg::JointTrajectoryPubSubType> trajectory_pub_;
+  std::mutex mutex_;  // guards core_, depth_, deadline_
+  UrDriverCore core_;
+  std::optional<sim::DepthImage> depth_;
+  std::optional<std::pair<uint64_t, std::chrono::steady_clock::time_point>> deadline_;
+  WorkQueue work_;
+  std::condition_variable cv_;
+  bool stopping_ = false;
+  std::thread watchdog_;
+  std::unique_ptr<dds::Subscriber<sensor_msgs::msg::ImagePubSubType>> depth_sub_;
+  std::unique_ptr<dds::Subscriber<mqa::msg::SimStatusPubSubType>> status_sub_;
+  std::unique_ptr<dds::Subscriber<mqa::msg::PushActionPubSubType>> push_sub_;
+};
+
+// Wire <-> core (public for tests). DepthFromWire throws std::invalid_argument
+// for anything but a consistent 32FC1 image.
+PushActionCore FromWire(const mqa::msg::PushAction& wire);
+mqa::msg::ActionResult ToWire(const ActionResultCore& core);
+sim::DepthImage DepthFromWire(const sensor_msgs::msg::Image& image);
+
+}  // namespace mqa::ur_driver

@@ -1,0 +1,239 @@
+// The sim node and the UR driver node as separate processes, driven over DDS the
+// way the planner will drive them: reset a scene, receive frames and truth, push,
+// get the result; bad messages get reasons and crash nothing.
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <optional>
+
+#include "components/common/dds/publisher.h"
+#include "components/common/dds/subscriber.h"
+#include "mqa/msg/ActionResultPubSubTypes.h"
+#include "mqa/msg/EpisodeControlPubSubTypes.h"
+#include "mqa/msg/GroundTruthPubSubTypes.h"
+#include "mqa/msg/JointTrajectoryPubSubTypes.h"
+#include "mqa/msg/PushActionPubSubTypes.h"
+#include "mqa/msg/SimStatusPubSubTypes.h"
+#include "sensor_msgs/msg/ImagePubSubTypes.h"
+
+extern char** environ;
+
+namespace mqa {
+namespace {
+
+class Process {
+ public:
+  explicit Process(const std::string& name, std::vector<std::string> args = {}) {
+    const std::string exe = std::string(std::getenv("MQA_BIN_DIR")) + "/" + name;
+    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    EXPECT_EQ(posix_spawn(&pid_, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0) << exe;
+  }
+  ~Process() { Stop(); }
+  // SIGTERM; returns the exit code (0 = clean shutdown).
+  int Stop() {
+    if (pid_ <= 0) return exit_code_;
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return exit_code_;
+  }
+  bool Alive() const { return pid_ > 0 && kill(pid_, 0) == 0; }
+
+ private:
+  pid_t pid_ = -1;
+  int exit_code_ = -1;
+};
+
+template <class T>
+class Latest {
+ public:
+  void Set(const T& t) {
+    std::lock_guard<std::mutex> lock(m_);
+    items_.push_back(t);
+    cv_.notify_all();
+  }
+  // Waits for a sample matching pred.
+  std::optional<T> WaitFor(const std::function<bool(const T&)>& pred, double timeout_s) {
+    std::unique_lock<std::mutex> lock(m_);
+    std::optional<T> found;
+    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
+      for (const T& t : items_) {
+        if (pred(t)) {
+          found = t;
+          return true;
+        }
+      }
+      return false;
+    });
+    return found;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<T> items_;
+};
+
+TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
+  setenv("MQA_DOMAIN_ID", "76", 1);
+  dds::Participant p(dds::ParticipantOptions::Named("planner-stand-in"));
+  Latest<mqa::msg::SimStatus> statuses;
+  Latest<mqa::msg::GroundTruth> truths;
+  Latest<mqa::msg::ActionResult> results;
+  std::atomic<int> color_frames{0}, depth_frames{0};
+  dds::Subscriber<mqa::msg::SimStatusPubSubType> status_sub(
+      p, dds::topics::kSimStatus,
+      [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) { statuses.Set(s); });
+  dds::Subscriber<mqa::msg::GroundTruthPubSubType> truth_sub(
+      p, dds::topics::kGroundTruthObjects,
+      [&](const mqa::msg::GroundTruth& g, const dds::ReceiveInfo&) { truths.Set(g); });
+  dds::Subscriber<mqa::msg::ActionResultPubSubType> result_sub(
+      p, dds::topics::kActionResult,
+      [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) { results.Set(r); });
+  dds::Subscriber<sensor_msgs::msg::ImagePubSubType> color_sub(
+      p, dds::topics::kColorImage, [&](const sensor_msgs::msg::Image& i, const dds::ReceiveInfo&) {
+        if (i.encoding() == "rgb8" && i.width() == 224) color_frames++;
+      });
+  dds::Subscriber<sensor_msgs::msg::ImagePubSubType> depth_sub(
+      p, dds::topics::kDepthImage, [&](const sensor_msgs::msg::Image& i, const dds::ReceiveInfo&) {
+        if (i.encoding() == "32FC1" && i.width() == 224) depth_frames++;
+      });
+  dds::Publisher<mqa::msg::EpisodeControlPubSubType> control(p, dds::topics::kEpisodeControl);
+  dds::Publisher<mqa::msg::PushActionPubSubType> push(p, dds::topics::kPushAction);
+  dds::Publisher<mqa::msg::JointTrajectoryPubSubType> trajectory(p, dds::topics::kJointTrajectory);
+
+  Process sim("mqa-sim-node");
+  Process driver("mqa-ur-driver-node");
+  ASSERT_TRUE(control.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(push.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(depth_sub.WaitForPublishers(1, 60.0));
+
+  // A push before any frame exists is rejected with a reason.
+  mqa::msg::PushAction early;
+  early.action_id(1);
+  early.grid_x(14);
+  early.grid_y(14);
+  push.Publish(early);
+  auto early_result =
+      results.WaitFor([](const mqa::msg::ActionResult& r) { return r.action_id() == 1; }, 60);
+  ASSERT_TRUE(early_result.has_value());
+  EXPECT_FALSE(early_result->accepted());
+  EXPECT_NE(early_result->reason().find("depth"), std::string::npos) << early_result->reason();
+
+  // Reset: a settled status, truth and both images arrive.
+  mqa::msg::EpisodeControl reset;
+  reset.episode_id("ep-sys");
+  reset.command(mqa::msg::EPISODE_RESET);
+  reset.seed(5);
+  reset.difficulty(mqa::msg::DIFFICULTY_EASY);
+  control.Publish(reset);
+  auto settled = statuses.WaitFor(
+      [](const mqa::msg::SimStatus& s) {
+        return s.episode_id() == "ep-sys" && s.state() == mqa::msg::SIM_SETTLED;
+      },
+      120);
+  ASSERT_TRUE(settled.has_value());
+  auto truth =
+      truths.WaitFor([](const mqa::msg::GroundTruth& g) { return g.episode_id() == "ep-sys"; }, 30);
+  ASSERT_TRUE(truth.has_value());
+  EXPECT_GE(truth->objects().size(), 8u);
+  for (int i = 0; i < 100 && (color_frames == 0 || depth_frames == 0); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_GE(color_frames.load(), 1);
+  EXPECT_GE(depth_frames.load(), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the driver has the depth
+
+  // Out of grid and unknown direction: rejected with reasons, nothing moves.
+  mqa::msg::PushAction out;
+  out.episode_id("ep-sys");
+  out.action_id(2);
+  out.grid_x(40);
+  out.grid_y(3);
+  push.Publish(out);
+  mqa::msg::PushAction bad_dir = out;
+  bad_dir.action_id(3);
+  bad_dir.grid_x(10);
+  bad_dir.direction(9);
+  push.Publish(bad_dir);
+  auto r2 = results.WaitFor([](const mqa::msg::ActionResult& r) { return r.action_id() == 2; }, 30);
+  auto r3 = results.WaitFor([](const mqa::msg::ActionResult& r) { return r.action_id() == 3; }, 30);
+  ASSERT_TRUE(r2 && r3);
+  EXPECT_FALSE(r2->accepted());
+  EXPECT_EQ(r2->reject_code(), mqa::msg::REJECT_OUT_OF_GRID) << r2->reason();
+  EXPECT_FALSE(r3->accepted());
+  EXPECT_FALSE(r3->reason().empty());
+
+  // A real push through the most visible object from its left: accepted, it moves.
+  const mqa::msg::ObjectTruth* target = nullptr;
+  for (const auto& o : truth->objects()) {
+    if (o.bbox().x() < 24 || o.bbox().x() + o.bbox().width() / 2 > 112) continue;
+    if (target == nullptr || o.visible_pixels() > target->visible_pixels()) target = &o;
+  }
+  ASSERT_NE(target, nullptr);
+  mqa::msg::PushAction good;
+  good.episode_id("ep-sys");
+  good.step(1);
+  good.action_id(4);
+  good.grid_x(static_cast<int>(target->bbox().x() - 6) / 8);
+  good.grid_y(static_cast<int>(target->bbox().y() + target->bbox().height() / 2) / 8);
+  good.direction(0);
+  push.Publish(good);
+  auto r4 =
+      results.WaitFor([](const mqa::msg::ActionResult& r) { return r.action_id() == 4; }, 120);
+  ASSERT_TRUE(r4.has_value());
+  EXPECT_TRUE(r4->accepted()) << r4->reason();
+  const auto& moved = r4->objects_moved();
+  EXPECT_NE(std::find(moved.begin(), moved.end(), target->id()), moved.end());
+
+  // Bad messages to the sim: unknown difficulty, NaN in a trajectory. Errors, no crash.
+  mqa::msg::EpisodeControl bad_reset = reset;
+  bad_reset.episode_id("ep-bad");
+  bad_reset.difficulty(7);
+  control.Publish(bad_reset);
+  auto err = statuses.WaitFor(
+      [](const mqa::msg::SimStatus& s) {
+        return s.episode_id() == "ep-bad" && s.state() == mqa::msg::SIM_ERROR;
+      },
+      30);
+  ASSERT_TRUE(err.has_value());
+  EXPECT_NE(err->message().find("difficulty"), std::string::npos) << err->message();
+  mqa::msg::JointTrajectory nan;
+  nan.episode_id("ep-sys");
+  nan.action_id(99);
+  nan.joint_names({"shoulder_pan_joint"});
+  mqa::msg::JointTrajectoryPoint point;
+  point.positions({std::nan("")});
+  nan.points({point});
+  trajectory.Publish(nan);
+  auto nan_err = statuses.WaitFor(
+      [](const mqa::msg::SimStatus& s) {
+        return s.action_id() == 99 && s.state() == mqa::msg::SIM_ERROR;
+      },
+      30);
+  ASSERT_TRUE(nan_err.has_value());
+  EXPECT_TRUE(sim.Alive());
+  EXPECT_TRUE(driver.Alive());
+
+  // SIGTERM: both stop cleanly, and their writers unmatch at once.
+  EXPECT_EQ(driver.Stop(), 0);
+  EXPECT_EQ(sim.Stop(), 0);
+  for (int i = 0; i < 100 && status_sub.matched_publishers() > 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(status_sub.matched_publishers(), 0);
+}
+
+}  // namespace
+}  // namespace mqa
