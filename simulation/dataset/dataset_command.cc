@@ -9,6 +9,7 @@
 
 #include "simulation/dataset/dataset_generator.h"
 #include "simulation/dataset/dataset_stats.h"
+#include "simulation/dataset/make_episode_world.h"
 #include "simulation/questions/question_templates.h"
 
 namespace mqa::cli {
@@ -17,11 +18,14 @@ namespace {
 constexpr const char* kUsage =
     "usage: mqa dataset generate --split train|val|test --difficulty easy|hard --scenes N\n"
     "                            --questions-per-scene K --seed S [--workers W] --out DIR\n"
-    "                            [--max-steps 5] [--backend toy] [--templates FILE] "
-    "[--no-progress]\n"
+    "                            [--max-steps 5] [--backend sim|toy-test] [--templates FILE]\n"
+    "                            [--no-progress]\n"
     "       mqa dataset stats DIR [--train TRAIN_DIR] [--json]\n"
     "       mqa dataset show DIR EPISODE [--out strip.png]\n"
-    "       mqa dataset bench [--scenes N] [--workers W] [--out DIR]\n";
+    "       mqa dataset bench [--backend sim|toy-test] [--difficulty easy|hard] [--scenes N]\n"
+    "                         [--questions-per-scene K] [--workers W] [--out DIR]\n"
+    "backends: sim (default; Simbody world, OSMesa camera, UR5 pushes), toy-test (2.5-D test\n"
+    "          stand-in for fast unit tests, not for real datasets)\n";
 
 struct Args {
   std::vector<std::string> positional;
@@ -102,7 +106,7 @@ int Generate(const std::vector<std::string>& args) {
   if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
   o.config.seed = static_cast<uint64_t>(seed);
   o.config.max_steps = static_cast<int>(Int(a, "--max-steps", 5));
-  o.config.backend = Str(a, "--backend", "toy");
+  o.config.backend = Str(a, "--backend", std::string(dataset::kDefaultBackend));
   o.workers = static_cast<int>(Int(a, "--workers", 1));
   o.out_dir = Str(a, "--out", "", true);
   o.progress = a.flags.count("--no-progress") == 0;
@@ -137,26 +141,36 @@ int Show(const std::vector<std::string>& args) {
 }
 
 int Bench(const std::vector<std::string>& args) {
-  const Args a = ParseArgs(args, 1, {"--scenes", "--workers", "--out", "--backend"}, {});
+  const Args a = ParseArgs(
+      args, 1,
+      {"--scenes", "--questions-per-scene", "--workers", "--out", "--backend", "--difficulty"}, {});
+  if (!a.positional.empty())
+    throw std::invalid_argument("unexpected argument '" + a.positional[0] + "'");
   const std::string root =
       Str(a, "--out", std::filesystem::temp_directory_path().string() + "/mqa-dataset-bench");
   const auto templates = questions::QuestionTemplates::Load(DefaultTemplates());
-  for (const auto d : {dataset::Difficulty::kEasy, dataset::Difficulty::kHard}) {
+  std::vector<dataset::Difficulty> difficulties{dataset::Difficulty::kEasy,
+                                                dataset::Difficulty::kHard};
+  if (a.flags.count("--difficulty")) {
+    difficulties = {dataset::ParseDifficulty(a.flags.at("--difficulty"))};
+  }
+  for (const auto d : difficulties) {
     dataset::GenerateOptions o;
     o.config.split = dataset::Split::kVal;
     o.config.difficulty = d;
     o.config.scenes = static_cast<int>(Int(a, "--scenes", 8));
-    o.config.questions_per_scene = 4;
-    o.config.backend = Str(a, "--backend", "toy");
+    o.config.questions_per_scene = static_cast<int>(Int(a, "--questions-per-scene", 4));
+    o.config.backend = Str(a, "--backend", std::string(dataset::kDefaultBackend));
     o.config.templates_fingerprint = templates.Fingerprint();
     o.workers = static_cast<int>(Int(a, "--workers", 2));
     o.out_dir = root + "/" + std::string(dataset::DifficultyName(d));
     o.progress = false;
     std::filesystem::remove_all(o.out_dir);
     const auto sum = dataset::Generate(o, templates);
-    std::printf("%s: %d episodes, %d workers, %.2f s, %.1f episodes/min\n",
-                std::string(dataset::DifficultyName(d)).c_str(), sum.episodes_written, o.workers,
-                sum.wall_s, 60.0 * sum.episodes_written / sum.wall_s);
+    std::printf("%s (backend %s): %d episodes, %d scenes, %d workers, %.2f s, %.1f episodes/min\n",
+                std::string(dataset::DifficultyName(d)).c_str(), o.config.backend.c_str(),
+                sum.episodes_written, o.config.scenes, o.workers, sum.wall_s,
+                sum.wall_s > 0 ? 60.0 * sum.episodes_written / sum.wall_s : 0.0);
   }
   return 0;
 }

@@ -3,11 +3,12 @@
 //
 //   generate --split train|val|test --difficulty easy|hard --scenes N
 //            --questions-per-scene K --seed S [--workers W] --out DIR
-//            [--max-steps 5] [--backend toy] [--templates deploy/question_templates.yaml]
+//            [--max-steps 5] [--backend sim|toy-test] [--templates deploy/question_templates.yaml]
 //            [--no-progress]
 //   stats DIR [--train TRAIN_DIR] [--json]
 //   show DIR EPISODE [--out strip.png]
-//   bench [--scenes N] [--workers W] [--out DIR]   episodes per minute, easy and hard
+//   bench [--backend sim] [--difficulty easy|hard] [--scenes N] [--questions-per-scene K]
+//         [--workers W] [--out DIR]   episodes per minute (easy and hard unless --difficulty)
 
 #include <string>
 #include <vector>

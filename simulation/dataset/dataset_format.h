@@ -39,7 +39,7 @@ struct GenerateConfig {
   uint64_t seed = 0;
   int max_steps = 5;
   double seen_threshold = questions::kDefaultSeenThreshold;
-  std::string backend = "toy";
+  std::string backend = "sim";  // make_episode_world.h
   std::string templates_fingerprint;
   int block_scenes = 8;  // balancing granularity, part of the format
 };

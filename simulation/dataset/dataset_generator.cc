@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "components/common/random/random.h"
+#include "simulation/dataset/make_episode_world.h"
 #include "simulation/oracle/oracle.h"
 #include "simulation/questions/question_generator.h"
 

@@ -13,6 +13,10 @@
 // rerun skips finished scenes and episodes and removes stale temp dirs, so an
 // interrupted run resumes. The output is byte-identical whatever W; timings go
 // to log/generate.log only.
+//
+// Each worker builds its own EpisodeWorld after the fork. Do not call Generate from a
+// process that already made an OSMesa context (a sim::Renderer): llvmpipe's threads do not
+// survive fork() and the workers' renderers would hang.
 
 #include <functional>
 #include <string>

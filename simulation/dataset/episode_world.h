@@ -1,12 +1,11 @@
 #pragma once
 // The world a dataset episode runs in: a seeded scene that can be settled,
 // saved, restored, observed (images + ground truth) and pushed. Implemented by
-// ToyWorld (a fast 2.5-D stand-in, for tests and until the Simbody world is
-// wired in) and, later, by an adapter over simulation/world + render +
-// ground_truth + robot/sim_push.
+// SimEpisodeWorld ("sim", the default: simulation/world + render + ground_truth +
+// robot/world_push) and ToyWorld ("toy-test", a fast 2.5-D test backend).
+// MakeEpisodeWorld (make_episode_world.h) builds one by name.
 
 #include <cstdint>
-#include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 #include <string_view>
@@ -35,13 +34,8 @@ class EpisodeWorld : public oracle::OracleEnv {
   virtual void RestoreState() = 0;
   // Images of the latest Observe().
   virtual const Frame& LastFrame() const = 0;
-  // Recorded in the manifest ("toy", "sim").
+  // Recorded in the manifest ("sim", "toy-test").
   virtual std::string BackendName() const = 0;
 };
-
-// "toy" (always); "sim" once the Simbody world is linked in. Throws
-// std::invalid_argument for an unknown or unavailable backend.
-std::unique_ptr<EpisodeWorld> MakeEpisodeWorld(std::string_view backend,
-                                               const std::vector<std::string>& categories);
 
 }  // namespace mqa::dataset

@@ -12,15 +12,6 @@
 
 namespace mqa::dataset {
 
-std::string_view DifficultyName(Difficulty d) { return d == Difficulty::kEasy ? "easy" : "hard"; }
-
-Difficulty ParseDifficulty(std::string_view name) {
-  if (name == "easy") return Difficulty::kEasy;
-  if (name == "hard") return Difficulty::kHard;
-  throw std::invalid_argument("--difficulty: unknown value '" + std::string(name) +
-                              "' (expected easy or hard)");
-}
-
 ToyWorld::ToyWorld(std::vector<std::string> categories) : categories_(std::move(categories)) {
   if (categories_.empty()) throw std::invalid_argument("ToyWorld: no categories");
 }
@@ -204,13 +195,6 @@ oracle::PushResult ToyWorld::Push(const oracle::PushAction& a) {
     r.moved.push_back(o.id);
   }
   return r;
-}
-
-std::unique_ptr<EpisodeWorld> MakeEpisodeWorld(std::string_view backend,
-                                               const std::vector<std::string>& categories) {
-  if (backend == "toy") return std::make_unique<ToyWorld>(categories);
-  throw std::invalid_argument("--backend: unknown or unavailable backend '" + std::string(backend) +
-                              "' (available: toy)");
 }
 
 }  // namespace mqa::dataset

@@ -1,5 +1,7 @@
 #pragma once
-// ToyWorld: a fast, deterministic 2.5-D stand-in for the Simbody world.
+// ToyWorld (backend "toy-test"): a TEST backend, a fast, deterministic 2.5-D stand-in for
+// the Simbody world, for unit tests of the dataset tool and the oracle only. Real datasets
+// use the "sim" backend (sim_episode_world.h).
 // Objects are flat oriented boxes stacked in layers (a higher layer lies on
 // every lower object it overlaps); rendering is a per-pixel top-most test in
 // the 224 x 224 top-down view; a push sweeps a 4 px tool 56 px along the
@@ -36,7 +38,7 @@ class ToyWorld : public EpisodeWorld {
   oracle::Observation Observe() override;
   oracle::PushResult Push(const oracle::PushAction& action) override;
   const Frame& LastFrame() const override { return frame_; }
-  std::string BackendName() const override { return "toy"; }
+  std::string BackendName() const override { return "toy-test"; }
 
   // For tests: replace the scene.
   void SetObjects(std::vector<ToyObject> objects) { objects_ = std::move(objects); }

@@ -8,6 +8,10 @@ namespace mqa::oracle {
 namespace {
 
 constexpr double kApproachGapPx = 6.0;  // tool starts this far from the occluder's edge
+// The push tool is a rod of radius 0.01 m (robot::PushPlannerOptions::tool_radius_m), whose
+// axis starts over the cell centre and travels kPushPx (robot::PushPlanner): it meets the
+// occluder when its axis is this far from the occluder's edge (px at the bin floor).
+constexpr double kToolRadiusPx = 0.01 * kFocalPx / kCameraHeightM;
 constexpr double kMovedPx = 4.0;
 
 const sim::ObjectTruth* FindTruth(const sim::FrameTruth& t, int id) {
@@ -42,9 +46,9 @@ std::optional<PlannedPush> BestPush(const Observation& now, int target, int occl
     PlannedPush p;
     p.action = {CellOf(start.x()), CellOf(start.y()), d, false};
     const Eigen::Vector2d cell(kCellPx * p.action.grid_x + 4.0, kCellPx * p.action.grid_y + 4.0);
-    // Distance the occluder travels once the tool reaches it.
-    const double travel =
-        std::max(0.0, kPushPx - std::max(0.0, (occ->Centroid() - cell).dot(u) - occ->Support(u)));
+    // Distance the occluder travels once the tool's rim reaches it.
+    const double gap = (occ->Centroid() - cell).dot(u) - occ->Support(u) - kToolRadiusPx;
+    const double travel = std::max(0.0, kPushPx - std::max(0.0, gap));
     const Footprint moved = occ->Translated(travel * u);
     double score = 0.0;
     if (tgt != nullptr) score += 10.0 * OverlapAreaPx(moved, *tgt);

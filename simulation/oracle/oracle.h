@@ -11,7 +11,9 @@
 // (questions/answerability.h), take the unseen evidence object with the
 // fewest occluders and push its topmost occluder off it. The push (cell,
 // direction) is chosen so that the occluder's footprint, moved 56 px minus the
-// approach gap, leaves the target and lands in free space inside the bin:
+// approach gap (cell centre to footprint edge, less the tool rod's 0.01 m radius; the
+// robot's planner starts the rod's axis over the cell centre and moves it 56 px = 0.15 m
+// at the bin floor), leaves the target and lands in free space inside the bin:
 // score = 10 * overlap(target) + overlap(other objects) + 5 * area outside the
 // bin + 200 if the tool would come down on an object; lowest score wins (ties:
 // lower direction). After each push the outcome is checked; a push that was

@@ -13,6 +13,7 @@
 #include "simulation/catalogue/catalogue.h"
 #include "simulation/ground_truth/ground_truth_calculator.h"
 #include "simulation/ground_truth/ground_truth_json.h"
+#include "simulation/world/world.h"
 
 namespace mqa::sim {
 namespace {
@@ -107,7 +108,8 @@ SnapshotScene MakePreviewScene(const Catalogue& catalogue, uint64_t seed,
 }
 
 void WriteSnapshot(const SnapshotScene& scene, uint64_t seed, const std::string& difficulty,
-                   const std::string& out_dir, const RendererOptions& options) {
+                   const std::string& out_dir, const SnapshotInfo& snapshot,
+                   const RendererOptions& options) {
   std::filesystem::create_directories(out_dir);
   const CameraModel camera = CameraModel::DefaultTopDown();
   Renderer renderer(camera, options);
@@ -155,7 +157,9 @@ void WriteSnapshot(const SnapshotScene& scene, uint64_t seed, const std::string&
   nlohmann::json json = FrameTruthToJson(truth);
   json["seed"] = seed;
   json["difficulty"] = difficulty;
-  json["scene_source"] = "preview";
+  json["scene_source"] = snapshot.scene_source;
+  json["settled"] = snapshot.settled;
+  json["sim_time_s"] = snapshot.sim_time_s;
   json["camera_info"] = {{"width", info.width},
                          {"height", info.height},
                          {"K", info.K},
@@ -166,6 +170,11 @@ void WriteSnapshot(const SnapshotScene& scene, uint64_t seed, const std::string&
   std::ofstream out(out_dir + "/ground_truth.json");
   out << json.dump(2) << "\n";
   if (!out) throw std::runtime_error("snapshot: cannot write " + out_dir + "/ground_truth.json");
+  if (!snapshot.scene_json.empty()) {
+    std::ofstream scene_out(out_dir + "/scene.json");
+    scene_out << snapshot.scene_json << "\n";
+    if (!scene_out) throw std::runtime_error("snapshot: cannot write " + out_dir + "/scene.json");
+  }
 }
 
 }  // namespace mqa::sim
@@ -220,13 +229,22 @@ int RunSnapshotCommand(const std::vector<std::string>& args) {
     return 2;
   }
   try {
-    const sim::Catalogue catalogue = sim::Catalogue::LoadFile(
-        catalogue_path.empty() ? sim::DefaultCataloguePath() : catalogue_path);
-    const sim::SnapshotScene scene = sim::MakePreviewScene(catalogue, seed, difficulty);
-    sim::WriteSnapshot(scene, seed, difficulty, out_dir);
+    sim::WorldOptions options;
+    options.catalogue_path = catalogue_path;
+    sim::World world(options);
+    const sim::ResetStats reset = world.Reset(seed, sim::ParseDifficulty(difficulty));
+    const sim::SnapshotScene scene{world.objects(), world.CalcPoses()};
+    sim::SnapshotInfo info;
+    info.scene_source = "world";
+    info.settled = reset.settled;
+    info.sim_time_s = reset.sim_time_s;
+    info.scene_json = world.ExportSceneJson();
+    sim::WriteSnapshot(scene, seed, difficulty, out_dir, info);
     std::cout << "wrote " << out_dir
-              << "/{rgb,depth,depth_mm,instances}.png and ground_truth.json ("
-              << scene.objects.size() << " objects)\n";
+              << "/{rgb,depth,depth_mm,instances}.png, ground_truth.json and scene.json ("
+              << scene.objects.size() << " objects, " << (reset.settled ? "settled" : "NOT settled")
+              << " after " << reset.sim_time_s << " s simulated, " << reset.wall_time_s
+              << " s wall)\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "mqa sim snapshot: " << e.what() << "\n";

@@ -6,11 +6,12 @@
 //                     black = no return), from the nearest surface to 1.02 m
 //   depth_mm.png      depth as 16-bit millimetres (0 = no return), for tools
 //   instances.png     a colour per instance id (bin/background black)
-//   ground_truth.json seed, difficulty, camera info, objects and relations
+//   ground_truth.json seed, difficulty, settle stats, camera info, objects and relations
+//   scene.json        the settled scene (World::ExportSceneJson, "mqa.scene/1")
 //
-// Scene source: until simulation/world lands, the scene is a seeded "preview"
-// stack built here from the catalogue (objects dropped on a height map, not
-// physically settled); see MakePreviewScene.
+// Scene source: the simulated World (World::Reset: seeded scene generated and
+// settled by physics), rendered by Renderer, ground truth by GroundTruthCalculator.
+// MakePreviewScene (not physical) remains only for mqa-render-bench.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -29,16 +30,25 @@ struct SnapshotScene {
   std::vector<Eigen::Isometry3d> X_WO;
 };
 
-// Seeded stand-in for World::Reset: easy 8..14 objects spread over the bin,
-// hard 20..30 objects dropped over the central part so that they stack.
-// Throws std::invalid_argument for a difficulty other than "easy"/"hard".
+// Seeded, non-physical stand-in for World::Reset, kept for mqa-render-bench: easy 8..14 objects
+// spread over the bin, hard 20..30 objects dropped over the central part so that they stack. Throws
+// std::invalid_argument for a difficulty other than "easy"/"hard".
 SnapshotScene MakePreviewScene(const Catalogue& catalogue, uint64_t seed,
                                const std::string& difficulty);
+
+// Extra facts written into ground_truth.json and the scene.json text.
+struct SnapshotInfo {
+  std::string scene_source = "world";  // "world" or "preview"
+  bool settled = false;
+  double sim_time_s = 0.0;
+  std::string scene_json;  // written to scene.json when not empty
+};
 
 // Renders the scene and writes the files listed above into out_dir (created
 // if missing). Throws std::runtime_error when a file cannot be written.
 void WriteSnapshot(const SnapshotScene& scene, uint64_t seed, const std::string& difficulty,
-                   const std::string& out_dir, const RendererOptions& options = {});
+                   const std::string& out_dir, const SnapshotInfo& info = {},
+                   const RendererOptions& options = {});
 
 }  // namespace mqa::sim
 

@@ -46,6 +46,8 @@ std::vector<std::string> GenArgs(const std::string& out, int workers, int scenes
           std::to_string(workers),
           "--out",
           out,
+          "--backend",
+          "toy-test",
           "--no-progress"};
 }
 

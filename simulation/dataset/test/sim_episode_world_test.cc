@@ -1,0 +1,149 @@
+#include "simulation/dataset/sim_episode_world.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "simulation/dataset/make_episode_world.h"
+#include "simulation/oracle/footprint.h"
+#include "simulation/questions/question.h"
+
+namespace mqa::dataset {
+namespace {
+
+constexpr uint64_t kSeed = 5;
+
+// The ground truth of a freshly reset World, computed without SimEpisodeWorld.
+sim::FrameTruth ReferenceTruth(uint64_t seed, sim::Difficulty difficulty) {
+  sim::World world;
+  world.Reset(seed, difficulty);
+  sim::Renderer renderer(sim::CameraModel::DefaultTopDown());
+  renderer.SetObjects(world.objects());
+  sim::RenderedFrame frame;
+  sim::Silhouettes silhouettes;
+  return sim::GroundTruthCalculator().RenderAndCalc(&renderer, world.objects(), world.CalcPoses(),
+                                                    &frame, &silhouettes);
+}
+
+void ExpectSameTruth(const sim::FrameTruth& a, const sim::FrameTruth& b, double pose_tol = 1e-12) {
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (size_t k = 0; k < a.objects.size(); ++k) {
+    const sim::ObjectTruth &x = a.objects[k], &y = b.objects[k];
+    EXPECT_EQ(x.id, y.id);
+    EXPECT_EQ(x.category, y.category);
+    EXPECT_LE((x.X_WO.matrix() - y.X_WO.matrix()).cwiseAbs().maxCoeff(), pose_tol) << x.id;
+    EXPECT_EQ(x.visible_pixels, y.visible_pixels) << x.id;
+    EXPECT_EQ(x.alone_pixels, y.alone_pixels) << x.id;
+    EXPECT_EQ(x.occluders, y.occluders) << x.id;
+  }
+  ASSERT_EQ(a.relations.size(), b.relations.size());
+  for (size_t k = 0; k < a.relations.size(); ++k) {
+    EXPECT_EQ(a.relations[k].src, b.relations[k].src);
+    EXPECT_EQ(a.relations[k].dst, b.relations[k].dst);
+    EXPECT_EQ(a.relations[k].relation, b.relations[k].relation);
+  }
+}
+
+// Pixels per id of an id image (CV_16UC1).
+std::map<int, int> CountIds(const cv::Mat& ids) {
+  std::map<int, int> n;
+  for (int v = 0; v < ids.rows; ++v)
+    for (int u = 0; u < ids.cols; ++u) ++n[ids.at<uint16_t>(v, u)];
+  return n;
+}
+
+void ExpectFrameMatchesTruth(const cv::Mat& ids, const sim::FrameTruth& truth) {
+  ASSERT_EQ(ids.type(), CV_16UC1);
+  ASSERT_EQ(ids.rows, 224);
+  const std::map<int, int> n = CountIds(ids);
+  for (const sim::ObjectTruth& o : truth.objects) {
+    EXPECT_EQ(n.count(o.id) ? n.at(o.id) : 0, o.visible_pixels) << o.id;
+  }
+}
+
+TEST(SimEpisodeWorldTest, ObservationIsTheWorldsGroundTruth) {
+  SimEpisodeWorld world;
+  EXPECT_EQ(world.BackendName(), "sim");
+  world.Reset(kSeed, Difficulty::kEasy);
+  EXPECT_TRUE(world.last_reset().settled);
+  const oracle::Observation obs = world.Observe();
+  ExpectSameTruth(obs.truth, ReferenceTruth(kSeed, sim::Difficulty::kEasy));
+  EXPECT_GE(obs.truth.objects.size(), 8u);
+  EXPECT_EQ(obs.footprints.size(), obs.truth.objects.size());
+  const Frame& f = world.LastFrame();
+  EXPECT_EQ(f.rgb.type(), CV_8UC3);
+  EXPECT_EQ(f.depth_m.type(), CV_32FC1);
+  ExpectFrameMatchesTruth(f.ids, obs.truth);
+  // Depth: the camera is 1 m above the floor; objects are nearer.
+  double lo = 10, hi = 0;
+  for (int v = 40; v < 184; ++v) {
+    for (int u = 40; u < 184; ++u) {
+      const float z = f.depth_m.at<float>(v, u);
+      ASSERT_GT(z, 0.5f);
+      lo = std::min(lo, double(z));
+      hi = std::max(hi, double(z));
+    }
+  }
+  EXPECT_NEAR(hi, 1.0, 0.01);
+  EXPECT_LT(lo, 0.99);
+}
+
+TEST(SimEpisodeWorldTest, PushMovesAnObjectAndRestoreBringsTheSceneBack) {
+  SimEpisodeWorld world;
+  world.Reset(kSeed, Difficulty::kEasy);
+  world.SaveState();
+  const oracle::Observation before = world.Observe();
+  const cv::Mat ids_before = world.LastFrame().ids.clone();
+  // The most visible object, pushed from behind (the oracle's convention: the tool starts
+  // at the cell centre, 6 px behind the footprint, and travels 56 px).
+  const sim::ObjectTruth* best = &before.truth.objects[0];
+  for (const auto& o : before.truth.objects)
+    if (o.visible_pixels > best->visible_pixels) best = &o;
+  const oracle::Footprint* foot = nullptr;
+  for (const auto& fp : before.footprints)
+    if (fp.id == best->id) foot = &fp;
+  ASSERT_NE(foot, nullptr);
+  bool moved = false;
+  for (int d = 0; d < 8 && !moved; ++d) {
+    const Eigen::Vector2d u = oracle::DirectionPx(d);
+    const Eigen::Vector2d start = foot->Centroid() - (foot->Support(u) + 6.0) * u;
+    oracle::PushAction a{int(std::lround((start.x() - 4) / 8)),
+                         int(std::lround((start.y() - 4) / 8)), d, false};
+    if (a.grid_x < 0 || a.grid_x > 27 || a.grid_y < 0 || a.grid_y > 27) continue;
+    const oracle::PushResult r = world.Push(a);
+    if (!r.accepted) {
+      EXPECT_FALSE(r.reason.empty());
+      continue;
+    }
+    moved = std::count(r.moved.begin(), r.moved.end(), best->id) > 0;
+    if (!moved) world.RestoreState();
+  }
+  ASSERT_TRUE(moved);
+  const oracle::Observation after = world.Observe();
+  const sim::ObjectTruth* o = after.truth.FindObject(best->id);
+  ASSERT_NE(o, nullptr);
+  EXPECT_GT((o->X_WO.translation() - best->X_WO.translation()).head<2>().norm(), 0.01);
+  ExpectFrameMatchesTruth(world.LastFrame().ids, after.truth);
+
+  world.RestoreState();
+  const oracle::Observation restored = world.Observe();
+  ExpectSameTruth(restored.truth, before.truth);
+  EXPECT_EQ(cv::countNonZero(world.LastFrame().ids != ids_before), 0);
+  // A stop is accepted and moves nothing.
+  const oracle::PushResult stop = world.Push({0, 0, 0, true});
+  EXPECT_TRUE(stop.accepted);
+  EXPECT_TRUE(stop.moved.empty());
+}
+
+TEST(SimEpisodeWorldTest, FactoryNamesTheBackends) {
+  const std::vector<std::string> categories = {
+      "book",     "bottle", "calculator", "can", "clock", "cup",      "eraser",      "key",
+      "keyboard", "mouse",  "notebook",   "pen", "phone", "scissors", "screwdriver", "wallet"};
+  EXPECT_EQ(MakeEpisodeWorld("sim", categories)->BackendName(), "sim");
+  EXPECT_EQ(MakeEpisodeWorld("toy-test", categories)->BackendName(), "toy-test");
+  EXPECT_THROW(MakeEpisodeWorld("toy", categories), std::invalid_argument);
+  EXPECT_THROW(MakeEpisodeWorld("sim", {"book"}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mqa::dataset
