@@ -122,6 +122,56 @@ Eigen::Vector2d PushPlanner::DirectionInWorld(int direction) const {
   return d_W.head<2>().normalized();
 }
 
+void PushPlanner::ScanDepth(const sim::DepthImage& depth, const Eigen::Vector2d& start_xy,
+                            double* footprint_top_m, double* bin_top_m) const {
+  // A pixel counts at most as high as its highest 4-neighbour, so single-pixel depth spikes
+  // do not lift the tool.
+  const double half = options_.bin_half_size_m;
+  const int w = depth.width, h = depth.height;
+  std::vector<double>& height = height_scratch_;
+  std::vector<Eigen::Vector2d>& xy = xy_scratch_;
+  height.assign(static_cast<size_t>(w) * h, -1.0);
+  xy.resize(height.size());
+  for (int vv = 0; vv < h; ++vv) {
+    for (int uu = 0; uu < w; ++uu) {
+      const float d = depth.at(uu, vv);
+      if (!std::isfinite(d) || d <= 0.0f) continue;
+      const Eigen::Vector3d p = camera_.Unproject(uu, vv, d);
+      const size_t i = static_cast<size_t>(vv) * w + uu;
+      height[i] = p.z();
+      xy[i] = p.head<2>();
+    }
+  }
+  const double r = options_.tool_radius_m + 0.002;
+  const double wall_in = half - 0.005;  // the camera sees the walls' inner faces near half
+  double footprint_top = 0.0;           // the floor; the start pixel itself is in the footprint
+  double bin_top = 0.0;
+  for (int vv = 1; vv + 1 < h; ++vv) {
+    for (int uu = 1; uu + 1 < w; ++uu) {
+      const size_t i = static_cast<size_t>(vv) * w + uu;
+      if (height[i] < -0.5) continue;
+      if (std::abs(xy[i].x()) > wall_in || std::abs(xy[i].y()) > wall_in) continue;
+      const double nb = std::max({height[i - 1], height[i + 1], height[i - w], height[i + w]});
+      const double z = std::min(height[i], nb);
+      bin_top = std::max(bin_top, z);
+      if ((xy[i] - start_xy).squaredNorm() <= r * r) footprint_top = std::max(footprint_top, z);
+    }
+  }
+  *footprint_top_m = footprint_top;
+  *bin_top_m = bin_top;
+}
+
+double PushPlanner::CalcObjectTop(const sim::DepthImage& depth) const {
+  if (depth.width != camera_.width() || depth.height != camera_.height() ||
+      depth.data.size() != static_cast<size_t>(depth.width) * depth.height) {
+    throw std::invalid_argument(
+        "PushPlanner::CalcObjectTop: depth image size differs from the camera's");
+  }
+  double footprint_top = 0.0, bin_top = 0.0;
+  ScanDepth(depth, Eigen::Vector2d(1e9, 1e9), &footprint_top, &bin_top);
+  return bin_top;
+}
+
 PushPlan PushPlanner::Plan(const PushCommand& command, const sim::DepthImage& depth) const {
   PushPlan plan;
   std::string reason;
@@ -166,38 +216,8 @@ PushPlan PushPlanner::Plan(const PushCommand& command, const sim::DepthImage& de
   const Eigen::Vector2d start_xy = p_surface->head<2>().cwiseMax(-lim).cwiseMin(lim);
 
   // Highest surface under the tool's footprint, and over the whole bin (for the transit).
-  // A pixel counts at most as high as its highest 4-neighbour, so single-pixel depth spikes
-  // do not lift the tool.
-  const int w = depth.width, h = depth.height;
-  std::vector<double>& height = height_scratch_;
-  std::vector<Eigen::Vector2d>& xy = xy_scratch_;
-  height.assign(static_cast<size_t>(w) * h, -1.0);
-  xy.resize(height.size());
-  for (int vv = 0; vv < h; ++vv) {
-    for (int uu = 0; uu < w; ++uu) {
-      const float d = depth.at(uu, vv);
-      if (!std::isfinite(d) || d <= 0.0f) continue;
-      const Eigen::Vector3d p = camera_.Unproject(uu, vv, d);
-      const size_t i = static_cast<size_t>(vv) * w + uu;
-      height[i] = p.z();
-      xy[i] = p.head<2>();
-    }
-  }
-  const double r = options_.tool_radius_m + 0.002;
-  const double wall_in = half - 0.005;  // the camera sees the walls' inner faces near half
-  double footprint_top = 0.0;           // the floor; the start pixel itself is in the footprint
-  double bin_top = 0.0;
-  for (int vv = 1; vv + 1 < h; ++vv) {
-    for (int uu = 1; uu + 1 < w; ++uu) {
-      const size_t i = static_cast<size_t>(vv) * w + uu;
-      if (height[i] < -0.5) continue;
-      if (std::abs(xy[i].x()) > wall_in || std::abs(xy[i].y()) > wall_in) continue;
-      const double nb = std::max({height[i - 1], height[i + 1], height[i - w], height[i + w]});
-      const double z = std::min(height[i], nb);
-      bin_top = std::max(bin_top, z);
-      if ((xy[i] - start_xy).squaredNorm() <= r * r) footprint_top = std::max(footprint_top, z);
-    }
-  }
+  double footprint_top = 0.0, bin_top = 0.0;
+  ScanDepth(depth, start_xy, &footprint_top, &bin_top);
   const double tip_z =
       std::max(footprint_top + options_.tip_clearance_m, options_.floor_clearance_m);
   plan.transit_height_m =

@@ -115,6 +115,11 @@ class PushPlanner {
   // Not thread safe (reuses scratch buffers); use one planner per thread.
   PushPlan Plan(const PushCommand& command, const sim::DepthImage& depth) const;
 
+  // Highest surface over the bin floor seen in the depth image (m, >= 0), ignoring
+  // single-pixel spikes and the walls: the sim node trims a received trajectory's tool path
+  // above this (ToolPathBelow). Throws std::invalid_argument for a wrong-sized image.
+  double CalcObjectTop(const sim::DepthImage& depth) const;
+
   // The cell's pixel, and validation of the command alone (code kNone when valid).
   Eigen::Vector2i CellPixel(int grid_x, int grid_y) const;
   RejectCode Validate(const PushCommand& command, std::string* reason) const;
@@ -132,6 +137,8 @@ class PushPlanner {
   Kinematics kinematics_;
   sim::CameraModel camera_;
   PushPlannerOptions options_;
+  void ScanDepth(const sim::DepthImage& depth, const Eigen::Vector2d& start_xy,
+                 double* footprint_top_m, double* bin_top_m) const;
   Eigen::VectorXd q_home_;
   double push_length_m_ = 0.0;
   // Per-plan scratch (heights and floor coordinates of every pixel): Plan is not thread safe.

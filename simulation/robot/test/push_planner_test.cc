@@ -247,6 +247,10 @@ TEST(PushPlannerSpikeTest, SinglePixelDepthSpikesAreIgnored) {
   EXPECT_NEAR(plan.p_WT_start.z(), 0.005, 1e-9);
   EXPECT_NEAR(plan.object_top_m, 0.0, 1e-9);
   EXPECT_NEAR(plan.transit_height_m, planner.options().transit_height_m, 1e-9);
+  EXPECT_NEAR(planner.CalcObjectTop(depth), 0.0, 1e-9);
+  AddBox(&depth, 0.1, 0.15, 0.1, 0.15, 0.07);
+  EXPECT_NEAR(planner.CalcObjectTop(depth), 0.07, 1e-6);
+  EXPECT_THROW(planner.CalcObjectTop(sim::DepthImage(10, 10, 1.0f)), std::invalid_argument);
 }
 
 }  // namespace

@@ -191,5 +191,24 @@ TEST(UrDriverCoreTest, RejectsBadActionsWithReasons) {
   EXPECT_EQ(ParseBackend("urscript"), Backend::kUrScript);
 }
 
+TEST(UrDriverCoreTest, UnreachablePointsAreRejectedWithReasons) {
+  // The same arm 0.85 m behind the bin centre cannot reach the far side.
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0, -0.85, 0);
+  robot::PushPlannerOptions po;
+  po.p_WT_home = Eigen::Vector3d(0, -0.68, 0.45);
+  UrDriverCore core(
+      robot::PushPlanner(
+          robot::Kinematics(robot::ArmModel::FromUrdfFile(robot::DefaultUr5UrdfPath()), X_WB),
+          sim::CameraModel::DefaultTopDown(), po),
+      UrDriverOptions{});
+  const DriverResponse r = core.Handle({"e", 0, 9, 14, 3, 6, false}, Floor());
+  EXPECT_FALSE(r.result.accepted);
+  EXPECT_EQ(r.result.reject_code, static_cast<uint8_t>(robot::RejectCode::kUnreachable));
+  EXPECT_NE(r.result.reason.find("not reached"), std::string::npos) << r.result.reason;
+  EXPECT_FALSE(r.trajectory.has_value());
+  EXPECT_FALSE(core.busy());
+}
+
 }  // namespace
 }  // namespace mqa::ur_driver
