@@ -9,11 +9,13 @@ mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
   DEPS mqa_typed_echo mqa_cli_args mqa_signals)
 mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
   DEPS mqa_dds mqa_wire_format mqa_cli_args)
+mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_command.h
+  DEPS mqa_dds mqa_wire_format mqa_cli_args)
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
   DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json)
 
 mqa_cc_binary(NAME mqa SRCS main.cc
-  DEPS mqa_topic_command mqa_ask_command mqa_bench_dds_command)
+  DEPS mqa_topic_command mqa_ask_command mqa_episode_command mqa_bench_dds_command)
 foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUSH
              bench_sim:MQA_HAVE_BENCH_SIM dataset:MQA_HAVE_DATASET)
   string(REPLACE ":" ";" pair ${pair})

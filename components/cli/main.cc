@@ -2,6 +2,7 @@
 //   mqa topic list|echo|hz ...   inspect the DDS topics
 //   mqa ask "QUESTION"           ask the QA service and print the answer
 //   mqa graph                    print the latest scene graph (JSON or DOT)
+//   mqa reset / mqa push         drive the simulation and the robot by hand
 //   mqa launch FILE              start the components of a launch file
 //   mqa bench dds|sim            benchmarks
 //   mqa sim snapshot|push        simulation pictures
@@ -16,6 +17,7 @@
 
 #include "components/cli/ask_command.h"
 #include "components/cli/bench_dds_command.h"
+#include "components/cli/episode_command.h"
 #include "components/cli/topic_command.h"
 #ifdef MQA_HAVE_LAUNCH
 #include "components/launch/launch_command.h"
@@ -41,13 +43,15 @@ void Usage() {
       "  topic list|echo TOPIC|hz TOPIC   inspect DDS topics\n"
       "  ask \"QUESTION\" [--timeout S]      ask the QA service\n"
       "  graph [--format json|dot]         latest scene graph\n"
+      "  reset [--seed N] [--difficulty D]  new scene in the simulation\n"
+      "  push GX GY DIR | --stop           one push through the robot driver\n"
       "  launch FILE                       start components from a launch file\n"
       "  bench dds|sim [--quick] [--json]  benchmarks\n"
       "  sim snapshot|push ...             simulation pictures\n"
       "  dataset generate|stats|show ...   datasets\n");
 }
 
-int NotBuilt(const std::string& what) {
+[[maybe_unused]] int NotBuilt(const std::string& what) {
   std::fprintf(stderr, "mqa %s: not part of this build\n", what.c_str());
   return 2;
 }
@@ -62,6 +66,8 @@ int Dispatch(const std::vector<std::string>& args) {
   if (cmd == "topic") return mqa::cli::RunTopicCommand(rest);
   if (cmd == "ask") return mqa::cli::RunAskCommand(rest);
   if (cmd == "graph") return mqa::cli::RunGraphCommand(rest);
+  if (cmd == "reset") return mqa::cli::RunResetCommand(rest);
+  if (cmd == "push") return mqa::cli::RunDdsPushCommand(rest);
   if (cmd == "launch") {
 #ifdef MQA_HAVE_LAUNCH
     return mqa::cli::RunLaunchCommand(rest);
