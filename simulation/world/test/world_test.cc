@@ -152,6 +152,19 @@ TEST(WorldTest, DisplaceObjectResettles) {
   EXPECT_THROW(world.DisplaceObject(999, X), std::invalid_argument);
 }
 
+TEST(WorldTest, RemovingTheSupportOfAStackWakesWhatLayOnIt) {
+  World world;
+  world.ResetWith({Box(1, 0.05, 0.05, 0.02, 0.2), Box(2, 0.04, 0.04, 0.015, 0.1),
+                   Box(3, 0.03, 0.03, 0.02, 0.1)},
+                  {At(0, 0, 0.021), At(0, 0, 0.056), At(-0.17, 0.17, 0.021)}, true);
+  ASSERT_GT(world.CalcPoses()[1].translation().z(), 0.045);  // 2 on 1
+  const Eigen::Isometry3d far = world.CalcPoses()[2];
+  const ResetStats r = world.DisplaceObject(1, At(0.17, 0.17, 0.021));
+  EXPECT_TRUE(r.settled);
+  EXPECT_NEAR(world.CalcPoses()[1].translation().z(), 0.015, 0.003);  // fell to the floor
+  EXPECT_EQ(world.CalcPoses()[2].matrix(), far.matrix());             // never woken
+}
+
 TEST(WorldTest, BadInputThrowsWithAClearMessage) {
   World world;
   Eigen::Isometry3d bad = At(0, 0, 0.1);
