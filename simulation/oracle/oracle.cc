@@ -46,6 +46,8 @@ std::optional<PlannedPush> BestPush(const Observation& now, int target, int occl
     PlannedPush p;
     p.action = {CellOf(start.x()), CellOf(start.y()), d, false};
     const Eigen::Vector2d cell(kCellPx * p.action.grid_x + 4.0, kCellPx * p.action.grid_y + 4.0);
+    // The planner (and ToyWorld) refuse a start whose point lies outside the bin floor.
+    if (cell.minCoeff() < BinLoPx() || cell.maxCoeff() > BinHiPx()) continue;
     // Distance the occluder travels once the tool's rim reaches it.
     const double gap = (occ->Centroid() - cell).dot(u) - occ->Support(u) - kToolRadiusPx;
     const double travel = std::max(0.0, kPushPx - std::max(0.0, gap));

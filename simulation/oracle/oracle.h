@@ -14,12 +14,13 @@
 // approach gap (cell centre to footprint edge, less the tool rod's 0.01 m radius; the
 // robot's planner starts the rod's axis over the cell centre and moves it 56 px = 0.15 m
 // at the bin floor), leaves the target and lands in free space inside the bin:
-// score = 10 * overlap(target) + overlap(other objects) + 5 * area outside the
-// bin + 200 if the tool would come down on an object; lowest score wins (ties:
-// lower direction). After each push the outcome is checked; a push that was
-// refused or did not move the occluder (moved less than 4 px) is never tried
-// again and the oracle re-plans. It stops when answerable, when no push can
-// help, or after max_steps pushes; the action list always ends with a stop.
+// start cells whose centre lies outside the bin floor are never proposed (the planner
+// refuses them: out of bin); score = 10 * overlap(target) + overlap(other objects) + 5 * area
+// outside the bin + 200 if the tool would come down on an object; lowest score wins (ties: lower
+// direction). After each push the outcome is checked; a push that was refused or did not move the
+// occluder (moved less than 4 px) is never tried again and the oracle re-plans. It stops when
+// answerable, when no push can help, or after max_steps pushes; the action list always ends with a
+// stop.
 
 #include <functional>
 #include <optional>
