@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -32,6 +33,24 @@ TEST(SnapshotCommandTest, WritesTheFiles) {
   int visible = 0;
   for (const auto& o : json["objects"]) visible += o["visible_pixels"].get<int>() > 0;
   EXPECT_GE(visible, 6);
+  // The scene is the World's, settled by physics, and scene.json holds the same objects.
+  EXPECT_EQ(json["scene_source"], "world");
+  EXPECT_TRUE(json["settled"].get<bool>());
+  std::ifstream scene_in(dir + "/scene.json");
+  const nlohmann::json scene = nlohmann::json::parse(scene_in);
+  EXPECT_EQ(scene["format"], "mqa.scene/1");
+  ASSERT_EQ(scene["objects"].size(), json["objects"].size());
+  for (size_t k = 0; k < json["objects"].size(); ++k) {
+    EXPECT_EQ(scene["objects"][k]["id"], json["objects"][k]["id"]);
+    EXPECT_EQ(scene["objects"][k]["category"], json["objects"][k]["category"]);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(scene["objects"][k]["X_WO"]["p"][i].get<double>(),
+                  json["objects"][k]["X_WO"]["p"][i].get<double>(), 1e-9);
+    }
+    // Settled objects lie inside the bin.
+    EXPECT_LE(std::abs(json["objects"][k]["X_WO"]["p"][0].get<double>()), 0.25);
+    EXPECT_LE(std::abs(json["objects"][k]["X_WO"]["p"][1].get<double>()), 0.25);
+  }
   std::filesystem::remove_all(dir);
 }
 
