@@ -2,15 +2,16 @@
 # linked when their library exists in this build (see CONTRIBUTING.md).
 
 mqa_cc_library(NAME mqa_cli_args SRCS cli_args.cc HDRS cli_args.h)
+mqa_cc_library(NAME mqa_mailbox HDRS mailbox.h DEPS Threads::Threads)
 mqa_cc_library(NAME mqa_wire_format SRCS wire_format.cc HDRS wire_format.h
   DEPS mqa_idl nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_typed_echo SRCS typed_echo.cc HDRS typed_echo.h DEPS mqa_dds mqa_wire_format)
 mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
   DEPS mqa_typed_echo mqa_cli_args mqa_signals)
 mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli_args)
+  DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
 mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli_args)
+  DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
   DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json)
 

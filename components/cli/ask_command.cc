@@ -2,14 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "components/cli/cli_args.h"
+#include "components/cli/mailbox.h"
 #include "components/cli/wire_format.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
@@ -50,18 +50,13 @@ int RunAskCommand(const std::vector<std::string>& raw) {
   question.max_steps(static_cast<uint32_t>(args.GetInt("--max-steps", 5, 0, 100)));
 
   // Listen for our answer before asking, so it cannot be missed.
-  std::mutex m;
-  std::condition_variable cv;
-  std::optional<mqa::msg::Answer> answer;
+  Mailbox<mqa::msg::Answer> mailbox;
   dds::ParticipantOptions o;
   o.name = "mqa-ask";
   dds::Participant participant(o);
   dds::Subscriber<mqa::msg::AnswerPubSubType> sub(
       participant, dds::topics::kAnswer, [&](const mqa::msg::Answer& a, const dds::ReceiveInfo&) {
-        if (a.question_id() != question.question_id()) return;
-        std::lock_guard<std::mutex> lock(m);
-        answer = a;
-        cv.notify_all();
+        if (a.question_id() == question.question_id()) mailbox.Put(a);
       });
   dds::Publisher<mqa::msg::QuestionPubSubType> pub(participant, dds::topics::kQuestion);
 
@@ -75,8 +70,10 @@ int RunAskCommand(const std::vector<std::string>& raw) {
     return 3;
   }
   pub.Publish(question);
-  std::unique_lock<std::mutex> lock(m);
-  if (!cv.wait_until(lock, deadline, [&] { return answer.has_value(); })) {
+  const double left_s =
+      std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+  const std::optional<mqa::msg::Answer> answer = mailbox.WaitFor(std::max(0.0, left_s));
+  if (!answer) {
     std::fprintf(stderr,
                  "mqa ask: no answer to %s within %.1f s (the QA service is matched but "
                  "did not answer)\n",
@@ -107,23 +104,16 @@ int RunGraphCommand(const std::vector<std::string>& raw) {
     throw std::invalid_argument("--format: expected json or dot, got '" + format + "'");
   }
   const double timeout_s = args.GetDouble("--timeout", 5.0, 0.0, 86400.0);
-  std::mutex m;
-  std::condition_variable cv;
-  std::optional<mqa::msg::SceneGraph> graph;
+  Mailbox<mqa::msg::SceneGraph> mailbox;
   dds::ParticipantOptions o;
   o.name = "mqa-graph";
   dds::Participant participant(o);
   // Transient local: the latest graph arrives as soon as we match the store.
   dds::Subscriber<mqa::msg::SceneGraphPubSubType> sub(
       participant, dds::topics::kSceneGraph,
-      [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) {
-        std::lock_guard<std::mutex> lock(m);
-        graph = g;
-        cv.notify_all();
-      });
-  std::unique_lock<std::mutex> lock(m);
-  if (!cv.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                   [&] { return graph.has_value(); })) {
+      [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) { mailbox.Put(g); });
+  const std::optional<mqa::msg::SceneGraph> graph = mailbox.WaitFor(timeout_s);
+  if (!graph) {
     std::fprintf(stderr, "mqa graph: no scene graph on %s within %.1f s (%d publishers)\n",
                  std::string(dds::topics::kSceneGraph).c_str(), timeout_s,
                  sub.matched_publishers());

@@ -3,13 +3,12 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "components/cli/cli_args.h"
+#include "components/cli/mailbox.h"
 #include "components/cli/wire_format.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
@@ -60,18 +59,13 @@ int RunResetCommand(const std::vector<std::string>& raw) {
   control.seed(static_cast<uint64_t>(args.GetInt("--seed", 1, 0, INT64_MAX)));
   control.difficulty(difficulty == "hard" ? mqa::msg::DIFFICULTY_HARD : mqa::msg::DIFFICULTY_EASY);
 
-  std::mutex m;
-  std::condition_variable cv;
-  std::optional<mqa::msg::SimStatus> done;
+  Mailbox<mqa::msg::SimStatus> mailbox;
   dds::Participant participant(dds::ParticipantOptions::Named("mqa-reset"));
   dds::Subscriber<mqa::msg::SimStatusPubSubType> sub(
       participant, dds::topics::kSimStatus,
       [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) {
         if (s.episode_id() != control.episode_id()) return;
-        if (s.state() != mqa::msg::SIM_SETTLED && s.state() != mqa::msg::SIM_ERROR) return;
-        std::lock_guard<std::mutex> lock(m);
-        done = s;
-        cv.notify_all();
+        if (s.state() == mqa::msg::SIM_SETTLED || s.state() == mqa::msg::SIM_ERROR) mailbox.Put(s);
       });
   dds::Publisher<mqa::msg::EpisodeControlPubSubType> pub(participant, dds::topics::kEpisodeControl);
   if (!pub.WaitForSubscribers(1, timeout_s)) {
@@ -80,9 +74,8 @@ int RunResetCommand(const std::vector<std::string>& raw) {
     return 3;
   }
   pub.Publish(control);
-  std::unique_lock<std::mutex> lock(m);
-  if (!cv.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                   [&] { return done.has_value(); })) {
+  const std::optional<mqa::msg::SimStatus> done = mailbox.WaitFor(timeout_s);
+  if (!done) {
     std::fprintf(stderr, "mqa reset: the simulation did not settle within %.1f s\n", timeout_s);
     return 3;
   }
@@ -110,17 +103,12 @@ int RunDdsPushCommand(const std::vector<std::string>& raw) {
   }
   const double timeout_s = args.GetDouble("--timeout", 120.0, 0.0, 86400.0);
 
-  std::mutex m;
-  std::condition_variable cv;
-  std::optional<mqa::msg::ActionResult> result;
+  Mailbox<mqa::msg::ActionResult> mailbox;
   dds::Participant participant(dds::ParticipantOptions::Named("mqa-push"));
   dds::Subscriber<mqa::msg::ActionResultPubSubType> sub(
       participant, dds::topics::kActionResult,
       [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) {
-        if (r.action_id() != action.action_id()) return;
-        std::lock_guard<std::mutex> lock(m);
-        result = r;
-        cv.notify_all();
+        if (r.action_id() == action.action_id()) mailbox.Put(r);
       });
   dds::Publisher<mqa::msg::PushActionPubSubType> pub(participant, dds::topics::kPushAction);
   if (!pub.WaitForSubscribers(1, timeout_s)) {
@@ -129,9 +117,8 @@ int RunDdsPushCommand(const std::vector<std::string>& raw) {
     return 3;
   }
   pub.Publish(action);
-  std::unique_lock<std::mutex> lock(m);
-  if (!cv.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                   [&] { return result.has_value(); })) {
+  const std::optional<mqa::msg::ActionResult> result = mailbox.WaitFor(timeout_s);
+  if (!result) {
     std::fprintf(stderr, "mqa push: no result within %.1f s\n", timeout_s);
     return 3;
   }

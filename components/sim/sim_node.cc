@@ -15,9 +15,7 @@ constexpr const char* kCameraFrame = "camera_color_optical_frame";
 
 SimNodeOptions SimNodeOptions::Load(ConfigReader& config, const ComponentArgs& args) {
   SimNodeOptions o;
-  ConfigReader dds_section = config.Child("dds");
-  o.node = NodeOptions::Load(dds_section, "sim");
-  if (args.domain_id >= 0) o.node.dds.domain_id = args.domain_id;
+  o.node = NodeOptions::LoadComponent(config, args.domain_id, "sim");
   ConfigReader sim = config.Child("sim");
   o.core.world.catalogue_path = sim.GetString("catalogue", "");
   o.core.urdf_path = sim.GetString("urdf", "");

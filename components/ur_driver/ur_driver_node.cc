@@ -11,9 +11,7 @@ namespace mqa::ur_driver {
 
 UrDriverNodeOptions UrDriverNodeOptions::Load(ConfigReader& config, const ComponentArgs& args) {
   UrDriverNodeOptions o;
-  ConfigReader dds_section = config.Child("dds");
-  o.node = NodeOptions::Load(dds_section, "ur_driver");
-  if (args.domain_id >= 0) o.node.dds.domain_id = args.domain_id;
+  o.node = NodeOptions::LoadComponent(config, args.domain_id, "ur_driver");
   ConfigReader d = config.Child("driver");
   o.driver.backend = ParseBackend(d.GetChoice("backend", {"sim", "urscript"}, "sim"));
   o.driver.robot_host = d.GetString("robot_host", o.driver.robot_host);

@@ -22,7 +22,7 @@ class Publisher {
   // The profile defaults to the topic table's (topics.h); an explicit profile is
   // for topics outside the table (tests, benchmarks).
   Publisher(Participant& participant, std::string_view topic_name)
-      : Publisher(participant, topic_name, ProfileOf(topic_name)) {}
+      : Publisher(participant, topic_name, ProfileOfTopic(topic_name)) {}
   Publisher(Participant& participant, std::string_view topic_name, QosProfile profile)
       : participant_(participant) {
     eprosima::fastdds::dds::Topic& topic = participant.FindOrCreateTopic(
@@ -46,27 +46,12 @@ class Publisher {
 
   // Blocks until at least `count` readers matched, or `timeout_s` elapses.
   bool WaitForSubscribers(int count, double timeout_s) const {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (listener_.matched.load() < count) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return WaitUntil([&] { return listener_.matched.load() >= count; }, timeout_s);
   }
 
   eprosima::fastdds::dds::DataWriter& writer() { return *writer_; }
 
  private:
-  static QosProfile ProfileOf(std::string_view topic_name) {
-    const TopicInfo* info = FindTopic(topic_name);
-    if (info == nullptr) {
-      throw std::invalid_argument("dds: '" + std::string(topic_name) +
-                                  "' is not in the topic table; pass a QoS profile");
-    }
-    return info->qos;
-  }
-
   struct Listener : eprosima::fastdds::dds::DataWriterListener {
     void on_publication_matched(
         eprosima::fastdds::dds::DataWriter*,

@@ -31,7 +31,7 @@ class Subscriber {
   using Callback = std::function<void(const Message&, const ReceiveInfo&)>;
 
   Subscriber(Participant& participant, std::string_view topic_name, Callback callback)
-      : Subscriber(participant, topic_name, ProfileOf(topic_name), std::move(callback)) {}
+      : Subscriber(participant, topic_name, ProfileOfTopic(topic_name), std::move(callback)) {}
   Subscriber(Participant& participant, std::string_view topic_name, QosProfile profile,
              Callback callback)
       : participant_(participant), listener_(std::move(callback)) {
@@ -58,25 +58,10 @@ class Subscriber {
   uint64_t errors() const { return listener_.errors.load(); }
 
   bool WaitForPublishers(int count, double timeout_s) const {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (listener_.matched.load() < count) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return WaitUntil([&] { return listener_.matched.load() >= count; }, timeout_s);
   }
 
  private:
-  static QosProfile ProfileOf(std::string_view topic_name) {
-    const TopicInfo* info = FindTopic(topic_name);
-    if (info == nullptr) {
-      throw std::invalid_argument("dds: '" + std::string(topic_name) +
-                                  "' is not in the topic table; pass a QoS profile");
-    }
-    return info->qos;
-  }
-
   struct Listener : eprosima::fastdds::dds::DataReaderListener {
     explicit Listener(Callback cb) : callback(std::move(cb)) {}
 

@@ -1,5 +1,8 @@
 #include "components/common/dds/topics.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace mqa::dds {
 
 const TopicInfo* FindTopic(std::string_view name) {
@@ -12,6 +15,15 @@ const TopicInfo* FindTopic(std::string_view name) {
     if (wire == name) return &topic;
   }
   return nullptr;
+}
+
+QosProfile ProfileOfTopic(std::string_view name) {
+  const TopicInfo* info = FindTopic(name);
+  if (info == nullptr) {
+    throw std::invalid_argument("dds: '" + std::string(name) +
+                                "' is not in the topic table; pass a QoS profile");
+  }
+  return info->qos;
 }
 
 }  // namespace mqa::dds

@@ -5,7 +5,9 @@
 // profile (components/common/dds/qos_profiles.h) both ends must use.
 
 #include <array>
+#include <chrono>
 #include <string_view>
+#include <thread>
 
 namespace mqa::dds {
 
@@ -79,5 +81,23 @@ inline constexpr std::array<TopicInfo, 17> kTopics{{
 // nullptr when `name` is not an mqa topic. Accepts the name with or without `rt/`
 // and with a leading '/' (ROS style): "/mqa/question" finds rt/mqa/question.
 const TopicInfo* FindTopic(std::string_view name);
+
+// The QoS profile of a topic in the table; throws std::invalid_argument for a
+// topic outside it (pass a profile explicitly there).
+QosProfile ProfileOfTopic(std::string_view name);
+
+// Polls `done` every 5 ms until it holds or `timeout_s` passes; returns done().
+template <class Predicate>
+bool WaitUntil(Predicate done, double timeout_s);
+
+template <class Predicate>
+bool WaitUntil(Predicate done, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return done();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
 
 }  // namespace mqa::dds

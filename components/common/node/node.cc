@@ -21,6 +21,14 @@ NodeOptions NodeOptions::Load(ConfigReader& dds_section, const std::string& comp
   return o;
 }
 
+NodeOptions NodeOptions::LoadComponent(ConfigReader& config, int domain_id_override,
+                                       const std::string& component_name) {
+  ConfigReader dds_section = config.Child("dds");
+  NodeOptions o = Load(dds_section, component_name);
+  if (domain_id_override >= 0) o.dds.domain_id = domain_id_override;
+  return o;
+}
+
 mqa::msg::ComponentHealth ToWire(const HealthReport& report) {
   mqa::msg::ComponentHealth h;
   h.stamp(dds::WireNow());

@@ -29,6 +29,9 @@ struct NodeOptions {
   // Reads the `dds:` section of a component config: domain_id, transport,
   // discovery_server, profiles_xml, lease_duration_s, health_period_s.
   static NodeOptions Load(ConfigReader& dds_section, const std::string& component_name);
+  // The `dds:` section of a component config, with --domain-id (when given) on top.
+  static NodeOptions LoadComponent(ConfigReader& config, int domain_id_override,
+                                   const std::string& component_name);
 };
 
 class Node {
