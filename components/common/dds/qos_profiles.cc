@@ -67,9 +67,11 @@ void ApplyProfile(QosProfile profile, Qos& qos) {
 fdds::DataWriterQos BuiltinWriterQos(QosProfile profile) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   ApplyProfile(profile, qos);
-  // Large samples (images) are sent asynchronously so write() never blocks on
-  // fragmentation; the SHM and 4 MB UDP buffers carry them.
-  qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+  // Synchronous: write() hands the sample to the transport in the caller's
+  // thread. Asynchronous publishing added a thread hop of 0.3-4 ms per sample
+  // here and, best effort, dropped samples it had not sent before the history
+  // (keep last 5) wrapped. The SHM segment and 4 MB UDP buffers take an image.
+  qos.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
   // Our types have strings and sequences (not plain), so data-sharing cannot apply;
   // turning it off explicitly avoids the AUTO probing.
   qos.data_sharing().off();
