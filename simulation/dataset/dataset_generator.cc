@@ -84,6 +84,7 @@ void WriteEpisode(const std::string& out_dir, const GenerateConfig& c, int scene
       a["reason"] = st.result.reason;
       a["moved"] = st.result.moved;
       a["occluder_moved"] = st.occluder_moved;
+      a["trials"] = st.trials;
     }
     actions.push_back(a);
   }

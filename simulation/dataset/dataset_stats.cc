@@ -76,12 +76,21 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
   std::map<std::string, std::vector<int>> steps;
   std::vector<int> all_steps;
   int answerable = 0;
+  int pushes_total = 0, pushes_moved = 0, pushes_refused = 0;
+  std::map<std::string, int> needing_push;  // episodes with >= 1 push, per type
   for (const json& e : l.episodes) {
+    for (const json& a : e.at("actions")) {
+      if (a.value("stop", false)) continue;
+      ++pushes_total;
+      pushes_moved += a.value("occluder_moved", false);
+      pushes_refused += !a.value("accepted", true);
+    }
     const std::string type = e.at("question").at("type").get<std::string>();
     ++types[type];
     ++answers[type][e.at("question").at("answer").get<std::string>()];
     const int pushes = e.at("oracle").at("pushes").get<int>();
     steps[type].push_back(pushes);
+    if (pushes > 0) ++needing_push[type];
     all_steps.push_back(pushes);
     answerable += e.at("oracle").at("answerable").get<bool>();
   }
@@ -92,6 +101,9 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
   json st = {{"all", Steps(all_steps)}};
   for (const auto& [t, v] : steps) st[t] = Steps(v);
   s["oracle_pushes"] = st;
+  s["oracle_push_outcomes"] = {
+      {"pushes", pushes_total}, {"occluder_moved", pushes_moved}, {"refused", pushes_refused}};
+  s["episodes_with_pushes"] = needing_push;
   std::map<int, int> objects;
   std::vector<int> bins(10, 0);
   for (const json& sc : l.scenes) {
@@ -171,6 +183,8 @@ std::string FormatStats(const json& s) {
         << " (n=" << v["n"] << ")\n";
   }
   out << "oracle answerable: " << s["oracle_answerable_fraction"] << "\n";
+  out << "oracle push outcomes: " << s["oracle_push_outcomes"].dump() << "\n";
+  out << "episodes with pushes: " << s["episodes_with_pushes"].dump() << "\n";
   if (s.contains("blind_baseline")) out << "blind baseline: " << s["blind_baseline"].dump() << "\n";
   return out.str();
 }

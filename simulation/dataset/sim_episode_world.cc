@@ -25,6 +25,7 @@ void SimEpisodeWorld::Reset(uint64_t seed, Difficulty difficulty) {
       seed, difficulty == Difficulty::kEasy ? sim::Difficulty::kEasy : sim::Difficulty::kHard);
   pusher_->SyncScene();
   has_saved_ = false;
+  has_checkpoint_ = false;
 }
 
 void SimEpisodeWorld::SaveState() {
@@ -35,6 +36,16 @@ void SimEpisodeWorld::SaveState() {
 void SimEpisodeWorld::RestoreState() {
   if (!has_saved_) throw std::logic_error("SimEpisodeWorld::RestoreState before SaveState");
   world_->RestoreState(saved_);
+}
+
+void SimEpisodeWorld::Checkpoint() {
+  checkpoint_ = world_->SaveState();
+  has_checkpoint_ = true;
+}
+
+void SimEpisodeWorld::Rollback() {
+  if (!has_checkpoint_) throw std::logic_error("SimEpisodeWorld::Rollback before Checkpoint");
+  world_->RestoreState(checkpoint_);
 }
 
 oracle::Observation SimEpisodeWorld::Observe() {

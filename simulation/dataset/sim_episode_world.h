@@ -5,6 +5,8 @@
 //                by Simbody physics once per scene; the renderer gets the scene's objects.
 //   Save/Restore sim::World::SaveState / RestoreState: every question of a scene starts from
 //                the same settled state.
+//   Checkpoint/  the same in a second slot: the oracle tries candidate pushes from the state
+//   Rollback     of a step and keeps the best (oracle.h).
 //   Observe      sim::Renderer (RGB, metric depth, instance ids, silhouettes) and
 //                sim::GroundTruthCalculator (visibility, occluders, 3-D relations); the
 //                oracle's footprints are oracle::FootprintOf of each object's box and pose.
@@ -44,6 +46,9 @@ class SimEpisodeWorld : public EpisodeWorld {
   void Reset(uint64_t seed, Difficulty difficulty) override;
   void SaveState() override;
   void RestoreState() override;
+  bool CanCheckpoint() const override { return true; }
+  void Checkpoint() override;
+  void Rollback() override;
   oracle::Observation Observe() override;
   oracle::PushResult Push(const oracle::PushAction& action) override;
   const Frame& LastFrame() const override { return frame_; }
@@ -61,6 +66,8 @@ class SimEpisodeWorld : public EpisodeWorld {
   sim::GroundTruthCalculator calculator_;
   sim::WorldState saved_;
   bool has_saved_ = false;
+  sim::WorldState checkpoint_;
+  bool has_checkpoint_ = false;
   sim::ResetStats last_reset_;
   robot::PushOutcome last_push_;
   sim::RenderedFrame rendered_;

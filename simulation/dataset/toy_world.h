@@ -35,6 +35,9 @@ class ToyWorld : public EpisodeWorld {
   void Reset(uint64_t seed, Difficulty difficulty) override;
   void SaveState() override { saved_ = objects_; }
   void RestoreState() override { objects_ = saved_; }
+  bool CanCheckpoint() const override { return true; }
+  void Checkpoint() override { checkpoint_ = objects_; }
+  void Rollback() override { objects_ = checkpoint_; }
   oracle::Observation Observe() override;
   oracle::PushResult Push(const oracle::PushAction& action) override;
   const Frame& LastFrame() const override { return frame_; }
@@ -47,7 +50,7 @@ class ToyWorld : public EpisodeWorld {
 
  private:
   std::vector<std::string> categories_;
-  std::vector<ToyObject> objects_, saved_;
+  std::vector<ToyObject> objects_, saved_, checkpoint_;
   Frame frame_;
 };
 

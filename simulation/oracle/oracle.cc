@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace mqa::oracle {
 namespace {
@@ -32,76 +33,131 @@ int CellOf(double px) {
   return std::clamp(static_cast<int>(std::lround((px - 4.0) / kCellPx)), 0, kGridCells - 1);
 }
 
-// Best push of `occluder` off `target`.
-std::optional<PlannedPush> BestPush(const Observation& now, int target, int occluder,
-                                    const std::set<std::pair<int, int>>& failed) {
+// Geometric pushes of `occluder` off `target`, appended to `out`: every direction, start
+// offsets beside the occluder (gap along the stroke, offset across it).
+void PushesOf(const Observation& now, int target, int occluder,
+              const std::set<std::pair<int, int>>& failed, std::vector<PlannedPush>* out) {
   const Footprint* occ = FindFootprint(now, occluder);
   const Footprint* tgt = FindFootprint(now, target);
-  if (occ == nullptr || occ->polygon.size() < 3) return std::nullopt;
-  std::optional<PlannedPush> best;
+  if (occ == nullptr || occ->polygon.size() < 3) return;
+  constexpr double kGapsPx[] = {kApproachGapPx, kApproachGapPx + kCellPx};
+  constexpr double kAcrossPx[] = {0.0, -kCellPx, kCellPx};
   for (int d = 0; d < 8; ++d) {
     if (failed.count({occluder, d}) != 0) continue;
     const Eigen::Vector2d u = DirectionPx(d);
-    const Eigen::Vector2d start = occ->Centroid() - (occ->Support(u) + kApproachGapPx) * u;
-    PlannedPush p;
-    p.action = {CellOf(start.x()), CellOf(start.y()), d, false};
-    const Eigen::Vector2d cell(kCellPx * p.action.grid_x + 4.0, kCellPx * p.action.grid_y + 4.0);
-    // The planner (and ToyWorld) refuse a start whose point lies outside the bin floor.
-    if (cell.minCoeff() < BinLoPx() || cell.maxCoeff() > BinHiPx()) continue;
-    // Distance the occluder travels once the tool's rim reaches it.
-    const double gap = (occ->Centroid() - cell).dot(u) - occ->Support(u) - kToolRadiusPx;
-    const double travel = std::max(0.0, kPushPx - std::max(0.0, gap));
-    const Footprint moved = occ->Translated(travel * u);
-    double score = 0.0;
-    if (tgt != nullptr) score += 10.0 * OverlapAreaPx(moved, *tgt);
-    for (const Footprint& other : now.footprints) {
-      if (other.id == occluder || other.id == target) continue;
-      score += OverlapAreaPx(moved, other);
-      if (other.Contains(cell)) score += 200.0;
+    const Eigen::Vector2d across(-u.y(), u.x());
+    for (const double g : kGapsPx) {
+      for (const double a : kAcrossPx) {
+        const Eigen::Vector2d start = occ->Centroid() - (occ->Support(u) + g) * u + a * across;
+        PlannedPush p;
+        p.action = {CellOf(start.x()), CellOf(start.y()), d, false};
+        const Eigen::Vector2d cell(kCellPx * p.action.grid_x + 4.0,
+                                   kCellPx * p.action.grid_y + 4.0);
+        // The planner (and ToyWorld) refuse a start whose point lies outside the bin floor.
+        if (cell.minCoeff() < BinLoPx() || cell.maxCoeff() > BinHiPx()) continue;
+        // Distance the occluder travels once the tool's rim reaches it.
+        const double gap = (occ->Centroid() - cell).dot(u) - occ->Support(u) - kToolRadiusPx;
+        const double travel = std::max(0.0, kPushPx - std::max(0.0, gap));
+        const Footprint moved = occ->Translated(travel * u);
+        double score = 0.0;
+        if (tgt != nullptr) score += 10.0 * OverlapAreaPx(moved, *tgt);
+        for (const Footprint& other : now.footprints) {
+          if (other.id == occluder || other.id == target) continue;
+          score += OverlapAreaPx(moved, other);
+          if (other.Contains(cell)) score += 200.0;
+        }
+        if (tgt != nullptr && tgt->Contains(cell)) score += 200.0;
+        // A start on the occluder puts the tool on top of it: the stroke skims over it.
+        if (occ->Contains(cell)) score += 400.0;
+        // The stroke must reach the occluder.
+        if (travel <= kMovedPx) score += 400.0;
+        score += 5.0 * OutsideBinAreaPx(moved);
+        p.target = target;
+        p.occluder = occluder;
+        p.score = score;
+        out->push_back(p);
+      }
     }
-    if (tgt != nullptr && tgt->Contains(cell)) score += 200.0;
-    score += 5.0 * OutsideBinAreaPx(moved);
-    p.target = target;
-    p.occluder = occluder;
-    p.score = score;
-    if (!best || score < best->score) best = p;
   }
-  return best;
+}
+
+// Missing evidence, least occluded first (fewest occluders now, then id).
+std::vector<int> TargetOrder(const questions::Program& program, const sim::FrameTruth& initial,
+                             const questions::SeenHistory& seen, const Observation& now) {
+  std::vector<std::pair<size_t, int>> order;
+  for (const int id : questions::MissingEvidence(program, initial, seen)) {
+    const sim::ObjectTruth* o = FindTruth(now.truth, id);
+    if (o == nullptr) continue;
+    order.push_back({o->occluders.size(), id});
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<int> ids;
+  for (const auto& [n, id] : order) ids.push_back(id);
+  return ids;
+}
+
+double VisibleFraction(const sim::FrameTruth& t, int id) {
+  const sim::ObjectTruth* o = FindTruth(t, id);
+  return o != nullptr ? o->visible_fraction : 0.0;
+}
+
+bool OccluderMoved(const PushResult& result, const Observation& before, const Observation& after,
+                   int occluder) {
+  const Footprint* f0 = FindFootprint(before, occluder);
+  const Footprint* f1 = FindFootprint(after, occluder);
+  return result.accepted && f0 != nullptr && f1 != nullptr &&
+         (f1->Centroid() - f0->Centroid()).norm() >= kMovedPx;
 }
 
 }  // namespace
+
+std::vector<PlannedPush> CandidatePushes(const questions::Program& program,
+                                         const sim::FrameTruth& initial,
+                                         const questions::SeenHistory& seen, const Observation& now,
+                                         const std::set<std::pair<int, int>>& failed,
+                                         int max_count) {
+  std::vector<PlannedPush> out;
+  std::set<std::tuple<int, int, int>> taken;  // (grid_x, grid_y, direction)
+  for (const int target : TargetOrder(program, initial, seen, now)) {
+    if (static_cast<int>(out.size()) >= max_count) break;
+    const sim::ObjectTruth* t = FindTruth(now.truth, target);
+    std::vector<PlannedPush> all;
+    for (const int occ : t->occluders) PushesOf(now, target, occ, failed, &all);
+    // Topmost occluders first among equal scores (fewest occluders of their own), then id.
+    auto depth = [&](int id) {
+      const sim::ObjectTruth* o = FindTruth(now.truth, id);
+      return o != nullptr ? o->occluders.size() : 0;
+    };
+    std::stable_sort(all.begin(), all.end(), [&](const PlannedPush& a, const PlannedPush& b) {
+      if (a.score != b.score) return a.score < b.score;
+      const size_t da = depth(a.occluder), db = depth(b.occluder);
+      if (da != db) return da < db;
+      return a.occluder < b.occluder;
+    });
+    // Two passes for variety: first at most two starts per (occluder, direction), then the rest.
+    std::map<std::pair<int, int>, int> per;
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const PlannedPush& p : all) {
+        if (static_cast<int>(out.size()) >= max_count) break;
+        const std::tuple<int, int, int> key{p.action.grid_x, p.action.grid_y, p.action.direction};
+        if (taken.count(key) != 0) continue;
+        if (pass == 0 && per[{p.occluder, p.action.direction}] >= 2) continue;
+        ++per[{p.occluder, p.action.direction}];
+        taken.insert(key);
+        out.push_back(p);
+      }
+    }
+  }
+  return out;
+}
 
 std::optional<PlannedPush> PlanPush(const questions::Program& program,
                                     const sim::FrameTruth& initial,
                                     const questions::SeenHistory& seen, const Observation& now,
                                     const std::set<std::pair<int, int>>& failed) {
-  std::vector<int> missing = questions::MissingEvidence(program, initial, seen);
-  // Least occluded target first (fewest occluders now, then id).
-  std::vector<std::pair<size_t, int>> order;
-  for (const int id : missing) {
-    const sim::ObjectTruth* o = FindTruth(now.truth, id);
-    order.push_back({o != nullptr ? o->occluders.size() : 0, id});
-  }
-  std::sort(order.begin(), order.end());
-  for (const auto& [n, target] : order) {
-    const sim::ObjectTruth* t = FindTruth(now.truth, target);
-    if (t == nullptr) continue;
-    // Topmost occluders first: those with the fewest occluders of their own.
-    std::vector<std::pair<size_t, int>> occluders;
-    for (const int occ : t->occluders) {
-      const sim::ObjectTruth* o = FindTruth(now.truth, occ);
-      occluders.push_back({o != nullptr ? o->occluders.size() : 0, occ});
-    }
-    std::sort(occluders.begin(), occluders.end());
-    std::optional<PlannedPush> best;
-    for (const auto& [m, occ] : occluders) {
-      const auto p = BestPush(now, target, occ, failed);
-      if (p && (!best || p->score < best->score)) best = p;
-      if (best && m == 0 && best->score < 1.0) break;  // a clean push of a top object
-    }
-    if (best) return best;
-  }
-  return std::nullopt;
+  const std::vector<PlannedPush> c = CandidatePushes(program, initial, seen, now, failed, 1);
+  if (c.empty()) return std::nullopt;
+  return c.front();
 }
 
 OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
@@ -114,6 +170,7 @@ OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
   const sim::FrameTruth initial = ep.observations.front().truth;  // a copy: observations grow
   seen.Add(initial);
   std::set<std::pair<int, int>> failed;
+  const bool lookahead = env.CanCheckpoint() && options.trials_per_step > 0;
   ep.stop_reason = "max_steps";
   while (true) {
     if (questions::IsAnswerable(program, initial, seen)) {
@@ -121,25 +178,70 @@ OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
       break;
     }
     if (static_cast<int>(ep.steps.size()) >= options.max_steps) break;
-    const auto plan = PlanPush(program, initial, seen, ep.observations.back(), failed);
-    if (!plan) {
+    const Observation& before = ep.observations.back();
+    const std::vector<PlannedPush> candidates = CandidatePushes(
+        program, initial, seen, before, failed, lookahead ? options.trials_per_step : 1);
+    if (candidates.empty()) {
       ep.stop_reason = "no_push_helps";
       break;
     }
     OracleStep step;
-    step.plan = *plan;
-    step.result = env.Push(plan->action);
-    const Observation before = ep.observations.back();
-    Observation after = env.Observe();
+    std::optional<Observation> after;
+    if (!lookahead) {
+      step.plan = candidates.front();
+      step.result = env.Push(step.plan.action);
+      after = env.Observe();
+    } else {
+      // Try each candidate from the same state; score by the evidence it reveals.
+      const std::vector<int> missing = questions::MissingEvidence(program, initial, seen);
+      env.Checkpoint();
+      int best = -1;
+      double best_value = 0.0;
+      bool best_is_current = false;  // the world is in the best trial's end state
+      for (size_t k = 0; k < candidates.size(); ++k) {
+        if (k > 0) env.Rollback();
+        const PushResult r = env.Push(candidates[k].action);
+        Observation o = env.Observe();
+        ++step.trials;
+        const bool moved = OccluderMoved(r, before, o, candidates[k].occluder);
+        if (!moved) failed.insert({candidates[k].occluder, candidates[k].action.direction});
+        best_is_current = false;
+        if (!r.accepted) continue;
+        questions::SeenHistory s = seen;
+        s.Add(o.truth);
+        double value = moved ? 0.1 : 0.0;
+        for (const int id : missing) {
+          value += std::max(0.0, VisibleFraction(o.truth, id) - VisibleFraction(before.truth, id));
+          if (s.Seen(id)) value += 2.0;
+        }
+        if (best < 0 || value > best_value) {
+          best = static_cast<int>(k);
+          best_value = value;
+          best_is_current = true;
+          step.plan = candidates[k];
+          step.result = r;
+          after = std::move(o);
+        }
+        if (best == static_cast<int>(k) && questions::IsAnswerable(program, initial, s)) break;
+      }
+      if (best < 0) {
+        // Every candidate was refused: take the first, for the record, and re-plan.
+        env.Rollback();
+        step.plan = candidates.front();
+        step.result = env.Push(step.plan.action);
+        after = env.Observe();
+      } else if (!best_is_current) {
+        env.Rollback();
+        step.result = env.Push(step.plan.action);
+        after = env.Observe();
+      }
+    }
     if (on_observation) on_observation(static_cast<int>(ep.steps.size()) + 1);
-    const Footprint* f0 = FindFootprint(before, plan->occluder);
-    const Footprint* f1 = FindFootprint(after, plan->occluder);
-    step.occluder_moved = step.result.accepted && f0 != nullptr && f1 != nullptr &&
-                          (f1->Centroid() - f0->Centroid()).norm() >= kMovedPx;
-    if (!step.occluder_moved) failed.insert({plan->occluder, plan->action.direction});
-    seen.Add(after.truth);
-    ep.observations.push_back(std::move(after));
-    ep.actions.push_back(plan->action);
+    step.occluder_moved = OccluderMoved(step.result, before, *after, step.plan.occluder);
+    if (!step.occluder_moved) failed.insert({step.plan.occluder, step.plan.action.direction});
+    seen.Add(after->truth);
+    ep.observations.push_back(std::move(*after));
+    ep.actions.push_back(step.plan.action);
     ep.steps.push_back(step);
   }
   ep.answerable = questions::IsAnswerable(program, initial, seen);

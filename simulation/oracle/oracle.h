@@ -21,6 +21,15 @@
 // occluder (moved less than 4 px) is never tried again and the oracle re-plans. It stops when
 // answerable, when no push can help, or after max_steps pushes; the action list always ends with a
 // stop.
+//
+// Lookahead (when the env can checkpoint, as the simulation can): the geometric score only
+// ranks candidates (CandidatePushes: up to trials_per_step = 8 distinct starts beside the
+// occluders, at most two per (occluder, direction) first). Each is tried in the env from a
+// checkpoint of the step's state and valued by what it reveals: +2 for each missing evidence
+// object that becomes seen, + the gain in visible fraction of each, + 0.1 if the occluder moved
+// >= 4 px; refused trials are discarded. The best (first among equals) is taken: at once when it
+// makes the question answerable (no further trials), else by rolling back and executing it for
+// real. Same inputs, same trials, same bytes (the env is deterministic).
 
 #include <functional>
 #include <optional>
@@ -63,11 +72,20 @@ class OracleEnv {
   virtual ~OracleEnv() = default;
   virtual Observation Observe() = 0;
   virtual PushResult Push(const PushAction& action) = 0;
+  // Optional lookahead for the oracle (it owns the simulator; a planner never does):
+  // Checkpoint() keeps the current state in a slot of its own (separate from any other saved
+  // state, e.g. EpisodeWorld::SaveState), Rollback() returns to it (any number of times).
+  virtual bool CanCheckpoint() const { return false; }
+  virtual void Checkpoint() {}
+  virtual void Rollback() {}
 };
 
 struct OracleOptions {
   int max_steps = 5;
   double seen_threshold = questions::kDefaultSeenThreshold;
+  // Pushes tried in the simulator per step when the env can checkpoint (0: plan geometrically
+  // only, as without a checkpoint).
+  int trials_per_step = 8;
 };
 
 struct PlannedPush {
@@ -81,6 +99,7 @@ struct OracleStep {
   PlannedPush plan;
   PushResult result;
   bool occluder_moved = false;
+  int trials = 0;  // pushes tried in the simulator before this one was chosen
 };
 
 struct OracleEpisode {
@@ -97,6 +116,15 @@ std::optional<PlannedPush> PlanPush(const questions::Program& program,
                                     const sim::FrameTruth& initial,
                                     const questions::SeenHistory& seen, const Observation& now,
                                     const std::set<std::pair<int, int>>& failed);
+
+// Up to `max_count` distinct pushes, best geometric score first: for the missing evidence
+// objects (least occluded first) and each of their occluders, every direction and start
+// offsets beside the occluder (never on it, on the target or outside the bin floor).
+std::vector<PlannedPush> CandidatePushes(const questions::Program& program,
+                                         const sim::FrameTruth& initial,
+                                         const questions::SeenHistory& seen, const Observation& now,
+                                         const std::set<std::pair<int, int>>& failed,
+                                         int max_count);
 
 // Runs the oracle to the end. `on_observation` (optional) is called after
 // each Observe with the step index (0 = before any push).

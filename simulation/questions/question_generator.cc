@@ -40,6 +40,15 @@ int BalanceState::Total(const std::string& family) const {
   return it == totals_.end() ? 0 : it->second;
 }
 
+bool AllInstancesHidden(const sim::FrameTruth& truth, const std::string& a, double seen_threshold) {
+  const std::vector<int> ids = InstancesOf(truth, a);
+  if (ids.empty()) return false;
+  for (const sim::ObjectTruth& o : truth.objects) {
+    if (o.category == a && o.alone_pixels > 0 && o.visible_fraction >= seen_threshold) return false;
+  }
+  return true;
+}
+
 std::vector<Question> CandidateQuestions(const sim::FrameTruth& truth,
                                          const QuestionTemplates& templates) {
   const std::vector<std::string> categories = templates.Categories();
@@ -137,6 +146,15 @@ std::vector<Question> GenerateQuestions(const sim::FrameTruth& truth,
         }
       }
       if (!pool.empty()) chosen = Draw(pool, state, rng);
+      if (chosen != nullptr && type == QuestionType::kExist && chosen->answer == "yes") {
+        std::vector<const Question*> hidden;
+        for (const Question* q : pool) {
+          if (q->answer == "yes" && AllInstancesHidden(truth, q->program.a, options.seen_threshold))
+            hidden.push_back(q);
+        }
+        const double r = rng.Uniform();
+        if (!hidden.empty() && r < options.hidden_exist_share) chosen = Draw(hidden, state, rng);
+      }
     }
     if (chosen == nullptr) {
       // Every candidate is rejected: take the least unbalanced one.

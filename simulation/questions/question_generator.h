@@ -15,6 +15,13 @@
 // candidates of a type are rejected the type is skipped for this question
 // (falling back to the least unbalanced candidate if every type is).
 //
+// Hidden objects: an EXIST question whose answer is "yes" but whose every instance is
+// hidden in the first frame (visible fraction below `seen_threshold`) is the one that
+// needs a push. Drawn by weight alone such questions are rare (a scene has few fully
+// hidden categories), so when an EXIST "yes" is drawn and the pool holds hidden ones, it is
+// replaced with probability `hidden_exist_share` by one of those (drawn by weight). Answer
+// balance is unchanged: a yes is only ever replaced by another (non-rejected) yes.
+//
 // Types rotate over EXIST, COUNT, SPATIAL_YESNO, SPATIAL_WHAT from a random
 // offset, so each scene gets a spread of types. No program is asked twice in
 // a scene. Determinism: the result depends only on (truth, templates, the
@@ -35,7 +42,12 @@ struct GeneratorOptions {
   double max_share_yesno = 0.55;
   double max_share_open = 0.40;
   int min_family_count = 6;
+  double hidden_exist_share = 0.5;
+  double seen_threshold = 0.5;  // questions::kDefaultSeenThreshold (answerability.h)
 };
+
+// True when `a` is present in the scene and no instance shows at least `seen_threshold`.
+bool AllInstancesHidden(const sim::FrameTruth& truth, const std::string& a, double seen_threshold);
 
 // Answer counts per family, the state of the balancer.
 class BalanceState {

@@ -84,6 +84,48 @@ TEST(QuestionGeneratorTest, BalancedAnswers) {
   EXPECT_GE(counts.size(), 3u);
 }
 
+// Scenes where one category of several is hidden (the others show): EXIST "yes" about the
+// hidden one (the question that needs a push) must be common, and yes/no stay balanced.
+TEST(QuestionGeneratorTest, HiddenObjectsAreAskedAbout) {
+  const QuestionTemplates templates = LoadDeployed();
+  const std::vector<std::string> cats = templates.Categories();
+  ASSERT_GE(cats.size(), 10u);
+  Rng rng(11);
+  BalanceState balance;
+  int yes = 0, no = 0, hidden_yes = 0;
+  for (int scene = 0; scene < 300; ++scene) {
+    Rng scene_rng = rng.Fork(static_cast<uint64_t>(scene));
+    sim::FrameTruth t;
+    const size_t first = static_cast<size_t>(scene_rng.UniformInt(0, 3));
+    for (int i = 0; i < 6; ++i) {
+      sim::ObjectTruth o;
+      o.id = i + 1;
+      o.category = cats[first + static_cast<size_t>(i)];
+      o.alone_pixels = 100;
+      o.visible_fraction = i == 5 ? 0.1 : 0.9;
+      t.objects.push_back(o);
+    }
+    const std::string hidden = t.objects.back().category;
+    EXPECT_TRUE(AllInstancesHidden(t, hidden, 0.5));
+    EXPECT_FALSE(AllInstancesHidden(t, t.objects.front().category, 0.5));
+    for (const Question& q : GenerateQuestions(t, templates, balance, 4, scene_rng)) {
+      balance.Add(q);
+      if (q.program.type != QuestionType::kExist) continue;
+      if (q.answer == "yes") {
+        ++yes;
+        hidden_yes += q.program.a == hidden;
+      } else {
+        ++no;
+      }
+    }
+  }
+  ASSERT_GT(yes + no, 100);
+  EXPECT_NEAR(static_cast<double>(yes) / (yes + no), 0.5, 0.1);
+  // By weight alone about 1 in 6; with the preference about 0.3 (the per-category yes cap
+  // limits it: the hidden categories are present in most of these scenes).
+  EXPECT_GE(static_cast<double>(hidden_yes) / yes, 0.25);
+}
+
 TEST(QuestionGeneratorTest, Deterministic) {
   const QuestionTemplates templates = LoadDeployed();
   Rng a(3), b(3);
