@@ -112,28 +112,39 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
     if (!render_median_ms.empty()) {
       Series r;
       const double med = r.Median(render_median_ms), p90 = r.Median(render_p90_ms);
-      render_json = {{"median_ms", med}, {"p90_ms", p90}, {"scenes", render_median_ms.size()}};
+      render_json = {{"median_ms", med},
+                     {"p90_ms", p90},
+                     {"scenes", render_median_ms.size()},
+                     {"target_met", med <= 2.0}};
       char buf[200];
       std::snprintf(buf, sizeof buf,
                     "render     median %7.3f ms p90 %7.3f ms (RGB+depth+ids, hard scenes, "
-                    "median over scenes of per-scene figures, 30 frames each)",
-                    med, p90);
+                    "median over scenes of per-scene figures, 30 frames each; target <= 2 ms: %s)",
+                    med, p90, med <= 2.0 ? "met" : "NOT met");
       render_line = buf;
     }
 #ifdef MQA_HAVE_PUSH_BENCH
-    {
-      const robot::PushStepBench pb = robot::BenchPushStep(seeds, sim::Difficulty::kHard);
-      push_json = {{"median_s", pb.step.median_s},
-                   {"p90_s", pb.step.p90_s},
-                   {"execute_median_s", pb.execute.median_s},
-                   {"accepted", pb.accepted},
-                   {"runs", pb.step.count}};
-      char buf[200];
+    // The push step (IK + physics of the push + re-settle + render), easy and hard.
+    push_json = nlohmann::json::object();
+    push_line.clear();
+    for (const sim::Difficulty d : {sim::Difficulty::kEasy, sim::Difficulty::kHard}) {
+      const robot::PushStepBench pb = robot::BenchPushStep(seeds, d);
+      const std::string name = sim::DifficultyName(d);
+      const double target_s = d == sim::Difficulty::kHard ? 0.5 : 0.2;
+      push_json[name] = {{"median_s", pb.step.median_s},
+                         {"p90_s", pb.step.p90_s},
+                         {"execute_median_s", pb.execute.median_s},
+                         {"accepted", pb.accepted},
+                         {"runs", pb.step.count},
+                         {"target_median_s", target_s},
+                         {"target_met", pb.step.median_s <= target_s}};
+      char buf[240];
       std::snprintf(buf, sizeof buf,
-                    "push step  median %7.3f s  p90 %7.3f s  (hard; plan+tool+re-settle+render; "
-                    "execute median %.3f s; %d accepted)",
-                    pb.step.median_s, pb.step.p90_s, pb.execute.median_s, pb.accepted);
-      push_line = buf;
+                    "push %-5s median %7.3f s  p90 %7.3f s  (plan+tool+re-settle+render; execute "
+                    "median %.3f s; %d accepted; target <= %.1f s: %s)",
+                    name.c_str(), pb.step.median_s, pb.step.p90_s, pb.execute.median_s, pb.accepted,
+                    target_s, pb.step.median_s <= target_s ? "met" : "NOT met");
+      push_line += (push_line.empty() ? "" : "\n") + std::string(buf);
     }
 #endif
     const unsigned cores = std::thread::hardware_concurrency();
