@@ -1,10 +1,12 @@
 #pragma once
 // SimCore: the simulation component without DDS. It owns the World (physics),
-// the Renderer and the ground-truth calculator, and the arm model the driver
-// plans with. It plans nothing: a reset generates and settles a seeded scene;
-// a joint trajectory is played through forward kinematics as a tool path (only
-// the tool touches objects; the arm never enters the world or the picture),
-// then the scene re-settles and is rendered again.
+// the Renderer and the ground-truth calculator, and the Simbody arm built from
+// the same parsed URDF the driver plans with. It plans nothing: a reset
+// generates and settles a seeded scene; a joint trajectory is played on the
+// Simbody arm (prescribed motion) and the tool's path through the pile drives
+// the kinematic tool in the World (only the tool touches objects; the arm
+// never enters the world or the picture), then the scene re-settles and is
+// rendered again.
 //
 //   SimCore core(SimCoreOptions{});
 //   SimFrame f = core.Reset("ep-1", 7, sim::Difficulty::kHard);
@@ -22,8 +24,9 @@
 #include "simulation/ground_truth/ground_truth.h"
 #include "simulation/ground_truth/ground_truth_calculator.h"
 #include "simulation/render/renderer.h"
+#include "simulation/robot/arm_model.h"
 #include "simulation/robot/joint_trajectory.h"
-#include "simulation/robot/kinematics.h"
+#include "simulation/robot/simbody_arm.h"
 #include "simulation/world/world.h"
 
 namespace mqa::sim_node {
@@ -82,14 +85,15 @@ class SimCore {
 
  private:
   SimFrame RenderFrame(bool settled, double settle_time_s, double wall_time_s);
-  std::vector<sim::ToolWaypoint> ToolPath(const robot::JointTrajectory& trajectory,
-                                          const std::vector<int>& order) const;
+  // The trajectory with its columns in the arm's joint order; throws naming what is wrong.
+  robot::JointTrajectory InArmOrder(const robot::JointTrajectory& trajectory) const;
 
   SimCoreOptions options_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::Renderer> renderer_;
   sim::GroundTruthCalculator ground_truth_;
-  std::unique_ptr<robot::Kinematics> kinematics_;
+  std::unique_ptr<robot::ArmModel> arm_model_;
+  std::unique_ptr<robot::SimbodyArm> arm_;
   std::vector<std::string> joint_names_;
   Eigen::VectorXd q_;
   sim::Silhouettes silhouettes_;  // reused between frames
