@@ -4,8 +4,9 @@
 mqa_cc_binary(NAME dds_peer SRCS dds_peer.cc DEPS mqa_dds mqa_dds_conversions mqa_signals)
 set_target_properties(dds_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
+# Serial: the 30 Hz stream must arrive complete, so no other test competes for the 2 cores.
 mqa_cc_test(NAME dds_multiprocess_test SRCS dds_multiprocess_test.cc
-  DEPS mqa_dds mqa_dds_conversions LABELS dds)
+  DEPS mqa_dds mqa_dds_conversions LABELS dds SERIAL)
 add_dependencies(dds_multiprocess_test dds_peer)
 set_property(TEST dds_multiprocess_test APPEND PROPERTY ENVIRONMENT
   "MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
