@@ -1,5 +1,7 @@
 #include "simulation/catalogue/catalogue.h"
 
+#include "components/common/config/deploy_path.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -326,10 +328,7 @@ Eigen::Matrix3d Catalogue::SampleRestRotation(std::string_view category, Rng& rn
 
 std::string DefaultCataloguePath() {
   if (const char* p = std::getenv("MQA_CATALOGUE"); p && *p) return p;
-  if (const char* s = std::getenv("MQA_SOURCE_DIR"); s && *s) {
-    return std::string(s) + "/deploy/catalogue.yaml";
-  }
-  return std::string(MQA_DEFAULT_SOURCE_DIR) + "/deploy/catalogue.yaml";
+  return DeployPath("catalogue.yaml");
 }
 
 }  // namespace mqa::sim

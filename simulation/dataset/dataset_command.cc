@@ -1,5 +1,7 @@
 #include "simulation/dataset/dataset_command.h"
 
+#include "components/common/config/deploy_path.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -82,12 +84,7 @@ std::string Str(const Args& a, const std::string& key, const std::string& fallba
   return it->second;
 }
 
-std::string DefaultTemplates() {
-  if (const char* src = std::getenv("MQA_SOURCE_DIR")) {
-    return std::string(src) + "/deploy/question_templates.yaml";
-  }
-  return "deploy/question_templates.yaml";
-}
+std::string DefaultTemplates() { return DeployPath("question_templates.yaml"); }
 
 int Generate(const std::vector<std::string>& args) {
   const Args a =
