@@ -4,26 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include "simulation/scene/test/hand_built.h"
 
 namespace mqa::sim {
 namespace {
 
-ObjectGeometry Box(int id, const std::string& category, Eigen::Vector3d half) {
-  ObjectGeometry object;
-  object.id = id;
-  object.category = category;
-  Shape shape;
-  shape.size = half;
-  object.shapes.push_back(shape);
-  object.half_extents_m = half;
-  return object;
-}
+using testing::PoseAt;
 
-Eigen::Isometry3d At(double x, double y, double z, double yaw = 0.0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  X.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  return X;
+ObjectGeometry Box(int id, const std::string& category, Eigen::Vector3d half) {
+  return testing::BoxObject(id, half, 0.0, category);
 }
 
 bool Has(const FrameTruth& truth, int src, int dst, Relation relation) {
@@ -49,7 +38,7 @@ TEST_F(GroundTruthTest, BoxOnBox) {
   // A 10 x 10 x 2 cm box on the floor, a 6 x 6 x 2 cm box resting on it.
   const FrameTruth truth =
       Run({Box(1, "book", {0.05, 0.05, 0.01}), Box(2, "box", {0.03, 0.03, 0.01})},
-          {At(0.0, 0.0, 0.01), At(0.0, 0.0, 0.03)});
+          {PoseAt(0.0, 0.0, 0.01), PoseAt(0.0, 0.0, 0.03)});
   ASSERT_EQ(truth.objects.size(), 2u);
   const ObjectTruth* bottom = truth.FindObject(1);
   const ObjectTruth* top = truth.FindObject(2);
@@ -75,9 +64,10 @@ TEST_F(GroundTruthTest, BoxOnBox) {
 
 TEST_F(GroundTruthTest, SideBySideAreNearbyAndFullyVisible) {
   // Gaps: 1 <-> 2 is 2 cm, 2 <-> 3 is 15 cm.
-  const FrameTruth truth = Run({Box(1, "a", {0.04, 0.04, 0.02}), Box(2, "b", {0.03, 0.03, 0.02}),
-                                Box(3, "c", {0.03, 0.03, 0.02})},
-                               {At(-0.1, 0.0, 0.02), At(-0.01, 0.0, 0.02), At(0.2, 0.0, 0.02)});
+  const FrameTruth truth =
+      Run({Box(1, "a", {0.04, 0.04, 0.02}), Box(2, "b", {0.03, 0.03, 0.02}),
+           Box(3, "c", {0.03, 0.03, 0.02})},
+          {PoseAt(-0.1, 0.0, 0.02), PoseAt(-0.01, 0.0, 0.02), PoseAt(0.2, 0.0, 0.02)});
   EXPECT_TRUE(Has(truth, 1, 2, Relation::kNearby));
   EXPECT_TRUE(Has(truth, 2, 1, Relation::kNearby));
   EXPECT_EQ(truth.relations.size(), 2u);
@@ -91,11 +81,11 @@ TEST_F(GroundTruthTest, SideBySideAreNearbyAndFullyVisible) {
 TEST_F(GroundTruthTest, KeyHiddenUnderABook) {
   // A 3 x 1.5 x 0.4 cm key on the floor, a 20 x 15 x 3 cm book resting on it, tilted
   // a little so that it rests on the key at one end.
-  Eigen::Isometry3d X_WBook = At(0.02, 0.01, 0.017, 0.3);
+  Eigen::Isometry3d X_WBook = PoseAt(0.02, 0.01, 0.017, 0.3);
   X_WBook.rotate(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitY()));
   const FrameTruth truth =
       Run({Box(4, "key", {0.015, 0.0075, 0.002}), Box(9, "book", {0.10, 0.075, 0.015})},
-          {At(0.0, 0.0, 0.002, 1.0), X_WBook});
+          {PoseAt(0.0, 0.0, 0.002, 1.0), X_WBook});
   const ObjectTruth* key = truth.FindObject(4);
   ASSERT_NE(key, nullptr);
   EXPECT_EQ(key->visible_pixels, 0);
@@ -113,12 +103,12 @@ TEST_F(GroundTruthTest, StackIsTransitiveAndPenLeaningOnAnEdgeIsAbove) {
   // Keyboard on the floor, book on it, phone on the book: the phone is above both.
   // A pen leans on the book's edge (x = 0.08 m, z = 0.05 m), its upper end 2 cm
   // over the book, its lower end over the keyboard's edge and beyond.
-  Eigen::Isometry3d X_WPen = At(0.1257, 0.0, 0.0397);
+  Eigen::Isometry3d X_WPen = PoseAt(0.1257, 0.0, 0.0397);
   X_WPen.rotate(Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitY()));
   const FrameTruth truth =
       Run({Box(1, "keyboard", {0.12, 0.06, 0.01}), Box(2, "book", {0.08, 0.05, 0.015}),
            Box(3, "phone", {0.035, 0.02, 0.005}), Box(4, "pen", {0.07, 0.006, 0.006})},
-          {At(0, 0, 0.01), At(0, 0, 0.035), At(0, 0, 0.055), X_WPen});
+          {PoseAt(0, 0, 0.01), PoseAt(0, 0, 0.035), PoseAt(0, 0, 0.055), X_WPen});
   EXPECT_TRUE(Has(truth, 2, 1, Relation::kAbove));
   EXPECT_TRUE(Has(truth, 3, 2, Relation::kAbove));
   EXPECT_TRUE(Has(truth, 3, 1, Relation::kAbove));
@@ -149,7 +139,7 @@ TEST_F(GroundTruthTest, CylindersAndSpheresInColumns) {
   sphere.kind = ShapeKind::kSphere;
   sphere.size = {0.02, 0, 0};
   ball.shapes.push_back(sphere);
-  const FrameTruth truth = Run({can, ball}, {At(0, 0, 0.03), At(0, 0, 0.08)});
+  const FrameTruth truth = Run({can, ball}, {PoseAt(0, 0, 0.03), PoseAt(0, 0, 0.08)});
   EXPECT_TRUE(Has(truth, 2, 1, Relation::kAbove));
   EXPECT_LT(truth.FindObject(1)->visible_fraction, 0.9);
   EXPECT_EQ(truth.FindObject(1)->occluders, std::vector<int>{2});

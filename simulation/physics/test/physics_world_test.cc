@@ -5,33 +5,22 @@
 #include <cmath>
 
 #include "simulation/scene/contact_proxy.h"
+#include "simulation/scene/test/hand_built.h"
 
 namespace mqa::sim {
 namespace {
 
+using testing::PoseAt;
+
 ObjectGeometry Box(int id, double hx, double hy, double hz, double mass) {
-  ObjectGeometry g;
-  g.id = id;
-  g.category = "box";
-  Shape s;
-  s.kind = ShapeKind::kBox;
-  s.size = Eigen::Vector3d(hx, hy, hz);
-  g.shapes = {s};
-  g.mass_kg = mass;
+  ObjectGeometry g = testing::BoxObject(id, {hx, hy, hz}, mass);
   CompleteGeometry(g);
   return g;
 }
 
-Eigen::Isometry3d At(double x, double y, double z, double yaw = 0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
-
 TEST(PhysicsWorldTest, DroppedBoxRestsAtItsHalfHeight) {
   PhysicsWorld world({Box(1, 0.05, 0.04, 0.02, 0.3)}, PhysicsParams{});
-  world.SetPoses({At(0.01, -0.02, 0.08, 0.3)});
+  world.SetPoses({PoseAt(0.01, -0.02, 0.08, 0.3)});
   const SettleStats stats = world.Settle(3.0);
   EXPECT_TRUE(stats.settled);
   EXPECT_GT(stats.steps, 10);
@@ -45,7 +34,7 @@ TEST(PhysicsWorldTest, DroppedBoxRestsAtItsHalfHeight) {
 TEST(PhysicsWorldTest, HeavyBoxOnLightBoxStaysStackedWithoutDeepPenetration) {
   PhysicsWorld world({Box(1, 0.05, 0.05, 0.01, 0.01), Box(2, 0.08, 0.06, 0.015, 0.6)},
                      PhysicsParams{});
-  world.SetPoses({At(0, 0, 0.011), At(0, 0, 0.037, 0.4)});
+  world.SetPoses({PoseAt(0, 0, 0.011), PoseAt(0, 0, 0.037, 0.4)});
   const SettleStats stats = world.Settle(4.0);
   EXPECT_TRUE(stats.settled);
   const auto X = world.CalcPoses();
@@ -57,7 +46,7 @@ TEST(PhysicsWorldTest, HeavyBoxOnLightBoxStaysStackedWithoutDeepPenetration) {
 TEST(PhysicsWorldTest, ToolPushesAnObjectAlongThePathAndLeavesAFarOneStill) {
   PhysicsWorld world({Box(1, 0.03, 0.03, 0.02, 0.2), Box(2, 0.03, 0.03, 0.02, 0.2)},
                      PhysicsParams{});
-  world.SetPoses({At(0, 0, 0.02), At(0.15, 0.15, 0.02)});
+  world.SetPoses({PoseAt(0, 0, 0.02), PoseAt(0.15, 0.15, 0.02)});
   ASSERT_TRUE(world.Settle(3.0).settled);
   const auto before = world.CalcPoses();
   world.FollowToolPath(
@@ -74,7 +63,7 @@ TEST(PhysicsWorldTest, ToolPushesAnObjectAlongThePathAndLeavesAFarOneStill) {
 TEST(PhysicsWorldTest, SaveRestoreReproducesTheFuture) {
   PhysicsWorld world({Box(1, 0.03, 0.03, 0.02, 0.2), Box(2, 0.04, 0.02, 0.01, 0.1)},
                      PhysicsParams{});
-  world.SetPoses({At(0, 0, 0.05), At(0.01, 0.0, 0.1)});
+  world.SetPoses({PoseAt(0, 0, 0.05), PoseAt(0.01, 0.0, 0.1)});
   for (int i = 0; i < 50; ++i) world.Step(true);
   const PhysicsState saved = world.Save();
   for (int i = 0; i < 100; ++i) world.Step(true);
@@ -89,7 +78,7 @@ TEST(PhysicsWorldTest, SaveRestoreReproducesTheFuture) {
 
 TEST(PhysicsWorldTest, BadInputThrows) {
   PhysicsWorld world({Box(1, 0.03, 0.03, 0.02, 0.2)}, PhysicsParams{});
-  Eigen::Isometry3d bad = At(0, 0, 0.1);
+  Eigen::Isometry3d bad = PoseAt(0, 0, 0.1);
   bad.translation().x() = std::nan("");
   EXPECT_THROW(world.SetPoses({bad}), std::invalid_argument);
   EXPECT_THROW(world.SetPoses({}), std::invalid_argument);

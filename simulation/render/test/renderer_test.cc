@@ -4,28 +4,15 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "simulation/scene/test/hand_built.h"
 
 namespace mqa::sim {
 namespace {
 
-ObjectGeometry Box(int id, Eigen::Vector3d half, Rgb color = {0.8f, 0.2f, 0.2f}) {
-  ObjectGeometry object;
-  object.id = id;
-  object.category = "box";
-  Shape shape;
-  shape.kind = ShapeKind::kBox;
-  shape.size = half;
-  shape.color = color;
-  object.shapes.push_back(shape);
-  object.half_extents_m = half;
-  return object;
-}
+using testing::PoseAt;
 
-Eigen::Isometry3d At(double x, double y, double z, double yaw = 0.0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  X.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  return X;
+ObjectGeometry Box(int id, Eigen::Vector3d half, Rgb color = {0.8f, 0.2f, 0.2f}) {
+  return testing::BoxObject(id, half, 0.0, "box", color);
 }
 
 class RendererTest : public ::testing::Test {
@@ -55,7 +42,7 @@ TEST_F(RendererTest, EmptyBinDepthIsTheFloor) {
 TEST_F(RendererTest, DepthEqualsKnownHeights) {
   // A 5 cm tall box on the floor and a 2 cm one on top of it.
   renderer_.SetObjects({Box(1, {0.05, 0.04, 0.025}), Box(2, {0.02, 0.02, 0.01})});
-  renderer_.Render({At(0.1, 0.05, 0.025), At(0.1, 0.05, 0.06)}, &frame_);
+  renderer_.Render({PoseAt(0.1, 0.05, 0.025), PoseAt(0.1, 0.05, 0.06)}, &frame_);
   const auto depth_at = [&](double x, double y) {
     const auto px = camera_.WorldToPixel({x, y, 0.0});
     EXPECT_TRUE(px.has_value());
@@ -85,7 +72,7 @@ TEST_F(RendererTest, DepthEqualsKnownHeights) {
 TEST_F(RendererTest, ImageAxesFollowTheWorldConvention) {
   // A box at +x, -y should appear right of centre and below it.
   renderer_.SetObjects({Box(7, {0.02, 0.02, 0.02})});
-  renderer_.Render({At(0.1, -0.1, 0.02)}, &frame_);
+  renderer_.Render({PoseAt(0.1, -0.1, 0.02)}, &frame_);
   const auto px = camera_.WorldToPixel({0.1, -0.1, 0.04});
   ASSERT_TRUE(px.has_value());
   EXPECT_GT(px->x(), 111);
@@ -103,7 +90,7 @@ TEST_F(RendererTest, ImageAxesFollowTheWorldConvention) {
 TEST_F(RendererTest, LightingAndColours) {
   renderer_.SetObjects({Box(1, {0.05, 0.05, 0.02}, {0.9f, 0.1f, 0.1f}),
                         Box(2, {0.05, 0.05, 0.02}, {0.1f, 0.1f, 0.9f})});
-  renderer_.Render({At(-0.1, 0, 0.02), At(0.1, 0, 0.02)}, &frame_);
+  renderer_.Render({PoseAt(-0.1, 0, 0.02), PoseAt(0.1, 0, 0.02)}, &frame_);
   const Rgb8 red = frame_.rgb.at(74, 111), blue = frame_.rgb.at(149, 111);
   EXPECT_GT(red.r, 150);
   EXPECT_LT(red.g, 100);
@@ -123,7 +110,7 @@ TEST_F(RendererTest, VisualDetailsWinOverTheirSurface) {
   face.visual_only = true;
   object.shapes.push_back(face);
   renderer_.SetObjects({object});
-  renderer_.Render({At(0, 0, 0.02)}, &frame_);
+  renderer_.Render({PoseAt(0, 0, 0.02)}, &frame_);
   EXPECT_GT(frame_.rgb.at(111, 111).r, 230);
   EXPECT_LT(frame_.rgb.at(111 + 16, 111 + 16).r, 160);  // outside the face
   EXPECT_EQ(frame_.ids.at(111, 111), 3);
@@ -145,7 +132,7 @@ TEST_F(RendererTest, CylindersAndSpheres) {
   sphere.size = {0.04, 0, 0};
   ball.shapes.push_back(sphere);
   renderer_.SetObjects({can, ball});
-  renderer_.Render({At(-0.1, 0, 0.06), At(0.1, 0, 0.04)}, &frame_);
+  renderer_.Render({PoseAt(-0.1, 0, 0.06), PoseAt(0.1, 0, 0.04)}, &frame_);
   const auto top = camera_.WorldToPixel({-0.1, 0, 0});
   EXPECT_NEAR(frame_.depth_m.at(top->x(), top->y()), 0.88, 1e-3);
   const auto pole = camera_.WorldToPixel({0.1, 0, 0});
@@ -162,7 +149,8 @@ TEST_F(RendererTest, SilhouettesDrawEachObjectAlone) {
   // not leak into others.
   renderer_.SetObjects(
       {Box(1, {0.05, 0.05, 0.01}), Box(2, {0.03, 0.03, 0.01}), Box(3, {0.05, 0.05, 0.01})});
-  const std::vector<Eigen::Isometry3d> X_WO = {At(0, 0, 0.01), At(0, 0, 0.03), At(0.3, 0.3, 0.14)};
+  const std::vector<Eigen::Isometry3d> X_WO = {PoseAt(0, 0, 0.01), PoseAt(0, 0, 0.03),
+                                               PoseAt(0.3, 0.3, 0.14)};
   renderer_.Render(X_WO, &frame_);
   Silhouettes silhouettes;
   renderer_.RenderSilhouettes(X_WO, &silhouettes);
@@ -222,7 +210,7 @@ TEST_F(RendererTest, RejectsBadInput) {
   EXPECT_THROW(renderer_.SetObjects({Box(1, {-0.01, 0.01, 0.01})}), std::invalid_argument);
   renderer_.SetObjects({Box(1, {0.01, 0.01, 0.01})});
   EXPECT_THROW(renderer_.Render({}, &frame_), std::invalid_argument);
-  EXPECT_THROW(renderer_.Render({At(NAN, 0, 0)}, &frame_), std::invalid_argument);
+  EXPECT_THROW(renderer_.Render({PoseAt(NAN, 0, 0)}, &frame_), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,31 +3,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include "simulation/scene/test/hand_built.h"
 
 namespace mqa::robot {
 namespace {
 
-sim::ObjectGeometry Box(int id, double hx, double hy, double hz) {
-  sim::ObjectGeometry o;
-  o.id = id;
-  o.category = "box";
-  sim::Shape s;
-  s.kind = sim::ShapeKind::kBox;
-  s.size = Eigen::Vector3d(hx, hy, hz);
-  o.shapes = {s};
-  return o;
-}
+using sim::testing::PoseAt;
 
-Eigen::Isometry3d At(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
+sim::ObjectGeometry Box(int id, double hx, double hy, double hz) {
+  return sim::testing::BoxObject(id, {hx, hy, hz});
 }
 
 TEST(WorldPushTest, PushMovesTheObjectAheadAndLeavesFarObjectsStill) {
   sim::World world;
   world.ResetWith({Box(1, 0.03, 0.03, 0.02), Box(2, 0.03, 0.03, 0.02)},
-                  {At(0.0, 0.0, 0.02), At(0.15, 0.15, 0.02)}, /*settle=*/true);
+                  {PoseAt(0.0, 0.0, 0.02), PoseAt(0.15, 0.15, 0.02)}, /*settle=*/true);
   sim::Renderer renderer(sim::CameraModel::DefaultTopDown());
   WorldPusher pusher(world, renderer, MakeDefaultPushPlanner());
   pusher.SyncScene();
@@ -58,7 +48,7 @@ TEST(WorldPushTest, PushMovesTheObjectAheadAndLeavesFarObjectsStill) {
 
 TEST(WorldPushTest, RejectedPushLeavesTheWorldAlone) {
   sim::World world;
-  world.ResetWith({Box(1, 0.03, 0.03, 0.02)}, {At(0.0, 0.0, 0.02)}, true);
+  world.ResetWith({Box(1, 0.03, 0.03, 0.02)}, {PoseAt(0.0, 0.0, 0.02)}, true);
   sim::Renderer renderer(sim::CameraModel::DefaultTopDown());
   WorldPusher pusher(world, renderer, MakeDefaultPushPlanner());
   pusher.SyncScene();

@@ -9,26 +9,15 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include "simulation/scene/test/hand_built.h"
 
 namespace mqa::sim {
 namespace {
 
-ObjectGeometry Box(int id, double hx, double hy, double hz, double mass) {
-  ObjectGeometry g;
-  g.id = id;
-  g.category = "box";
-  Shape s;
-  s.kind = ShapeKind::kBox;
-  s.size = Eigen::Vector3d(hx, hy, hz);
-  g.shapes = {s};
-  g.mass_kg = mass;
-  return g;
-}
+using testing::PoseAt;
 
-Eigen::Isometry3d At(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
+ObjectGeometry Box(int id, double hx, double hy, double hz, double mass) {
+  return testing::BoxObject(id, {hx, hy, hz}, mass);
 }
 
 std::string RunCommand(const std::string& command) {
@@ -100,7 +89,7 @@ TEST(WorldTest, SameSeedGivesIdenticalPosesTwiceAndInTwoProcesses) {
 TEST(WorldTest, ToolPushMovesTheObjectInThePushDirectionAndNotAFarOne) {
   World world;
   world.ResetWith({Box(1, 0.04, 0.03, 0.02, 0.2), Box(7, 0.03, 0.03, 0.015, 0.1)},
-                  {At(0, 0, 0.021), At(0.17, 0.17, 0.016)}, true);
+                  {PoseAt(0, 0, 0.021), PoseAt(0.17, 0.17, 0.016)}, true);
   const auto before = world.CalcPoses();
   const WorldState saved = world.SaveState();
   const ToolPathResult r = world.ExecuteToolPath({{0.0, Eigen::Vector3d(-0.12, 0, 0.15)},
@@ -156,10 +145,10 @@ TEST(WorldTest, RemovingTheSupportOfAStackWakesWhatLayOnIt) {
   World world;
   world.ResetWith({Box(1, 0.05, 0.05, 0.02, 0.2), Box(2, 0.04, 0.04, 0.015, 0.1),
                    Box(3, 0.03, 0.03, 0.02, 0.1)},
-                  {At(0, 0, 0.021), At(0, 0, 0.056), At(-0.17, 0.17, 0.021)}, true);
+                  {PoseAt(0, 0, 0.021), PoseAt(0, 0, 0.056), PoseAt(-0.17, 0.17, 0.021)}, true);
   ASSERT_GT(world.CalcPoses()[1].translation().z(), 0.045);  // 2 on 1
   const Eigen::Isometry3d far = world.CalcPoses()[2];
-  const ResetStats r = world.DisplaceObject(1, At(0.17, 0.17, 0.021));
+  const ResetStats r = world.DisplaceObject(1, PoseAt(0.17, 0.17, 0.021));
   EXPECT_TRUE(r.settled);
   EXPECT_NEAR(world.CalcPoses()[1].translation().z(), 0.015, 0.003);  // fell to the floor
   EXPECT_EQ(world.CalcPoses()[2].matrix(), far.matrix());             // never woken
@@ -167,7 +156,7 @@ TEST(WorldTest, RemovingTheSupportOfAStackWakesWhatLayOnIt) {
 
 TEST(WorldTest, BadInputThrowsWithAClearMessage) {
   World world;
-  Eigen::Isometry3d bad = At(0, 0, 0.1);
+  Eigen::Isometry3d bad = PoseAt(0, 0, 0.1);
   bad.translation().z() = INFINITY;
   try {
     world.ResetWith({Box(1, 0.03, 0.03, 0.02, 0.2)}, {bad}, false);
@@ -176,9 +165,9 @@ TEST(WorldTest, BadInputThrowsWithAClearMessage) {
     EXPECT_STREQ(e.what(), "world: object 1: X_WO: not finite");
   }
   EXPECT_THROW(world.ResetWith({Box(1, 0.03, 0.03, 0.02, 0.2)}, {}, false), std::invalid_argument);
-  EXPECT_THROW(world.ResetWith({Box(0, 0.03, 0.03, 0.02, 0.2)}, {At(0, 0, 0.1)}, false),
+  EXPECT_THROW(world.ResetWith({Box(0, 0.03, 0.03, 0.02, 0.2)}, {PoseAt(0, 0, 0.1)}, false),
                std::invalid_argument);
-  EXPECT_THROW(world.ResetWith({Box(1, -0.03, 0.03, 0.02, 0.2)}, {At(0, 0, 0.1)}, false),
+  EXPECT_THROW(world.ResetWith({Box(1, -0.03, 0.03, 0.02, 0.2)}, {PoseAt(0, 0, 0.1)}, false),
                std::invalid_argument);
   EXPECT_THROW(world.Reset(1, ParseDifficulty("impossible")), std::invalid_argument);
   EXPECT_THROW(world.ExecuteToolPath({}), std::invalid_argument);
