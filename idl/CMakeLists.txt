@@ -22,6 +22,8 @@ set(MQA_IDL_FILES
   mqa/msg/GroundTruth.idl
   mqa/msg/SimStatus.idl
   mqa/msg/BenchSample.idl
+  mqa/msg/Observation.idl
+  mqa/msg/Exploration.idl
 )
 
 set(gen_root ${CMAKE_BINARY_DIR}/generated/idl)

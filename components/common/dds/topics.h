@@ -38,10 +38,13 @@ inline constexpr std::string_view kSimStatus = "rt/mqa/sim/status";
 inline constexpr std::string_view kGroundTruthObjects = "rt/mqa/ground_truth/objects";
 inline constexpr std::string_view kGroundTruthInstances = "rt/mqa/ground_truth/instances";
 inline constexpr std::string_view kHealth = "rt/mqa/health";
+inline constexpr std::string_view kObservation = "rt/mqa/observation";
+inline constexpr std::string_view kExplorationRequest = "rt/mqa/exploration/request";
+inline constexpr std::string_view kExplorationStatus = "rt/mqa/exploration/status";
 }  // namespace topics
 
 // The topic table (README's is generated from the same facts).
-inline constexpr std::array<TopicInfo, 17> kTopics{{
+inline constexpr std::array<TopicInfo, 20> kTopics{{
     {topics::kQuestion, "mqa::msg::dds_::Question_", QosProfile::kCommand,
      "questions in natural language"},
     {topics::kAnswer, "mqa::msg::dds_::Answer_", QosProfile::kCommand,
@@ -76,6 +79,12 @@ inline constexpr std::array<TopicInfo, 17> kTopics{{
      "16UC1 instance ids (training and evaluation only)"},
     {topics::kHealth, "mqa::msg::dds_::ComponentHealth_", QosProfile::kSensorData,
      "1 Hz heartbeat of every component"},
+    {topics::kObservation, "mqa::msg::dds_::Observation_", QosProfile::kLatestState,
+     "latest settled RGB-D frame with its episode and step"},
+    {topics::kExplorationRequest, "mqa::msg::dds_::ExplorationRequest_", QosProfile::kCommand,
+     "QA service -> planner: explore for one question"},
+    {topics::kExplorationStatus, "mqa::msg::dds_::ExplorationStatus_", QosProfile::kCommand,
+     "planner -> QA service: exploring / done / failed"},
 }};
 
 // nullptr when `name` is not an mqa topic. Accepts the name with or without `rt/`

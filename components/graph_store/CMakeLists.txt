@@ -1,0 +1,1 @@
+# graph_store component (filled in by its issue)

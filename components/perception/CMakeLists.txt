@@ -1,0 +1,1 @@
+# perception component (filled in by its issue)

@@ -1,0 +1,1 @@
+# planner component (filled in by its issue)

@@ -1,0 +1,1 @@
+# qa component (filled in by its issue)
