@@ -1,1 +1,9 @@
-# scene graph library
+# Scene-graph library (pure C++, no DDS): core types, JSON/DOT, mask RLE, one frame's relations.
+mqa_cc_library(NAME mqa_scene_graph SRCS scene_graph.cc HDRS scene_graph.h detection.h
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+mqa_cc_library(NAME mqa_mask_rle SRCS mask_rle.cc HDRS mask_rle.h DEPS mqa_scene_graph)
+mqa_cc_library(NAME mqa_relations SRCS relations.cc HDRS relations.h DEPS mqa_scene_graph)
+
+mqa_cc_test(NAME scene_graph_test SRCS test/scene_graph_test.cc DEPS mqa_scene_graph)
+mqa_cc_test(NAME mask_rle_test SRCS test/mask_rle_test.cc DEPS mqa_mask_rle mqa_random)
+mqa_cc_test(NAME relations_test SRCS test/relations_test.cc DEPS mqa_relations)

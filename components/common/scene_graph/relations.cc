@@ -1,0 +1,227 @@
+#include "components/common/scene_graph/relations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace mqa::graph {
+
+std::string_view RelationModeName(RelationMode mode) {
+  return mode == RelationMode::kMask ? "mask" : "paper";
+}
+
+RelationMode ParseRelationMode(std::string_view name) {
+  if (name == "paper") return RelationMode::kPaper;
+  if (name == "mask") return RelationMode::kMask;
+  throw std::invalid_argument("relations: expected paper|mask, got '" + std::string(name) + "'");
+}
+
+// ---- box metrics -----------------------------------------------------------------
+
+double BoxIou(const BoxPx& a, const BoxPx& b) {
+  const double iw = std::min(a.x + a.w, b.x + b.w) - std::max(a.x, b.x);
+  const double ih = std::min(a.y + a.h, b.y + b.h) - std::max(a.y, b.y);
+  const double inter = (iw > 0 && ih > 0) ? iw * ih : 0.0;
+  const double uni = a.Area() + b.Area() - inter;
+  return uni > 0 ? inter / uni : 0.0;
+}
+
+double NormalisedCentreDistance(const BoxPx& a, const BoxPx& b) {
+  const double diag = std::max(std::hypot(a.w, a.h), std::hypot(b.w, b.h));
+  if (diag <= 0) return std::numeric_limits<double>::infinity();
+  return std::hypot(a.CentreX() - b.CentreX(), a.CentreY() - b.CentreY()) / diag;
+}
+
+PairClass ClassifyPaper(const BoxPx& a, const BoxPx& b, const RelationOptions& options) {
+  if (BoxIou(a, b) >= options.stacked_iou) return PairClass::kStacked;
+  const double l = NormalisedCentreDistance(a, b);
+  if (l < options.stacked_l) return PairClass::kStacked;
+  if (l < options.nearby_l) return PairClass::kNearby;
+  return PairClass::kNone;
+}
+
+// ---- which one is above --------------------------------------------------------
+
+namespace {
+
+// Median of `v` (reordered); NaN when empty.
+double Median(std::vector<float>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+  double m = v[mid];
+  if (v.size() % 2 == 0) {
+    m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
+  }
+  return m;
+}
+
+// Finite depths of `d`'s mask pixels inside [u0, u1) x [v0, v1).
+std::vector<float> MaskDepths(const Detection& d, const DepthMap& depth, int u0, int v0, int u1,
+                              int v1) {
+  std::vector<float> out;
+  if (d.mask.width == 0 || depth.width == 0) return out;
+  u0 = std::max(u0, 0);
+  v0 = std::max(v0, 0);
+  u1 = std::min(u1, d.mask.width);
+  v1 = std::min(v1, d.mask.height);
+  for (int v = v0; v < v1; ++v) {
+    for (int u = u0; u < u1; ++u) {
+      if (!d.mask.At(u, v)) continue;
+      const float z = depth.At(u, v);
+      if (std::isfinite(z)) out.push_back(z);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+bool CalcUpper(const Detection& a, const Detection& b, const DepthMap& depth) {
+  // Rule 1: over the intersection of the boxes (pixel centres at integers).
+  const int u0 = static_cast<int>(std::ceil(std::max(a.bbox.x, b.bbox.x)));
+  const int v0 = static_cast<int>(std::ceil(std::max(a.bbox.y, b.bbox.y)));
+  const int u1 = static_cast<int>(std::ceil(std::min(a.bbox.x + a.bbox.w, b.bbox.x + b.bbox.w)));
+  const int v1 = static_cast<int>(std::ceil(std::min(a.bbox.y + a.bbox.h, b.bbox.y + b.bbox.h)));
+  if (u0 < u1 && v0 < v1) {
+    std::vector<float> za = MaskDepths(a, depth, u0, v0, u1, v1);
+    std::vector<float> zb = MaskDepths(b, depth, u0, v0, u1, v1);
+    if (!za.empty() && !zb.empty()) {
+      const double ma = Median(za), mb = Median(zb);
+      if (ma != mb) return ma < mb;
+    } else if (!za.empty() || !zb.empty()) {
+      return !za.empty();
+    }
+  }
+  // Rule 2: over the whole masks.
+  const int big = std::numeric_limits<int>::max();
+  std::vector<float> za = MaskDepths(a, depth, 0, 0, big, big);
+  std::vector<float> zb = MaskDepths(b, depth, 0, 0, big, big);
+  if (!za.empty() && !zb.empty()) {
+    const double ma = Median(za), mb = Median(zb);
+    if (ma != mb) return ma < mb;
+  }
+  // Rule 3: the less covered one, then the smaller id.
+  if (a.visible_fraction != b.visible_fraction) return a.visible_fraction > b.visible_fraction;
+  return a.id < b.id;
+}
+
+// ---- mask contacts -----------------------------------------------------------------
+
+namespace {
+
+// Depth steps (depth of b's pixel - depth of a's pixel, metres) across every
+// contact between the masks of detections i < j, keyed by (i, j).
+std::map<std::pair<int, int>, std::vector<float>> CalcContacts(const FrameDetections& frame,
+                                                               const DepthMap& depth, int radius) {
+  std::map<std::pair<int, int>, std::vector<float>> contacts;
+  const int w = frame.width, h = frame.height;
+  // Label image: the index of the detection owning each pixel, -1 for none.
+  std::vector<int> label(static_cast<size_t>(w) * h, -1);
+  for (size_t i = 0; i < frame.detections.size(); ++i) {
+    const Mask& m = frame.detections[i].mask;
+    if (m.width == 0) continue;
+    for (size_t k = 0; k < m.data.size(); ++k) {
+      if (m.data[k] != 0) label[k] = static_cast<int>(i);
+    }
+  }
+  // Each pixel against its neighbours within the radius, only towards higher labels.
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const int a = label[static_cast<size_t>(v) * w + u];
+      if (a < 0) continue;
+      for (int dv = -radius; dv <= radius; ++dv) {
+        const int vv = v + dv;
+        if (vv < 0 || vv >= h) continue;
+        for (int du = -radius; du <= radius; ++du) {
+          const int uu = u + du;
+          if (uu < 0 || uu >= w) continue;
+          const int b = label[static_cast<size_t>(vv) * w + uu];
+          if (b <= a) continue;
+          std::vector<float>& steps = contacts[{a, b}];
+          const float za = depth.width > 0 ? depth.At(u, v) : std::nanf("");
+          const float zb = depth.width > 0 ? depth.At(uu, vv) : std::nanf("");
+          if (std::isfinite(za) && std::isfinite(zb)) steps.push_back(zb - za);
+        }
+      }
+    }
+  }
+  return contacts;
+}
+
+// Appends `upper above lower` and `lower below upper`.
+void AddStacked(int upper, int lower, int step, std::vector<Edge>& edges) {
+  edges.push_back(Edge{upper, lower, Relation::kAbove, step, EdgeSource::kObservedNow});
+  edges.push_back(Edge{lower, upper, Relation::kBelow, step, EdgeSource::kObservedNow});
+}
+
+void AddNearby(int a, int b, int step, std::vector<Edge>& edges) {
+  edges.push_back(
+      Edge{std::min(a, b), std::max(a, b), Relation::kNearby, step, EdgeSource::kObservedNow});
+}
+
+}  // namespace
+
+std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMap& depth,
+                                     const RelationOptions& options) {
+  // Sizes must agree where masks or depth are given.
+  if (depth.width != 0 && (depth.width != frame.width || depth.height != frame.height ||
+                           depth.data.size() != static_cast<size_t>(depth.width) * depth.height)) {
+    throw std::invalid_argument("depth: size does not match the frame's width x height");
+  }
+  for (const Detection& d : frame.detections) {
+    if (d.mask.width == 0 && d.mask.data.empty()) continue;
+    if (d.mask.width != frame.width || d.mask.height != frame.height ||
+        d.mask.data.size() != static_cast<size_t>(d.mask.width) * d.mask.height) {
+      throw std::invalid_argument("detections[id " + std::to_string(d.id) +
+                                  "].mask: size does not match the frame");
+    }
+  }
+  std::vector<Edge> edges;
+  const std::vector<Detection>& dets = frame.detections;
+  if (options.mode == RelationMode::kPaper) {
+    // The paper's rule per pair; depth picks the upper one.
+    for (size_t i = 0; i < dets.size(); ++i) {
+      for (size_t j = i + 1; j < dets.size(); ++j) {
+        const PairClass c = ClassifyPaper(dets[i].bbox, dets[j].bbox, options);
+        if (c == PairClass::kStacked) {
+          const bool i_up = CalcUpper(dets[i], dets[j], depth);
+          AddStacked(i_up ? dets[i].id : dets[j].id, i_up ? dets[j].id : dets[i].id, frame.step,
+                     edges);
+        } else if (c == PairClass::kNearby) {
+          AddNearby(dets[i].id, dets[j].id, frame.step, edges);
+        }
+      }
+    }
+  } else {
+    // Ours: stacked only across touching masks with a depth step.
+    auto contacts = CalcContacts(frame, depth, std::max(options.touch_radius_px, 1));
+    for (size_t i = 0; i < dets.size(); ++i) {
+      for (size_t j = i + 1; j < dets.size(); ++j) {
+        const auto it = contacts.find({static_cast<int>(i), static_cast<int>(j)});
+        if (it != contacts.end() && !it->second.empty()) {
+          const double step_m = Median(it->second);  // > 0: j farther, i on top
+          if (std::abs(step_m) > options.depth_step_m) {
+            const bool i_up = step_m > 0;
+            AddStacked(i_up ? dets[i].id : dets[j].id, i_up ? dets[j].id : dets[i].id, frame.step,
+                       edges);
+            continue;
+          }
+        }
+        if (NormalisedCentreDistance(dets[i].bbox, dets[j].bbox) < options.nearby_l) {
+          AddNearby(dets[i].id, dets[j].id, frame.step, edges);
+        }
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) {
+    return std::tie(a.src, a.dst, a.relation) < std::tie(b.src, b.dst, b.relation);
+  });
+  return edges;
+}
+
+}  // namespace mqa::graph

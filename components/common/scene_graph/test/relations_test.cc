@@ -1,0 +1,237 @@
+// One frame's relations: the paper's four criteria at their boundaries, the
+// depth rule for which object is above, and the mask mode on synthetic masks.
+
+#include "components/common/scene_graph/relations.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mqa::graph {
+namespace {
+
+constexpr int kW = 64, kH = 64;
+
+// A detection with a box and no mask.
+Detection BoxDet(int id, BoxPx box) {
+  Detection d;
+  d.id = id;
+  d.category = "box";
+  d.bbox = box;
+  return d;
+}
+
+// Sets mask pixels of [u0, u1) x [v0, v1) (the mask sized kW x kH on first use).
+void Fill(Mask& m, int u0, int v0, int u1, int v1, uint8_t value = 1) {
+  if (m.width == 0) {
+    m.width = kW;
+    m.height = kH;
+    m.data.assign(kW * kH, 0);
+  }
+  for (int v = v0; v < v1; ++v) {
+    for (int u = u0; u < u1; ++u) m.data[v * kW + u] = value;
+  }
+}
+
+// The tight box of a mask's pixels.
+BoxPx BoxOf(const Mask& m) {
+  int u0 = kW, v0 = kH, u1 = -1, v1 = -1;
+  for (int v = 0; v < m.height; ++v) {
+    for (int u = 0; u < m.width; ++u) {
+      if (!m.At(u, v)) continue;
+      u0 = std::min(u0, u);
+      v0 = std::min(v0, v);
+      u1 = std::max(u1, u);
+      v1 = std::max(v1, v);
+    }
+  }
+  return BoxPx{double(u0), double(v0), double(u1 - u0 + 1), double(v1 - v0 + 1)};
+}
+
+DepthMap FlatDepth(float z) {
+  DepthMap d;
+  d.width = kW;
+  d.height = kH;
+  d.data.assign(kW * kH, z);
+  return d;
+}
+
+void SetDepth(DepthMap& d, const Mask& m, float z) {
+  for (size_t k = 0; k < m.data.size(); ++k) {
+    if (m.data[k]) d.data[k] = z;
+  }
+}
+
+FrameDetections Frame(std::vector<Detection> dets) {
+  FrameDetections f;
+  f.episode_id = "ep";
+  f.step = 4;
+  f.width = kW;
+  f.height = kH;
+  f.detections = std::move(dets);
+  return f;
+}
+
+// ---- the paper's criteria -------------------------------------------------------
+
+TEST(RelationsTest, BoxMetrics) {
+  // 30 x 10 boxes shifted by 10: overlap 200 of union 400.
+  EXPECT_DOUBLE_EQ(BoxIou({0, 0, 30, 10}, {10, 0, 30, 10}), 0.5);
+  EXPECT_DOUBLE_EQ(BoxIou({0, 0, 10, 10}, {10, 0, 10, 10}), 0.0);
+  // 30 x 40 boxes (diagonal 50), centres 25 apart.
+  EXPECT_DOUBLE_EQ(NormalisedCentreDistance({0, 0, 30, 40}, {25, 0, 30, 40}), 0.5);
+  EXPECT_DOUBLE_EQ(NormalisedCentreDistance({0, 0, 30, 40}, {12, 66, 6, 8}), 1.0);
+}
+
+// Criterion (1): IoU >= 0.5 is stacked even where l alone would not be.
+TEST(RelationsTest, PaperIouBoundary) {
+  RelationOptions o;
+  o.stacked_l = 0.3;  // isolate criterion (1): l is 0.316 here
+  EXPECT_EQ(ClassifyPaper({0, 0, 30, 10}, {10, 0, 30, 10}, o), PairClass::kStacked);   // IoU 0.5
+  EXPECT_EQ(ClassifyPaper({0, 0, 30, 10}, {10.5, 0, 30, 10}, o), PairClass::kNearby);  // 0.48
+}
+
+// Criterion (2): IoU < 0.5 and l < 0.5 is stacked; l = 0.5 is not.
+TEST(RelationsTest, PaperCloseBoundary) {
+  EXPECT_LT(BoxIou({0, 0, 30, 40}, {24.9, 0, 30, 40}), 0.5);
+  EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {24.9, 0, 30, 40}), PairClass::kStacked);
+  EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {25, 0, 30, 40}), PairClass::kNearby);
+}
+
+// Criteria (3) and (4): 0.5 <= l < 1 is nearby; l = 1 is none.
+TEST(RelationsTest, PaperNearbyAndNoneBoundary) {
+  EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {49.9, 0, 30, 40}), PairClass::kNearby);
+  EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {50, 0, 30, 40}), PairClass::kNone);
+  EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {0, 80, 30, 40}), PairClass::kNone);
+}
+
+TEST(RelationsTest, PaperFrameEdgesBothWaysAndNearbyOnce) {
+  // 7 and 3 stacked (no mask, no depth: rule 3 by visible fraction), 3 and 5 nearby.
+  Detection a = BoxDet(7, {0, 0, 30, 40});
+  Detection b = BoxDet(3, {10, 0, 30, 40});
+  Detection c = BoxDet(5, {50, 0, 30, 40});
+  a.visible_fraction = 1.0;
+  b.visible_fraction = 0.4;
+  const std::vector<Edge> edges = CalcFrameRelations(Frame({a, b, c}), DepthMap{});
+  const std::vector<Edge> expected = {
+      {3, 5, Relation::kNearby, 4, EdgeSource::kObservedNow},
+      {3, 7, Relation::kBelow, 4, EdgeSource::kObservedNow},
+      {7, 3, Relation::kAbove, 4, EdgeSource::kObservedNow},
+  };
+  EXPECT_EQ(edges, expected);
+}
+
+// ---- which one is above -------------------------------------------------------
+
+// Both masks have pixels in the box intersection: the nearer one is above.
+TEST(RelationsTest, NearerMedianDepthIsAbove) {
+  Detection a, b;
+  a.id = 1;
+  b.id = 2;
+  Fill(a.mask, 10, 10, 30, 40);  // left part
+  Fill(b.mask, 30, 10, 50, 40);  // right part
+  a.bbox = {10, 10, 30, 30};     // boxes overlap over [30, 40) x [10, 40)
+  b.bbox = {20, 10, 30, 30};
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, a.mask, 0.90f);
+  SetDepth(d, b.mask, 0.95f);
+  EXPECT_TRUE(CalcUpper(a, b, d));
+  EXPECT_FALSE(CalcUpper(b, a, d));
+  SetDepth(d, a.mask, 0.97f);
+  EXPECT_FALSE(CalcUpper(a, b, d));
+  EXPECT_TRUE(CalcUpper(b, a, d));
+}
+
+// Only one mask shows inside the intersection: it covers the other there.
+TEST(RelationsTest, HiddenInsideTheOverlapIsBelow) {
+  Detection lower, upper;
+  lower.id = 1;
+  upper.id = 2;
+  Fill(lower.mask, 10, 10, 40, 40);
+  Fill(lower.mask, 20, 20, 30, 30, 0);  // the hole the upper one covers
+  Fill(upper.mask, 20, 20, 30, 30);
+  lower.bbox = BoxOf(lower.mask);
+  upper.bbox = BoxOf(upper.mask);
+  // Even with a (wrong) depth saying the lower is nearer, visibility decides.
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, lower.mask, 0.90f);
+  SetDepth(d, upper.mask, 0.95f);
+  EXPECT_TRUE(CalcUpper(upper, lower, d));
+  EXPECT_FALSE(CalcUpper(lower, upper, d));
+  const std::vector<Edge> edges =
+      CalcFrameRelations(Frame({lower, upper}), d);  // IoU 100 / 900 but l = 0
+  ASSERT_EQ(edges.size(), 2u);
+  EXPECT_EQ(edges[0], (Edge{1, 2, Relation::kBelow, 4, EdgeSource::kObservedNow}));
+  EXPECT_EQ(edges[1], (Edge{2, 1, Relation::kAbove, 4, EdgeSource::kObservedNow}));
+}
+
+// ---- mask mode --------------------------------------------------------------------
+
+RelationOptions MaskMode() {
+  RelationOptions o;
+  o.mode = RelationMode::kMask;
+  return o;
+}
+
+TEST(RelationsTest, MaskModeStackedNeedsTouchAndDepthStep) {
+  Detection lower, upper;
+  lower.id = 4;
+  upper.id = 9;
+  Fill(lower.mask, 10, 10, 40, 40);
+  Fill(lower.mask, 20, 20, 30, 30, 0);
+  Fill(upper.mask, 20, 20, 30, 30);
+  lower.bbox = BoxOf(lower.mask);
+  upper.bbox = BoxOf(upper.mask);
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, lower.mask, 0.95f);
+  SetDepth(d, upper.mask, 0.93f);  // 2 cm step
+  EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d, MaskMode()),
+            (std::vector<Edge>{{4, 9, Relation::kBelow, 4, EdgeSource::kObservedNow},
+                               {9, 4, Relation::kAbove, 4, EdgeSource::kObservedNow}}));
+  // A 4 mm step is below the 5 mm threshold: touching, not stacked, so nearby.
+  SetDepth(d, upper.mask, 0.946f);
+  EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d, MaskMode()),
+            (std::vector<Edge>{{4, 9, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
+  // The paper's rule on the same boxes calls it stacked (l = 0).
+  EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d).size(), 2u);
+}
+
+TEST(RelationsTest, MaskModeGapsWithinTheRadiusTouch) {
+  Detection a, b;
+  a.id = 1;
+  b.id = 2;
+  Fill(a.mask, 10, 10, 20, 30);
+  DepthMap d = FlatDepth(1.0f);
+  // b starts 2 px after a's last column (gap of one empty column): touches.
+  Fill(b.mask, 21, 10, 31, 30);
+  a.bbox = BoxOf(a.mask);
+  b.bbox = BoxOf(b.mask);
+  SetDepth(d, a.mask, 0.90f);
+  SetDepth(d, b.mask, 0.95f);
+  std::vector<Edge> edges = CalcFrameRelations(Frame({a, b}), d, MaskMode());
+  ASSERT_EQ(edges.size(), 2u);
+  EXPECT_EQ(edges[0], (Edge{1, 2, Relation::kAbove, 4, EdgeSource::kObservedNow}));
+  // Three empty columns apart: not touching, so only nearby whatever the depth.
+  Detection far = b;
+  far.mask = Mask{};
+  Fill(far.mask, 23, 10, 33, 30);
+  far.bbox = BoxOf(far.mask);
+  d = FlatDepth(1.0f);
+  SetDepth(d, a.mask, 0.90f);
+  SetDepth(d, far.mask, 0.95f);
+  edges = CalcFrameRelations(Frame({a, far}), d, MaskMode());
+  EXPECT_EQ(edges, (std::vector<Edge>{{1, 2, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
+}
+
+TEST(RelationsTest, SizeMismatchThrows) {
+  Detection a = BoxDet(1, {0, 0, 5, 5});
+  a.mask = Mask{3, 3, std::vector<uint8_t>(9, 1)};
+  EXPECT_THROW(CalcFrameRelations(Frame({a}), DepthMap{}), std::invalid_argument);
+  DepthMap small{2, 2, std::vector<float>(4, 1.0f)};
+  EXPECT_THROW(CalcFrameRelations(Frame({BoxDet(1, {0, 0, 5, 5})}), small), std::invalid_argument);
+  EXPECT_EQ(ParseRelationMode("mask"), RelationMode::kMask);
+  EXPECT_THROW(ParseRelationMode("boxes"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mqa::graph
