@@ -1,1 +1,2 @@
-# perception component (filled in by its issue)
+# Perception: core (detector interface and backends, pure C++), the DDS node and its main.
+add_subdirectory(core)

@@ -1,0 +1,41 @@
+#pragma once
+// Detector backends by name, as chosen by `perception.backend` in
+// deploy/perception.yaml:
+//   ground-truth  GroundTruthDetector (needs the sim's truth topic)
+//   learned       the trained RGB-D instance segmenter; needs `perception.model`.
+//                 No model loader is built in this release: MakeDetector
+//                 refuses it at start-up with an error naming the model file
+//                 (missing, or present but not loadable by this build).
+// A new backend adds a row to the table in backend_registry.cc (or registers
+// itself with RegisterDetectorBackend) and implements Detector (detector.h).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/perception/core/detector.h"
+
+namespace mqa::perception {
+
+inline constexpr std::string_view kLearnedBackend = "learned";
+
+struct DetectorOptions {
+  std::string model_path;  // learned backends: the weights file (absolute or as given)
+};
+
+using DetectorFactory = std::function<std::unique_ptr<Detector>(const DetectorOptions&)>;
+
+// The registered names, in registration order ("ground-truth", "learned", ...).
+std::vector<std::string> DetectorBackendNames();
+
+// Adds (or replaces) a backend. Throws std::invalid_argument for an empty name
+// or factory.
+void RegisterDetectorBackend(const std::string& name, DetectorFactory factory);
+
+// Builds the backend `name`. Throws std::invalid_argument for an unknown name
+// (listing the known ones) and std::runtime_error when the backend cannot start
+// (e.g. its model file is missing; the message names the file).
+std::unique_ptr<Detector> MakeDetector(const std::string& name, const DetectorOptions& options);
+
+}  // namespace mqa::perception
