@@ -1,1 +1,2 @@
-# graph_store component (filled in by its issue)
+# graph_store component: core library (pure C++, no DDS), the DDS node and its main.
+add_subdirectory(core)

@@ -1,0 +1,11 @@
+# graph_store core: pure C++ (no DDS). dlib's max_cost_assignment is a header
+# template, but dlib's config.h checks the library version at link time, so the
+# assignment links dlib::dlib (Debian libdlib-dev, CMake config in /usr/lib/.../cmake/dlib).
+find_package(dlib REQUIRED)
+find_package(SQLite3 REQUIRED)
+
+mqa_cc_library(NAME mqa_graph_assignment SRCS assignment.cc HDRS assignment.h
+  PRIVATE_DEPS dlib::dlib)
+
+mqa_cc_test(NAME graph_assignment_test SRCS test/assignment_test.cc
+  DEPS mqa_graph_assignment mqa_random)
