@@ -1,0 +1,259 @@
+// The dynamic graph on scripted sequences of hand-built detections: ids survive
+// pushes, revealed objects get new ids and inferred edges, hidden objects are
+// kept and counted once, history edges survive, and bad input changes nothing.
+
+#include "components/graph_store/core/dynamic_graph.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mqa::graph_store {
+namespace {
+
+using graph::BoxPx;
+using graph::Detection;
+using graph::Edge;
+using graph::EdgeSource;
+using graph::FrameDetections;
+using graph::Relation;
+using graph::SceneGraph;
+
+constexpr int kSize = 224;
+
+Detection Det(int id, const std::string& category, BoxPx box, double visible = 1.0) {
+  Detection d;
+  d.id = id;
+  d.category = category;
+  d.score = 0.9;
+  d.bbox = box;
+  d.visible_fraction = visible;
+  return d;
+}
+
+FrameDetections Frame(int step, std::vector<Detection> dets, std::string episode = "ep-1") {
+  FrameDetections f;
+  f.episode_id = std::move(episode);
+  f.step = step;
+  f.width = kSize;
+  f.height = kSize;
+  f.detections = std::move(dets);
+  return f;
+}
+
+// A push from grid cell (gx, gy) along direction d.
+PushCore Push(int gx, int gy, int d) { return PushCore{gx, gy, d, true}; }
+
+int SeenCount(const SceneGraph& g) {
+  int n = 0;
+  for (const auto& node : g.nodes) n += node.seen ? 1 : 0;
+  return n;
+}
+
+bool HasEdge(const SceneGraph& g, const Edge& e) {
+  for (const Edge& x : g.edges) {
+    if (x == e) return true;
+  }
+  return false;
+}
+
+// A book pushed 52 px along +u keeps its id; without the push it would not.
+TEST(DynamicGraphTest, PushedObjectKeepsItsId) {
+  for (bool with_push : {true, false}) {
+    DynamicGraph g;
+    g.Update(Frame(0, {Det(10, "book", {40, 40, 30, 30}), Det(11, "cup", {150, 150, 20, 20})}), {});
+    const int book = g.last_assignment().at(10), cup = g.last_assignment().at(11);
+    // Push from pixel (36, 52) along +u: the book's centre goes 55 -> 107.
+    const std::optional<PushCore> push =
+        with_push ? std::optional<PushCore>(Push(4, 6, 0)) : std::nullopt;
+    g.Update(Frame(1, {Det(20, "book", {92, 40, 30, 30}), Det(21, "cup", {150, 150, 20, 20})}), {},
+             push);
+    EXPECT_EQ(g.last_assignment().at(21), cup);
+    if (with_push) {
+      EXPECT_EQ(g.last_assignment().at(20), book);
+      EXPECT_EQ(g.graph().nodes.size(), 2u);
+      EXPECT_EQ(g.graph().FindNode(book)->bbox, (BoxPx{92, 40, 30, 30}));
+      EXPECT_EQ(g.graph().FindNode(book)->first_step, 0);
+      EXPECT_EQ(g.graph().FindNode(book)->last_step, 1);
+    } else {
+      EXPECT_NE(g.last_assignment().at(20), book);
+      EXPECT_EQ(g.graph().nodes.size(), 3u);
+    }
+  }
+}
+
+// A push moves the book away and reveals a cup where it lay: a new id and
+// `cup below book` as inferred.
+TEST(DynamicGraphTest, RevealedObjectGetsNewIdAndInferredEdge) {
+  DynamicGraph g;
+  g.Update(Frame(0, {Det(1, "book", {60, 60, 40, 40})}), {});
+  const int book = g.last_assignment().at(1);
+  g.Update(Frame(1, {Det(1, "book", {116, 60, 40, 40}), Det(2, "cup", {65, 65, 25, 25}, 0.6)}), {},
+           Push(6, 9, 0));
+  ASSERT_EQ(g.last_assignment().at(1), book);
+  const int cup = g.last_assignment().at(2);
+  EXPECT_NE(cup, book);
+  EXPECT_TRUE(HasEdge(g.graph(), {cup, book, Relation::kBelow, 1, EdgeSource::kInferred}));
+  EXPECT_TRUE(HasEdge(g.graph(), {book, cup, Relation::kAbove, 1, EdgeSource::kInferred}));
+  EXPECT_EQ(g.graph().edges.size(), 2u);
+  EXPECT_TRUE(g.graph().IsUnder(cup, book));
+}
+
+// Without a push nothing is inferred: the cup is just new.
+TEST(DynamicGraphTest, NoPushNoInference) {
+  DynamicGraph g;
+  g.Update(Frame(0, {Det(1, "book", {60, 60, 40, 40})}), {});
+  g.Update(Frame(1, {Det(1, "book", {100, 60, 40, 40}), Det(2, "cup", {65, 65, 25, 25}, 0.6)}), {});
+  EXPECT_TRUE(g.graph().edges.empty());
+}
+
+// A box pushed over the cup hides it (kept, not visible), pushed back reveals
+// it: the same id, counted once.
+TEST(DynamicGraphTest, HiddenThenRevealedKeepsItsIdAndIsCountedOnce) {
+  DynamicGraph g;
+  g.Update(Frame(0, {Det(1, "book", {20, 60, 40, 40}), Det(2, "cup", {100, 60, 20, 20}, 0.7),
+                     Det(3, "box", {150, 60, 30, 30})}),
+           {});
+  const int book = g.last_assignment().at(1), cup = g.last_assignment().at(2),
+            box = g.last_assignment().at(3);
+  // Push the box along -u from pixel (188, 76): it comes to lie over the cup.
+  g.Update(Frame(1, {Det(1, "book", {20, 60, 40, 40}), Det(3, "box", {100, 60, 30, 30})}), {},
+           Push(23, 9, 4));
+  EXPECT_EQ(g.last_assignment().at(3), box);
+  ASSERT_NE(g.graph().FindNode(cup), nullptr);
+  EXPECT_FALSE(g.graph().FindNode(cup)->visible_now);
+  EXPECT_TRUE(g.graph().FindNode(cup)->seen);
+  EXPECT_EQ(g.graph().FindNode(cup)->last_step, 0);
+  EXPECT_EQ(SeenCount(g.graph()), 3);
+  // Push it back along +u from pixel (92, 76): the cup shows again.
+  g.Update(Frame(2, {Det(7, "book", {20, 60, 40, 40}), Det(8, "cup", {100, 60, 20, 20}, 0.7),
+                     Det(9, "box", {150, 60, 30, 30})}),
+           {}, Push(11, 9, 0));
+  EXPECT_EQ(g.last_assignment().at(7), book);
+  EXPECT_EQ(g.last_assignment().at(8), cup);
+  EXPECT_EQ(g.last_assignment().at(9), box);
+  EXPECT_EQ(g.graph().nodes.size(), 3u);
+  EXPECT_EQ(SeenCount(g.graph()), 3);
+  EXPECT_TRUE(g.graph().FindNode(cup)->visible_now);
+  EXPECT_EQ(g.graph().FindNode(cup)->first_step, 0);
+  EXPECT_EQ(g.graph().FindNode(cup)->last_step, 2);
+  // The box lay where the cup shows now: inferred on top of it.
+  EXPECT_TRUE(g.graph().IsUnder(cup, box));
+}
+
+// Two books side by side pushed together: ids follow the objects, in both
+// alignment modes (the same shift for all is the case the key node handles).
+TEST(DynamicGraphTest, TwoObjectsMovedTogetherKeepTheirIds) {
+  for (AlignmentMode mode : {AlignmentMode::kTracked, AlignmentMode::kPaper}) {
+    DynamicGraphOptions o;
+    o.alignment = mode;
+    DynamicGraph g(o);
+    g.Update(Frame(0, {Det(1, "book", {40, 100, 24, 24}), Det(2, "book", {66, 100, 24, 24})}), {});
+    const int p = g.last_assignment().at(1), q = g.last_assignment().at(2);
+    // Push from pixel (28, 108) along +u: both move 40 px.
+    g.Update(Frame(1, {Det(5, "book", {106, 100, 24, 24}), Det(6, "book", {80, 100, 24, 24})}), {},
+             Push(3, 13, 0));
+    EXPECT_EQ(g.last_assignment().at(6), p) << AlignmentModeName(mode);
+    EXPECT_EQ(g.last_assignment().at(5), q) << AlignmentModeName(mode);
+    EXPECT_EQ(g.graph().nodes.size(), 2u);
+  }
+}
+
+// A push moves one book and leaves its neighbour: tracked follows both; the
+// paper's single key-node shift moves the neighbour too and loses it.
+TEST(DynamicGraphTest, PaperKeyNodeMisalignsWhenObjectsMoveDifferently) {
+  auto run = [](AlignmentMode mode) {
+    DynamicGraphOptions o;
+    o.alignment = mode;
+    DynamicGraph g(o);
+    g.Update(Frame(0, {Det(1, "book", {40, 100, 24, 24}), Det(2, "book", {40, 130, 24, 24}),
+                       Det(3, "book", {90, 100, 24, 24})}),
+             {});
+    // Push along +u at row 112: book 1 moves 40 px into 3's neighbourhood; 2 and 3 stay.
+    g.Update(Frame(1, {Det(1, "book", {80, 100, 24, 24}), Det(2, "book", {40, 130, 24, 24}),
+                       Det(3, "book", {120, 100, 24, 24})}),
+             {}, Push(3, 13, 0));
+    return g.graph().nodes.size();
+  };
+  EXPECT_EQ(run(AlignmentMode::kTracked), 3u);
+  EXPECT_GT(run(AlignmentMode::kPaper), 3u);
+}
+
+// B lay on A; B is pushed off: both visible and unrelated now, but `A below B`
+// stays as observed earlier, with its step.
+TEST(DynamicGraphTest, RelationsArePutIntoHistoryWhenAPushDestroysThem) {
+  DynamicGraph g;
+  g.Update(Frame(0, {Det(1, "book", {60, 60, 40, 40}, 0.5), Det(2, "box", {70, 70, 30, 30})}), {});
+  const int a = g.last_assignment().at(1), b = g.last_assignment().at(2);
+  ASSERT_TRUE(HasEdge(g.graph(), {a, b, Relation::kBelow, 0, EdgeSource::kObservedNow}));
+  g.Update(Frame(1, {Det(1, "book", {60, 60, 40, 40}, 1.0), Det(2, "box", {122, 70, 30, 30})}), {},
+           Push(8, 10, 0));
+  EXPECT_EQ(g.last_assignment().at(2), b);
+  EXPECT_TRUE(HasEdge(g.graph(), {a, b, Relation::kBelow, 0, EdgeSource::kObservedEarlier}));
+  EXPECT_TRUE(HasEdge(g.graph(), {b, a, Relation::kAbove, 0, EdgeSource::kObservedEarlier}));
+  EXPECT_EQ(g.graph().edges.size(), 2u);
+  // A later frame with nothing moved keeps the history (B's move came after step 0).
+  g.Update(Frame(2, {Det(1, "book", {60, 60, 40, 40}, 1.0), Det(2, "box", {122, 70, 30, 30})}), {});
+  EXPECT_EQ(g.graph().edges.size(), 2u);
+}
+
+// Static objects re-observed unrelated contradict an older edge: it is dropped.
+TEST(DynamicGraphTest, ContradictedOldEdgeIsDropped) {
+  DynamicGraph g;
+  // Nearby at step 0 (l = 0.8), then one box seen smaller at the same centre (l >= 1).
+  g.Update(Frame(0, {Det(1, "book", {20, 20, 40, 40}), Det(2, "cup", {60, 40, 40, 40})}), {});
+  ASSERT_EQ(g.graph().edges.size(), 1u);
+  g.Update(Frame(1, {Det(1, "book", {30, 30, 20, 20}), Det(2, "cup", {70, 50, 20, 20})}), {});
+  EXPECT_EQ(g.graph().nodes.size(), 2u);
+  EXPECT_TRUE(g.graph().edges.empty());
+}
+
+TEST(DynamicGraphTest, BadInputIsRejectedAndLeavesTheGraphUnchanged) {
+  DynamicGraph g;
+  g.Update(Frame(3, {Det(1, "book", {60, 60, 40, 40}), Det(2, "cup", {65, 65, 25, 25})}), {});
+  const SceneGraph before = g.graph();
+  const std::map<int, int> assignment = g.last_assignment();
+  auto expect_rejected = [&](const FrameDetections& f, const std::string& field,
+                             std::optional<PushCore> push = std::nullopt) {
+    try {
+      g.Update(f, {}, push);
+      ADD_FAILURE() << "accepted bad input (" << field << ")";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(g.graph(), before);
+    EXPECT_EQ(g.last_assignment(), assignment);
+  };
+  expect_rejected(Frame(4, {Det(1, "book", {NAN, 60, 40, 40})}), "bbox");
+  expect_rejected(Frame(4, {Det(1, "book", {60, 60, 40, 40}), Det(1, "cup", {0, 0, 5, 5})}),
+                  "duplicate");
+  expect_rejected(Frame(3, {Det(1, "book", {60, 60, 40, 40})}), "step");
+  expect_rejected(Frame(2, {Det(1, "book", {60, 60, 40, 40})}), "step");
+  expect_rejected(Frame(4, {Det(1, "book", {60, 60, 40, 40})}, "ep-2"), "episode_id");
+  expect_rejected(Frame(4, {Det(1, "", {60, 60, 40, 40})}), "category");
+  expect_rejected(Frame(4, {Det(1, "book", {60, 60, 40, 40}, 1.5)}), "visible_fraction");
+  expect_rejected(Frame(4, {Det(1, "book", {60, 60, 40, 40})}), "push", Push(28, 0, 0));
+  FrameDetections bad_mask = Frame(4, {Det(1, "book", {60, 60, 40, 40})});
+  bad_mask.detections[0].mask = graph::Mask{3, 3, std::vector<uint8_t>(9, 1)};
+  expect_rejected(bad_mask, "mask");
+  // A good frame still goes in afterwards.
+  g.Update(Frame(4, {Det(1, "book", {60, 60, 40, 40})}), {});
+  EXPECT_EQ(g.graph().step, 4);
+}
+
+TEST(DynamicGraphTest, RestoreContinuesIdsAndSteps) {
+  DynamicGraph g;
+  g.Update(Frame(0, {Det(1, "book", {60, 60, 40, 40}), Det(2, "cup", {150, 150, 25, 25})}), {});
+  DynamicGraph restored;
+  restored.Restore(g.graph());
+  EXPECT_THROW(restored.Update(Frame(0, {}), {}), std::invalid_argument);
+  restored.Update(Frame(1, {Det(4, "cup", {150, 150, 25, 25}), Det(5, "ball", {10, 10, 9, 9})}),
+                  {});
+  EXPECT_EQ(restored.last_assignment().at(4), g.last_assignment().at(2));
+  EXPECT_EQ(restored.last_assignment().at(5), 3);  // after the restored ids 1 and 2
+  EXPECT_EQ(restored.graph().nodes.size(), 3u);
+}
+
+}  // namespace
+}  // namespace mqa::graph_store
