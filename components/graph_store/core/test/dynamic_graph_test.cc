@@ -105,7 +105,9 @@ TEST(DynamicGraphTest, NoPushNoInference) {
   DynamicGraph g;
   g.Update(Frame(0, {Det(1, "book", {60, 60, 40, 40})}), {});
   g.Update(Frame(1, {Det(1, "book", {100, 60, 40, 40}), Det(2, "cup", {65, 65, 25, 25}, 0.6)}), {});
-  EXPECT_TRUE(g.graph().edges.empty());
+  ASSERT_EQ(g.graph().edges.size(), 1u);  // observed: nearby (l = 0.75)
+  EXPECT_EQ(g.graph().edges[0].relation, Relation::kNearby);
+  EXPECT_EQ(g.graph().edges[0].source, EdgeSource::kObservedNow);
 }
 
 // A box pushed over the cup hides it (kept, not visible), pushed back reveals
