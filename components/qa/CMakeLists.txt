@@ -1,1 +1,2 @@
-# qa component (filled in by its issue)
+# QA service: core libraries (pure C++, no DDS) in core/, the DDS node and its main.
+add_subdirectory(core)
