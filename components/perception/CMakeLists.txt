@@ -1,2 +1,11 @@
 # Perception: core (detector interface and backends, pure C++), the DDS node and its main.
 add_subdirectory(core)
+mqa_cc_library(NAME mqa_perception_node SRCS perception_node.cc HDRS perception_node.h
+  DEPS mqa_detector mqa_frame_joiner mqa_node mqa_work_queue mqa_component_main mqa_idl
+  PRIVATE_DEPS mqa_detector_backends mqa_dds_conversions mqa_mask_rle mqa_deploy_path)
+mqa_cc_binary(NAME mqa-perception-node SRCS main.cc DEPS mqa_perception_node)
+mqa_cc_test(NAME perception_node_test SRCS test/perception_node_test.cc
+  DEPS mqa_perception_node mqa_mask_rle mqa_dds_conversions LABELS dds)
+if(TARGET perception_node_test)
+  add_dependencies(perception_node_test mqa-perception-node)
+endif()

@@ -10,3 +10,5 @@ mqa_cc_test(NAME ground_truth_detector_test SRCS test/ground_truth_detector_test
   DEPS mqa_ground_truth_detector)
 mqa_cc_test(NAME backend_registry_test SRCS test/backend_registry_test.cc
   DEPS mqa_detector_backends)
+mqa_cc_library(NAME mqa_frame_joiner SRCS frame_joiner.cc HDRS frame_joiner.h DEPS mqa_detector)
+mqa_cc_test(NAME frame_joiner_test SRCS test/frame_joiner_test.cc DEPS mqa_frame_joiner)

@@ -42,6 +42,8 @@ struct ImageSize {
 struct RgbdFrame {
   std::string episode_id;
   int step = 0;
+  int64_t stamp_ns = 0;  // sensor time (ns since the epoch), carried to the detections
+  std::string frame_id;  // the camera's optical frame
   std::string color_encoding = "rgb8";
   int color_width = 0;
   int color_height = 0;
