@@ -262,8 +262,12 @@ TEST(PerceptionNodeTest, ALateStartedNodeServesTheCurrentFrame) {
   frame.step = 5;
   bench.Publish(frame.Truth());
   bench.Publish(frame.Observation());
-  // Both inputs are transient local: the node gets them on joining.
+  // Both inputs are transient local: the node gets them on joining, and waits
+  // for the bench's (already running) reader before its first publication.
   PerceptionNode node(Options());
+  std::optional<mqa::msg::Detections> d = bench.WaitFor("ep-late", 5);
+  ASSERT_TRUE(d);
+  ExpectScriptedDetections(*d, frame);
   EXPECT_TRUE(
       dds::WaitUntil([&] { return node.health().CalcReport().messages_out >= 1; }, kTimeoutS));
   EXPECT_EQ(node.health().CalcReport().errors, 0u);
@@ -327,6 +331,8 @@ TEST(PerceptionNodeTest, ConfigIsValidated) {
   EXPECT_THAT(error_of("perception:\n  backnd: learned\n"), HasSubstr("perception.backnd"));
   EXPECT_THAT(error_of("perception:\n  max_pending_frames: 0\n"),
               HasSubstr("perception.max_pending_frames"));
+  EXPECT_THAT(error_of("perception:\n  first_publish_wait_s: -1\n"),
+              HasSubstr("perception.first_publish_wait_s"));
 }
 
 // ---- conversions (no DDS) ----
