@@ -8,3 +8,5 @@ mqa_cc_test(NAME question_vocabulary_test SRCS test/question_vocabulary_test.cc
   DEPS mqa_question_vocabulary mqa_config mqa_deploy_path)
 mqa_cc_test(NAME question_parser_test SRCS test/question_parser_test.cc
   DEPS mqa_question_parser mqa_question_templates mqa_deploy_path)
+mqa_cc_library(NAME mqa_answerer SRCS answerer.cc HDRS answerer.h DEPS mqa_scene_graph mqa_question)
+mqa_cc_test(NAME answerer_test SRCS test/answerer_test.cc DEPS mqa_answerer)

@@ -1,0 +1,370 @@
+#include "components/qa/qa_node.h"
+
+#include <cstdio>
+
+#include "components/common/config/deploy_path.h"
+#include "simulation/catalogue/catalogue.h"
+
+namespace mqa::qa {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Clock::duration Seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+std::string FormatSeconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", s);
+  return buf;
+}
+
+QuestionParser MakeParser(const QaNodeOptions& o) {
+  const std::string vocabulary =
+      o.vocabulary_path.empty() ? DeployPath("question_vocabulary.yaml") : o.vocabulary_path;
+  const std::string catalogue =
+      o.catalogue_path.empty() ? sim::DefaultCataloguePath() : o.catalogue_path;
+  return QuestionParser(LoadVocabulary(vocabulary, catalogue));
+}
+
+}  // namespace
+
+// ---- options -------------------------------------------------------------------
+
+QaNodeOptions QaNodeOptions::Load(ConfigReader& config, const ComponentArgs& args) {
+  QaNodeOptions o;
+  o.node = NodeOptions::LoadComponent(config, args.domain_id, "qa");
+  ConfigReader q = config.Child("qa");
+  o.vocabulary_path = q.GetString("vocabulary", "");
+  o.catalogue_path = q.GetString("catalogue", "");
+  o.queue_size = static_cast<int>(q.GetInt("queue_size", o.queue_size, 0, 1000));
+  o.health_timeout_s = q.GetDouble("health_timeout_s", o.health_timeout_s, 0.1, 600.0);
+  o.exploration_timeout_s =
+      q.GetDouble("exploration_timeout_s", o.exploration_timeout_s, 1.0, 86400.0);
+  o.graph_timeout_s = q.GetDouble("graph_timeout_s", o.graph_timeout_s, 0.1, 600.0);
+  o.required_components = q.GetStringList("required_components", o.required_components);
+  for (const std::string& name : o.required_components) {
+    if (name.empty()) q.Fail("required_components", "an empty component name");
+  }
+  o.planner = q.GetString("planner", "");
+  q.Finish();
+  return o;
+}
+
+// ---- conversions -------------------------------------------------------------------
+
+graph::SceneGraph SceneGraphFromWire(const mqa::msg::SceneGraph& w) {
+  graph::SceneGraph g;
+  g.episode_id = w.episode_id();
+  g.step = static_cast<int>(w.step());
+  for (const mqa::msg::SceneNode& n : w.nodes()) {
+    graph::Node c;
+    c.id = n.id();
+    c.category = n.category();
+    c.score = n.score();
+    c.bbox = {n.bbox().x(), n.bbox().y(), n.bbox().width(), n.bbox().height()};
+    c.mask_area_px = static_cast<int>(n.mask_area_px());
+    c.visible_fraction = n.visible_fraction();
+    c.max_visible_fraction = n.max_visible_fraction();
+    c.p_W = {n.p_WO().x(), n.p_WO().y(), n.p_WO().z()};
+    c.first_step = static_cast<int>(n.first_step());
+    c.last_step = static_cast<int>(n.last_step());
+    c.seen = n.seen();
+    c.visible_now = n.visible_now();
+    g.nodes.push_back(c);
+  }
+  std::sort(g.nodes.begin(), g.nodes.end(),
+            [](const graph::Node& a, const graph::Node& b) { return a.id < b.id; });
+  for (const mqa::msg::SceneEdge& e : w.edges()) {
+    graph::Edge c;
+    c.src = e.src();
+    c.dst = e.dst();
+    switch (e.relation()) {
+      case mqa::msg::RELATION_ABOVE:
+        c.relation = graph::Relation::kAbove;
+        break;
+      case mqa::msg::RELATION_BELOW:
+        c.relation = graph::Relation::kBelow;
+        break;
+      case mqa::msg::RELATION_NEARBY:
+        c.relation = graph::Relation::kNearby;
+        break;
+      default:
+        throw std::invalid_argument("scene graph: edge " + std::to_string(c.src) + "->" +
+                                    std::to_string(c.dst) + ": unknown relation " +
+                                    std::to_string(e.relation()));
+    }
+    c.step = static_cast<int>(e.step());
+    c.source = e.source() == mqa::msg::EDGE_OBSERVED_EARLIER ? graph::EdgeSource::kObservedEarlier
+               : e.source() == mqa::msg::EDGE_INFERRED       ? graph::EdgeSource::kInferred
+                                                             : graph::EdgeSource::kObservedNow;
+    g.edges.push_back(c);
+  }
+  return g;
+}
+
+mqa::msg::Answer ErrorAnswer(const mqa::msg::Question& question, const std::string& message) {
+  mqa::msg::Answer a;
+  a.episode_id(question.episode_id());
+  a.question_id(question.question_id());
+  a.status(mqa::msg::ANSWER_STATUS_ERROR);
+  a.error_message(message);
+  a.steps_used(0);
+  return a;
+}
+
+// ---- node -----------------------------------------------------------------------
+
+QaNode::QaNode(QaNodeOptions options)
+    : Node(options.node),
+      options_(std::move(options)),
+      parser_(MakeParser(options_)),
+      answer_pub_(participant(), dds::topics::kAnswer),
+      request_pub_(participant(), dds::topics::kExplorationRequest) {
+  worker_ = std::thread([this] { WorkerLoop(); });
+  // Callbacks copy, stamp and notify; nothing in them blocks.
+  health_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ComponentHealthPubSubType>>(
+      participant(), dds::topics::kHealth,
+      [this](const mqa::msg::ComponentHealth& h, const dds::ReceiveInfo&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (h.state() == mqa::msg::HEALTH_STOPPING) {
+          last_health_.erase(h.component_name());
+        } else {
+          last_health_[h.component_name()] = Clock::now();
+        }
+      });
+  graph_sub_ = std::make_unique<dds::Subscriber<mqa::msg::SceneGraphPubSubType>>(
+      participant(), dds::topics::kSceneGraph,
+      [this](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) {
+        health().CountIn();
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          graphs_[g.episode_id()] = g;
+          latest_episode_ = g.episode_id();
+        }
+        cv_.notify_all();
+      });
+  status_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ExplorationStatusPubSubType>>(
+      participant(), dds::topics::kExplorationStatus,
+      [this](const mqa::msg::ExplorationStatus& s, const dds::ReceiveInfo&) {
+        health().CountIn();
+        if (s.state() != mqa::msg::EXPLORATION_DONE && s.state() != mqa::msg::EXPLORATION_FAILED) {
+          return;
+        }
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          // Bounded: statuses of questions nobody here asked are forgotten.
+          if (finished_.size() >= 256) finished_.erase(finished_.begin());
+          finished_[s.question_id()] = s;
+        }
+        cv_.notify_all();
+      });
+  question_sub_ = std::make_unique<dds::Subscriber<mqa::msg::QuestionPubSubType>>(
+      participant(), dds::topics::kQuestion,
+      [this](const mqa::msg::Question& q, const dds::ReceiveInfo&) {
+        health().CountIn();
+        front_.Post([this, q] { OnQuestion(q); });
+      });
+  health().SetState(HealthState::kOk);
+}
+
+QaNode::~QaNode() {
+  question_sub_.reset();
+  status_sub_.reset();
+  graph_sub_.reset();
+  health_sub_.reset();
+  front_.Stop();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  worker_.join();
+  StopHealth();
+}
+
+// Parse at once; a bad question is answered before anything moves.
+void QaNode::OnQuestion(const mqa::msg::Question& question) {
+  Job job{question, {}};
+  try {
+    job.program = parser_.Parse(question.text());
+  } catch (const ParseError& e) {
+    health().CountError(std::string("question ") + question.question_id() + ": " + e.problem());
+    PublishAnswer(ErrorAnswer(question, e.what()));
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // The front job is the one exploring; queue_size more may wait behind it.
+    if (static_cast<int>(queue_.size()) < options_.queue_size + 1) {
+      queue_.push_back(std::move(job));
+      cv_.notify_all();
+      return;
+    }
+  }
+  PublishAnswer(ErrorAnswer(question, "queue full: one question is exploring and " +
+                                          std::to_string(options_.queue_size) +
+                                          " more are waiting (qa.queue_size); ask again later"));
+}
+
+void QaNode::WorkerLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+    if (stopping_) break;
+    const Job job = queue_.front();
+    lock.unlock();
+    mqa::msg::Answer answer;
+    try {
+      answer = Process(job);
+    } catch (const std::exception& e) {
+      answer = ErrorAnswer(job.question, std::string("internal error: ") + e.what());
+    }
+    PublishAnswer(answer);
+    lock.lock();
+    queue_.pop_front();
+  }
+  // Stopping: what still waits is answered, never dropped.
+  std::deque<Job> left;
+  left.swap(queue_);
+  lock.unlock();
+  for (const Job& job : left) {
+    PublishAnswer(ErrorAnswer(job.question, "the QA service is stopping"));
+  }
+}
+
+std::optional<std::string> QaNode::SilentComponent(Clock::time_point now) const {
+  for (const std::string& name : options_.required_components) {
+    const auto it = last_health_.find(name);
+    if (it == last_health_.end() || now - it->second > Seconds(options_.health_timeout_s)) {
+      return name;
+    }
+  }
+  return std::nullopt;
+}
+
+mqa::msg::Answer QaNode::Process(const Job& job) {
+  const mqa::msg::Question& q = job.question;
+  const std::string health_timeout = FormatSeconds(options_.health_timeout_s);
+
+  // 1. Every required component is running (waits up to health_timeout_s for a sample).
+  std::string episode = q.episode_id();
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    std::optional<std::string> silent;
+    cv_.wait_until(lock, Clock::now() + Seconds(options_.health_timeout_s), [&] {
+      silent = SilentComponent(Clock::now());
+      return stopping_ || !silent;
+    });
+    if (stopping_) return ErrorAnswer(q, "the QA service is stopping");
+    if (silent) {
+      return ErrorAnswer(q, *silent + " is not running (no health sample on " +
+                                std::string(dds::topics::kHealth) + " within " + health_timeout +
+                                " s)");
+    }
+    if (episode.empty()) episode = latest_episode_;
+    finished_.erase(q.question_id());
+  }
+
+  // 2. Ask the planner to explore.
+  if (!request_pub_.WaitForSubscribers(1, options_.health_timeout_s)) {
+    return ErrorAnswer(q, "planner is not running (nobody subscribes to " +
+                              std::string(dds::topics::kExplorationRequest) + ")");
+  }
+  mqa::msg::ExplorationRequest request;
+  request.episode_id(episode);
+  request.question_id(q.question_id());
+  request.program_type(std::string(questions::TypeName(job.program.type)));
+  request.arg_a(job.program.a);
+  request.arg_b(job.program.b);
+  request.text(q.text());
+  request.max_steps(q.max_steps());
+  request.planner(options_.planner);
+  request_pub_.Publish(request);
+  health().CountOut();
+
+  // 3. Wait for DONE or FAILED; a required component going silent ends the wait.
+  mqa::msg::ExplorationStatus status;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const Clock::time_point deadline = Clock::now() + Seconds(options_.exploration_timeout_s);
+    for (;;) {
+      if (stopping_) return ErrorAnswer(q, "the QA service is stopping");
+      if (const auto it = finished_.find(q.question_id()); it != finished_.end()) {
+        status = it->second;
+        finished_.erase(it);
+        break;
+      }
+      const Clock::time_point now = Clock::now();
+      if (const auto silent = SilentComponent(now)) {
+        return ErrorAnswer(q, *silent + " is not running (no health sample for " + health_timeout +
+                                  " s while exploring)");
+      }
+      if (now > deadline) {
+        return ErrorAnswer(q, "exploration timed out after " +
+                                  FormatSeconds(options_.exploration_timeout_s) +
+                                  " s without DONE or FAILED from the planner");
+      }
+      cv_.wait_for(lock, std::chrono::milliseconds(50));
+    }
+  }
+  if (status.state() == mqa::msg::EXPLORATION_FAILED) {
+    mqa::msg::Answer a = ErrorAnswer(q, "exploration failed: " + status.reason());
+    a.steps_used(status.pushes_used());
+    return a;
+  }
+  if (!status.episode_id().empty()) episode = status.episode_id();
+
+  // 4. The latest graph of the episode at or after the status step.
+  mqa::msg::SceneGraph wire;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    auto ready = [&] {
+      const std::string& key = episode.empty() ? latest_episode_ : episode;
+      const auto it = graphs_.find(key);
+      return it != graphs_.end() && it->second.step() >= status.step();
+    };
+    if (!cv_.wait_for(lock, Seconds(options_.graph_timeout_s),
+                      [&] { return stopping_ || ready(); }) ||
+        stopping_) {
+      if (stopping_) return ErrorAnswer(q, "the QA service is stopping");
+      const auto it = graphs_.find(episode.empty() ? latest_episode_ : episode);
+      return ErrorAnswer(
+          q, "no scene graph of episode '" + episode +
+                 "' at step >= " + std::to_string(status.step()) + " within " +
+                 FormatSeconds(options_.graph_timeout_s) + " s (" +
+                 (it == graphs_.end() ? std::string("none received; is graph_store running?")
+                                      : "latest at step " + std::to_string(it->second.step())) +
+                 ")");
+    }
+    wire = graphs_.at(episode.empty() ? latest_episode_ : episode);
+  }
+
+  // 5. Answer from the graph.
+  const AnswerResult r = AnswerQuestion(job.program, SceneGraphFromWire(wire));
+  mqa::msg::Answer a;
+  a.episode_id(wire.episode_id());
+  a.question_id(q.question_id());
+  a.status(mqa::msg::ANSWER_STATUS_OK);
+  a.question_type(std::string(questions::TypeName(job.program.type)));
+  a.answer_text(r.answer);
+  a.steps_used(status.pushes_used());
+  a.evidence_object_ids(std::vector<int32_t>(r.evidence_ids.begin(), r.evidence_ids.end()));
+  std::fprintf(stderr, "mqa-qa-node: %s %s -> %s (graph step %d, %u pushes)%s%s\n",
+               q.question_id().c_str(), job.program.Key().c_str(), r.answer.c_str(), r.graph_step,
+               status.pushes_used(), r.note.empty() ? "" : "; ", r.note.c_str());
+  return a;
+}
+
+void QaNode::PublishAnswer(const mqa::msg::Answer& answer) {
+  answer_pub_.Publish(answer);
+  health().CountOut();
+  if (answer.status() != mqa::msg::ANSWER_STATUS_OK) {
+    std::fprintf(stderr, "mqa-qa-node: %s: ERROR %s\n", answer.question_id().c_str(),
+                 answer.error_message().c_str());
+  }
+}
+
+}  // namespace mqa::qa
