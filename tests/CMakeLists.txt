@@ -29,3 +29,4 @@ add_dependencies(sim_driver_system_test mqa-sim-node mqa-ur-driver-node)
 add_test(NAME cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
 set_tests_properties(cli_test PROPERTIES TIMEOUT 300 LABELS dds
   ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
+

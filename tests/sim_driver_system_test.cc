@@ -2,10 +2,6 @@
 // way the planner will drive them: reset a scene, receive frames and truth, push,
 // get the result; bad messages get reasons and crash nothing.
 
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include <condition_variable>
@@ -19,71 +15,17 @@
 #include "mqa/msg/EpisodeControlPubSubTypes.h"
 #include "mqa/msg/GroundTruthPubSubTypes.h"
 #include "mqa/msg/JointTrajectoryPubSubTypes.h"
+#include "mqa/msg/ObservationPubSubTypes.h"
 #include "mqa/msg/PushActionPubSubTypes.h"
 #include "mqa/msg/SimStatusPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
-
-extern char** environ;
+#include "tests/system_test_helpers.h"
 
 namespace mqa {
 namespace {
 
-class Process {
- public:
-  explicit Process(const std::string& name, std::vector<std::string> args = {}) {
-    const std::string exe = std::string(std::getenv("MQA_BIN_DIR")) + "/" + name;
-    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    EXPECT_EQ(posix_spawn(&pid_, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0) << exe;
-  }
-  ~Process() { Stop(); }
-  // SIGTERM; returns the exit code (0 = clean shutdown).
-  int Stop() {
-    if (pid_ <= 0) return exit_code_;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return exit_code_;
-  }
-  bool Alive() const { return pid_ > 0 && kill(pid_, 0) == 0; }
-
- private:
-  pid_t pid_ = -1;
-  int exit_code_ = -1;
-};
-
-template <class T>
-class Latest {
- public:
-  void Set(const T& t) {
-    std::lock_guard<std::mutex> lock(m_);
-    items_.push_back(t);
-    cv_.notify_all();
-  }
-  // Waits for a sample matching pred.
-  std::optional<T> WaitFor(const std::function<bool(const T&)>& pred, double timeout_s) {
-    std::unique_lock<std::mutex> lock(m_);
-    std::optional<T> found;
-    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
-      for (const T& t : items_) {
-        if (pred(t)) {
-          found = t;
-          return true;
-        }
-      }
-      return false;
-    });
-    return found;
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  std::vector<T> items_;
-};
+using systest::Latest;
+using systest::Process;
 
 TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   setenv("MQA_DOMAIN_ID", "76", 1);
@@ -91,6 +33,7 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   Latest<mqa::msg::SimStatus> statuses;
   Latest<mqa::msg::GroundTruth> truths;
   Latest<mqa::msg::ActionResult> results;
+  Latest<mqa::msg::Observation> observations;
   std::atomic<int> color_frames{0}, depth_frames{0};
   dds::Subscriber<mqa::msg::SimStatusPubSubType> status_sub(
       p, dds::topics::kSimStatus,
@@ -101,6 +44,9 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   dds::Subscriber<mqa::msg::ActionResultPubSubType> result_sub(
       p, dds::topics::kActionResult,
       [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) { results.Set(r); });
+  dds::Subscriber<mqa::msg::ObservationPubSubType> observation_sub(
+      p, dds::topics::kObservation,
+      [&](const mqa::msg::Observation& o, const dds::ReceiveInfo&) { observations.Set(o); });
   dds::Subscriber<sensor_msgs::msg::ImagePubSubType> color_sub(
       p, dds::topics::kColorImage, [&](const sensor_msgs::msg::Image& i, const dds::ReceiveInfo&) {
         if (i.encoding() == "rgb8" && i.width() == 224) color_frames++;
@@ -153,7 +99,14 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   }
   EXPECT_GE(color_frames.load(), 1);
   EXPECT_GE(depth_frames.load(), 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the driver has the depth
+  // The settled frame is also an Observation tied to its episode and step.
+  auto obs0 = observations.WaitFor(
+      [](const mqa::msg::Observation& o) { return o.episode_id() == "ep-sys" && o.step() == 0; },
+      30);
+  ASSERT_TRUE(obs0.has_value());
+  EXPECT_EQ(obs0->depth().encoding(), "32FC1");
+  EXPECT_EQ(obs0->color().width(), 224u);
+  EXPECT_EQ(truth->instances().encoding(), "16UC1");
 
   // Out of grid and unknown direction: rejected with reasons, nothing moves.
   mqa::msg::PushAction out;
@@ -196,6 +149,35 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   EXPECT_TRUE(r4->accepted()) << r4->reason();
   const auto& moved = r4->objects_moved();
   EXPECT_NE(std::find(moved.begin(), moved.end(), target->id()), moved.end());
+  auto obs1 = observations.WaitFor(
+      [](const mqa::msg::Observation& o) {
+        return o.episode_id() == "ep-sys" && o.action_id() == 4;
+      },
+      30);
+  ASSERT_TRUE(obs1.has_value());
+  EXPECT_EQ(obs1->step(), 1u);
+
+  // Kill the driver and start a new one: it gets the current frame (transient local) and
+  // pushes without a reset; a push for another episode is refused with the reason.
+  EXPECT_EQ(driver.Stop(), 0);
+  Process driver2("mqa-ur-driver-node");
+  ASSERT_TRUE(push.WaitForSubscribers(1, 60.0));
+  mqa::msg::PushAction wrong_episode = good;
+  wrong_episode.episode_id("ep-other");
+  wrong_episode.action_id(5);
+  push.Publish(wrong_episode);
+  auto r5 = results.WaitFor([](const mqa::msg::ActionResult& r) { return r.action_id() == 5; }, 60);
+  ASSERT_TRUE(r5.has_value());
+  EXPECT_FALSE(r5->accepted());
+  EXPECT_NE(r5->reason().find("episode"), std::string::npos) << r5->reason();
+  mqa::msg::PushAction again = good;
+  again.step(2);
+  again.action_id(6);
+  push.Publish(again);
+  auto r6 =
+      results.WaitFor([](const mqa::msg::ActionResult& r) { return r.action_id() == 6; }, 120);
+  ASSERT_TRUE(r6.has_value());
+  EXPECT_TRUE(r6->accepted()) << r6->reason();  // the same reachable cell as push 4
 
   // Bad messages to the sim: unknown difficulty, NaN in a trajectory. Errors, no crash.
   mqa::msg::EpisodeControl bad_reset = reset;
@@ -224,10 +206,10 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
       30);
   ASSERT_TRUE(nan_err.has_value());
   EXPECT_TRUE(sim.Alive());
-  EXPECT_TRUE(driver.Alive());
+  EXPECT_TRUE(driver2.Alive());
 
   // SIGTERM: both stop cleanly, and their writers unmatch at once.
-  EXPECT_EQ(driver.Stop(), 0);
+  EXPECT_EQ(driver2.Stop(), 0);
   EXPECT_EQ(sim.Stop(), 0);
   for (int i = 0; i < 100 && status_sub.matched_publishers() > 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -13,7 +14,10 @@
 #include "components/cli/wire_format.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
+#include "mqa/msg/ActionResultPubSubTypes.h"
 #include "mqa/msg/AnswerPubSubTypes.h"
+#include "mqa/msg/ExplorationPubSubTypes.h"
+#include "mqa/msg/PushActionPubSubTypes.h"
 #include "mqa/msg/QuestionPubSubTypes.h"
 #include "mqa/msg/SceneGraphPubSubTypes.h"
 
@@ -30,11 +34,11 @@ std::string MakeQuestionId() {
 }  // namespace
 
 int RunAskCommand(const std::vector<std::string>& raw) {
-  const CliArgs args(raw, {"--timeout", "--episode", "--max-steps"}, {"--json"});
+  const CliArgs args(raw, {"--timeout", "--episode", "--max-steps"}, {"--json", "--watch"});
   if (args.positional().size() != 1) {
     throw std::invalid_argument(
         "usage: mqa ask \"QUESTION\" [--timeout S] [--episode ID] "
-        "[--max-steps N] (exactly one quoted question)");
+        "[--max-steps N] [--watch] [--json] (exactly one quoted question)");
   }
   const std::string text = args.positional()[0];
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
@@ -60,6 +64,40 @@ int RunAskCommand(const std::vector<std::string>& raw) {
       });
   dds::Publisher<mqa::msg::QuestionPubSubType> pub(participant, dds::topics::kQuestion);
 
+  // --watch: the exploration as it happens (statuses, pushes, results, graph sizes), on stderr.
+  std::unique_ptr<dds::Subscriber<mqa::msg::ExplorationStatusPubSubType>> status_sub;
+  std::unique_ptr<dds::Subscriber<mqa::msg::PushActionPubSubType>> push_sub;
+  std::unique_ptr<dds::Subscriber<mqa::msg::ActionResultPubSubType>> result_sub;
+  std::unique_ptr<dds::Subscriber<mqa::msg::SceneGraphPubSubType>> graph_sub;
+  if (args.Has("--watch")) {
+    static const char* kStates[] = {"QUEUED", "EXPLORING", "DONE", "FAILED"};
+    status_sub = std::make_unique<dds::Subscriber<mqa::msg::ExplorationStatusPubSubType>>(
+        participant, dds::topics::kExplorationStatus,
+        [&](const mqa::msg::ExplorationStatus& st, const dds::ReceiveInfo&) {
+          if (st.question_id() != question.question_id()) return;
+          std::fprintf(stderr, "  [%s] step %u, %u pushes: %s\n",
+                       st.state() < 4 ? kStates[st.state()] : "?", st.step(), st.pushes_used(),
+                       st.reason().c_str());
+        });
+    push_sub = std::make_unique<dds::Subscriber<mqa::msg::PushActionPubSubType>>(
+        participant, dds::topics::kPushAction,
+        [&](const mqa::msg::PushAction& a, const dds::ReceiveInfo&) {
+          std::fprintf(stderr, "  push: cell (%d, %d) direction %d -> step %u\n", a.grid_x(),
+                       a.grid_y(), a.direction(), a.step());
+        });
+    result_sub = std::make_unique<dds::Subscriber<mqa::msg::ActionResultPubSubType>>(
+        participant, dds::topics::kActionResult,
+        [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) {
+          if (!r.accepted()) std::fprintf(stderr, "  push refused: %s\n", r.reason().c_str());
+        });
+    graph_sub = std::make_unique<dds::Subscriber<mqa::msg::SceneGraphPubSubType>>(
+        participant, dds::topics::kSceneGraph,
+        [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) {
+          std::fprintf(stderr, "  graph: episode %s step %u: %zu nodes, %zu edges\n",
+                       g.episode_id().c_str(), g.step(), g.nodes().size(), g.edges().size());
+        });
+  }
+
   // Reliable, volatile: a QA service must be matched before the question is sent.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   if (!pub.WaitForSubscribers(1, timeout_s)) {
@@ -80,17 +118,23 @@ int RunAskCommand(const std::vector<std::string>& raw) {
                  question.question_id().c_str(), timeout_s);
     return 3;
   }
+  std::string evidence;
+  for (int32_t id : answer->evidence_object_ids()) {
+    evidence += (evidence.empty() ? "" : ", ") + std::to_string(id);
+  }
   if (args.Has("--json")) {
     std::printf(
-        "{\"question_id\": \"%s\", \"status\": \"%s\", \"type\": \"%s\", \"answer\": "
-        "\"%s\", \"steps\": %u, \"error\": \"%s\"}\n",
-        answer->question_id().c_str(),
+        "{\"question_id\": \"%s\", \"episode_id\": \"%s\", \"status\": \"%s\", "
+        "\"type\": \"%s\", \"answer\": \"%s\", \"steps\": %u, \"evidence\": [%s], "
+        "\"error\": \"%s\"}\n",
+        answer->question_id().c_str(), answer->episode_id().c_str(),
         answer->status() == mqa::msg::ANSWER_STATUS_OK ? "OK" : "ERROR",
         answer->question_type().c_str(), answer->answer_text().c_str(), answer->steps_used(),
-        answer->error_message().c_str());
+        evidence.c_str(), answer->error_message().c_str());
   } else if (answer->status() == mqa::msg::ANSWER_STATUS_OK) {
     std::printf("%s\n", answer->answer_text().c_str());
-    std::fprintf(stderr, "(%s, %u steps)\n", answer->question_type().c_str(), answer->steps_used());
+    std::fprintf(stderr, "(%s, %u pushes, evidence: scene-graph nodes [%s])\n",
+                 answer->question_type().c_str(), answer->steps_used(), evidence.c_str());
   } else {
     std::fprintf(stderr, "mqa ask: error: %s\n", answer->error_message().c_str());
   }

@@ -1,1 +1,9 @@
-# planner component (filled in by its issue)
+# The planner: core (pure C++: push geometry, the `graph` planner), node (DDS), main.
+mqa_cc_library(NAME mqa_push_geometry SRCS core/push_geometry.cc HDRS core/push_geometry.h
+  DEPS mqa_scene_graph)
+mqa_cc_library(NAME mqa_graph_planner SRCS core/graph_planner.cc HDRS core/graph_planner.h
+  DEPS mqa_push_geometry mqa_scene_graph mqa_question)
+mqa_cc_test(NAME graph_planner_test SRCS core/test/graph_planner_test.cc DEPS mqa_graph_planner)
+mqa_cc_library(NAME mqa_planner_node SRCS planner_node.cc HDRS planner_node.h
+  DEPS mqa_graph_planner mqa_node mqa_component_main mqa_scene_graph_wire)
+mqa_cc_binary(NAME mqa-planner-node SRCS main.cc DEPS mqa_planner_node)

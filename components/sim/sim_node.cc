@@ -106,7 +106,8 @@ SimNode::SimNode(SimNodeOptions options)
       joints_pub_(participant(), dds::topics::kJointStates),
       truth_pub_(participant(), dds::topics::kGroundTruthObjects),
       instances_pub_(participant(), dds::topics::kGroundTruthInstances),
-      status_pub_(participant(), dds::topics::kSimStatus) {
+      status_pub_(participant(), dds::topics::kSimStatus),
+      observation_pub_(participant(), dds::topics::kObservation) {
   // Latest-state topics first: late joiners get the intrinsics at once.
   sensor_msgs::msg::CameraInfo info = ToWire(core_->camera().CameraInfo());
   info.header().stamp(dds::WireNow());
@@ -206,18 +207,29 @@ void SimNode::PublishFrame(const SimFrame& f, uint64_t action_id, const std::vec
   depth_msg_.header().frame_id(kCameraFrame);
   color_pub_.Publish(color_msg_);
   depth_pub_.Publish(depth_msg_);
-  if (options_.publish_instances) {
-    dds::FillImage(static_cast<uint32_t>(f.frame.ids.width),
-                   static_cast<uint32_t>(f.frame.ids.height), "16UC1", f.frame.ids.data.data(),
-                   instances_msg_);
-    instances_msg_.header().stamp(stamp);
-    instances_msg_.header().frame_id(kCameraFrame);
-    instances_pub_.Publish(instances_msg_);
-  }
+
+  // The same frame, tied to its episode and step, for late joiners and step-exact consumers.
+  observation_msg_.header().stamp(stamp);
+  observation_msg_.header().frame_id(kCameraFrame);
+  observation_msg_.episode_id(f.episode_id);
+  observation_msg_.step(f.step);
+  observation_msg_.action_id(action_id);
+  observation_msg_.color(color_msg_);
+  observation_msg_.depth(depth_msg_);
+  observation_pub_.Publish(observation_msg_);
+
+  // Truth carries its own instance image so that it joins the frame by step.
+  dds::FillImage(static_cast<uint32_t>(f.frame.ids.width),
+                 static_cast<uint32_t>(f.frame.ids.height), "16UC1", f.frame.ids.data.data(),
+                 instances_msg_);
+  instances_msg_.header().stamp(stamp);
+  instances_msg_.header().frame_id(kCameraFrame);
+  if (options_.publish_instances) instances_pub_.Publish(instances_msg_);
   mqa::msg::GroundTruth truth = ToWire(f.truth, f.episode_id, f.step);
   truth.header().stamp(stamp);
+  truth.instances(instances_msg_);
   truth_pub_.Publish(truth);
-  for (int i = 0; i < 3 + static_cast<int>(options_.publish_instances); ++i) health().CountOut();
+  for (int i = 0; i < 4 + static_cast<int>(options_.publish_instances); ++i) health().CountOut();
   PublishStatus(f.episode_id, f.step, action_id, mqa::msg::SIM_SETTLED,
                 f.settled ? "settled" : "settle time cap reached; frame published anyway",
                 f.settle_time_s, f.wall_time_s, moved);

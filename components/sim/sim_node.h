@@ -6,7 +6,11 @@
 // Publishes   rt/camera/color/image_raw, rt/camera/depth/image_raw (settled scenes
 //             only, arm out of view), rt/camera/{color,depth}/camera_info,
 //             rt/joint_states, rt/mqa/ground_truth/{objects,instances},
+//             rt/mqa/observation (the settled RGB-D frame with episode and step, reliable +
+//             transient local: late joiners get the current frame),
 //             rt/mqa/sim/status (BUSY while working, then SETTLED or ERROR).
+// Per settled frame the order is: images, observation, truth (with its instance image), status;
+// all carry the same header stamp, and observation/truth/status the same episode and step.
 // Work runs on one worker thread, never in a DDS callback; a bad message gives
 // an ERROR status naming the problem and changes nothing.
 
@@ -26,6 +30,7 @@
 #include "mqa/msg/EpisodeControlPubSubTypes.h"
 #include "mqa/msg/GroundTruthPubSubTypes.h"
 #include "mqa/msg/JointTrajectoryPubSubTypes.h"
+#include "mqa/msg/ObservationPubSubTypes.h"
 #include "mqa/msg/SimStatusPubSubTypes.h"
 #include "sensor_msgs/msg/CameraInfoPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
@@ -75,8 +80,10 @@ class SimNode : public Node {
   dds::Publisher<mqa::msg::GroundTruthPubSubType> truth_pub_;
   dds::Publisher<sensor_msgs::msg::ImagePubSubType> instances_pub_;
   dds::Publisher<mqa::msg::SimStatusPubSubType> status_pub_;
+  dds::Publisher<mqa::msg::ObservationPubSubType> observation_pub_;
   // Reused wire messages (no allocation per frame once sized).
   sensor_msgs::msg::Image color_msg_, depth_msg_, instances_msg_;
+  mqa::msg::Observation observation_msg_;
   WorkQueue work_;
   std::unique_ptr<dds::Subscriber<mqa::msg::EpisodeControlPubSubType>> control_sub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::JointTrajectoryPubSubType>> trajectory_sub_;

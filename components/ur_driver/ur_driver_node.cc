@@ -27,6 +27,7 @@ UrDriverNodeOptions UrDriverNodeOptions::Load(ConfigReader& config, const Compon
   m.tool_accel_m_s2 = d.GetDouble("tool_accel_m_s2", m.tool_accel_m_s2, 0.01, 10.0);
   m.push_speed_m_s = d.GetDouble("push_speed_m_s", m.push_speed_m_s, 0.001, 1.0);
   o.sim_timeout_s = d.GetDouble("sim_timeout_s", o.sim_timeout_s, 1.0, 3600.0);
+  o.frame_timeout_s = d.GetDouble("frame_timeout_s", o.frame_timeout_s, 0.0, 600.0);
   d.Finish();
   return o;
 }
@@ -79,14 +80,22 @@ UrDriverNode::UrDriverNode(UrDriverNodeOptions options)
       trajectory_pub_(participant(), dds::topics::kJointTrajectory),
       core_(robot::MakeDefaultPushPlanner(), options_.driver) {
   watchdog_ = std::thread([this] { WatchdogLoop(); });
-  depth_sub_ = std::make_unique<dds::Subscriber<sensor_msgs::msg::ImagePubSubType>>(
-      participant(), dds::topics::kDepthImage,
-      [this](const sensor_msgs::msg::Image& image, const dds::ReceiveInfo&) {
+  observation_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ObservationPubSubType>>(
+      participant(), dds::topics::kObservation,
+      [this](const mqa::msg::Observation& o, const dds::ReceiveInfo&) {
         health().CountIn();
         try {
-          sim::DepthImage depth = DepthFromWire(image);
-          std::lock_guard<std::mutex> lock(mutex_);
-          depth_ = std::move(depth);
+          sim::DepthImage depth = DepthFromWire(o.depth());
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            depth_ = std::move(depth);
+            frame_episode_ = o.episode_id();
+            frame_step_ = o.step();
+            frame_action_id_ = o.action_id();
+            // A new episode: the pushes of the last one are history.
+            if (o.action_id() == 0) last_done_action_id_ = 0;
+          }
+          frame_cv_.notify_all();
         } catch (const std::exception& e) {
           health().CountError(e.what());
         }
@@ -109,7 +118,7 @@ UrDriverNode::UrDriverNode(UrDriverNodeOptions options)
 UrDriverNode::~UrDriverNode() {
   push_sub_.reset();
   status_sub_.reset();
-  depth_sub_.reset();
+  observation_sub_.reset();
   work_.Stop();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -124,14 +133,31 @@ void UrDriverNode::OnPush(const mqa::msg::PushAction& wire) {
   const PushActionCore action = FromWire(wire);
   DriverResponse r;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!depth_ && !action.stop) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    // Plan only on the frame that followed the last completed push (never a stale one).
+    const auto fresh = [&] {
+      return depth_ && (last_done_action_id_ == 0 || frame_action_id_ == last_done_action_id_);
+    };
+    if (!action.stop) {
+      frame_cv_.wait_for(lock, std::chrono::duration<double>(options_.frame_timeout_s), fresh);
+    }
+    const auto reject = [&](const std::string& reason) {
       r.result.episode_id = action.episode_id;
       r.result.step = action.step;
       r.result.action_id = action.action_id;
       r.result.accepted = false;
       r.result.reject_code = mqa::msg::REJECT_INVALID;
-      r.result.reason = "no depth image received yet (is the sim or camera running?)";
+      r.result.reason = reason;
+    };
+    if (!depth_ && !action.stop) {
+      reject("no depth image received yet (is the sim or camera running?)");
+    } else if (!action.stop && !fresh()) {
+      reject("no frame after the last push (action " + std::to_string(last_done_action_id_) +
+             ") within " + std::to_string(options_.frame_timeout_s) +
+             " s: refusing to plan on a stale frame");
+    } else if (!action.stop && !action.episode_id.empty() && action.episode_id != frame_episode_) {
+      reject("push for episode '" + action.episode_id + "' but the current frame is episode '" +
+             frame_episode_ + "'");
     } else {
       r = core_.Handle(action, depth_ ? *depth_ : sim::DepthImage());
     }
@@ -163,6 +189,8 @@ void UrDriverNode::OnSimStatus(const mqa::msg::SimStatus& s) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!deadline_ || deadline_->first != s.action_id()) return;  // not ours
     deadline_.reset();
+    // After a settled push only its own frame may plan the next one.
+    if (s.state() == mqa::msg::SIM_SETTLED) last_done_action_id_ = s.action_id();
     result = core_.OnTrajectoryDone(s.action_id(), s.state() == mqa::msg::SIM_SETTLED,
                                     s.objects_moved(), s.message());
   }

@@ -1,12 +1,16 @@
 #pragma once
 // UrDriverNode: the UR driver on DDS, a thin shell around UrDriverCore.
 //
-// Subscribes  rt/mqa/push_action, rt/camera/depth/image_raw (the latest settled
-//             depth frame), rt/mqa/sim/status (sim backend: when the motion settled)
+// Subscribes  rt/mqa/push_action, rt/mqa/observation (the latest settled frame with its
+//             episode and step; transient local, so a restarted driver gets it at once),
+//             rt/mqa/sim/status (sim backend: when the motion settled)
 // Publishes   rt/mqa/action_result (accepted, or rejected with a reason),
 //             rt/mqa/joint_trajectory (sim backend)
 // The urscript backend sends the program to robot_host:robot_port instead.
-// A push that arrives before any depth frame is rejected ("no depth image yet").
+// A push that arrives before any frame is rejected ("no depth image yet"). A push is never
+// planned on a stale frame: after a push the driver plans the next one only on the frame
+// that followed it (Observation.action_id), waiting up to frame_timeout_s for it; a push
+// naming another episode than the frame's is rejected.
 
 #include <chrono>
 #include <condition_variable>
@@ -24,6 +28,7 @@
 #include "components/ur_driver/core/ur_driver_core.h"
 #include "mqa/msg/ActionResultPubSubTypes.h"
 #include "mqa/msg/JointTrajectoryPubSubTypes.h"
+#include "mqa/msg/ObservationPubSubTypes.h"
 #include "mqa/msg/PushActionPubSubTypes.h"
 #include "mqa/msg/SimStatusPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
@@ -33,7 +38,8 @@ namespace mqa::ur_driver {
 struct UrDriverNodeOptions {
   NodeOptions node;
   UrDriverOptions driver;
-  double sim_timeout_s = 60.0;  // a trajectory with no SETTLED/ERROR status by then fails
+  double sim_timeout_s = 60.0;   // a trajectory with no SETTLED/ERROR status by then fails
+  double frame_timeout_s = 5.0;  // how long a push waits for the frame after the last push
 
   // deploy/ur_driver.yaml: `dds:` and `driver:` (backend, robot_host, robot_port,
   // connect_timeout_ms, send_timeout_ms, sim_timeout_s, joint_speed_rad_s, ...).
@@ -57,12 +63,17 @@ class UrDriverNode : public Node {
   std::mutex mutex_;  // guards core_, depth_, deadline_
   UrDriverCore core_;
   std::optional<sim::DepthImage> depth_;
+  std::string frame_episode_;         // episode of depth_
+  uint32_t frame_step_ = 0;           // step of depth_
+  uint64_t frame_action_id_ = 0;      // the push depth_ followed (0 after a reset)
+  uint64_t last_done_action_id_ = 0;  // the last push this driver completed (0: none)
+  std::condition_variable frame_cv_;  // a new frame arrived
   std::optional<std::pair<uint64_t, std::chrono::steady_clock::time_point>> deadline_;
   WorkQueue work_;
   std::condition_variable cv_;
   bool stopping_ = false;
   std::thread watchdog_;
-  std::unique_ptr<dds::Subscriber<sensor_msgs::msg::ImagePubSubType>> depth_sub_;
+  std::unique_ptr<dds::Subscriber<mqa::msg::ObservationPubSubType>> observation_sub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::SimStatusPubSubType>> status_sub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::PushActionPubSubType>> push_sub_;
 };

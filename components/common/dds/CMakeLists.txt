@@ -10,3 +10,5 @@ mqa_cc_test(NAME topics_test SRCS test/topics_test.cc DEPS mqa_dds_topics)
 mqa_cc_test(NAME idl_roundtrip_test SRCS test/idl_roundtrip_test.cc DEPS mqa_dds_conversions mqa_idl)
 mqa_cc_test(NAME pubsub_test SRCS test/pubsub_test.cc DEPS mqa_dds LABELS dds)
 mqa_cc_test(NAME xml_profile_test SRCS test/xml_profile_test.cc DEPS mqa_dds LABELS dds)
+mqa_cc_library(NAME mqa_scene_graph_wire SRCS scene_graph_wire.cc HDRS scene_graph_wire.h
+  DEPS mqa_scene_graph mqa_idl PRIVATE_DEPS mqa_mask_rle)

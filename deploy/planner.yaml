@@ -1,0 +1,13 @@
+# mqa-planner-node configuration (validated at load).
+dds:
+  health_period_s: 1.0
+planner:
+  default: graph            # graph: reads the dynamic scene graph | none: never pushes
+  seen_threshold: 0.5       # estimated visible fraction at which an object counts as seen
+  min_explore_area_px: 400  # smaller objects are not explored as hiding places
+  graph_timeout_s: 60       # wait for the scene graph of a step
+  result_timeout_s: 120     # wait for the driver's answer to a push
+  health_timeout_s: 3       # a required component silent this long is gone
+  max_rejections: 8         # refused pushes per exploration before it stops
+  queue_size: 4             # explorations waiting behind the one in hand
+  required_components: [ur_driver]
