@@ -1,0 +1,20 @@
+# mqa-graph-store-node configuration (validated at load).
+dds:
+  health_period_s: 1.0
+graph_store:
+  # The SQLite database is <data_dir>/<database_file>; data_dir is created when
+  # absent (relative paths are from the working directory).
+  data_dir: /tmp/mqa/graph_store
+  database_file: graph.sqlite
+  fsync_each_step: false      # true: synchronous=FULL (survives power loss, slower)
+  frame_cache: 8              # observations / unjoined detections kept, by (episode, step)
+  episode_cache: 4            # episodes' dynamic graphs kept in memory
+  relations: paper            # paper: the paper's box rule | mask: touching masks + depth step
+  alignment: tracked          # tracked: Hungarian over all nodes | paper: key-node shift
+  seen_threshold: 0.5         # visible fraction that counts an object as seen
+  push_length_px: 56
+  push_half_width_px: 12
+  max_match_distance_px: 48
+  unassigned_cost: 2.0
+  mask_touch_radius_px: 2
+  mask_depth_step_m: 0.005
