@@ -23,10 +23,10 @@ struct Detection {
   int id = 0;  // detector's id within the frame (ground-truth backend: the sim's id)
   std::string category;
   double score = 1;
-  BoxPx bbox;               // of the mask
+  BoxPx bbox;                   // of the mask
   double visible_fraction = 1;  // estimated share of the object not covered
-  Mask mask;                // visible pixels
-  Vec3 p_W;                 // metres: the mask's centroid back-projected by depth
+  Mask mask;                    // visible pixels
+  Vec3 p_W;                     // metres: the mask's centroid back-projected by depth
 };
 
 // Metres along the optical axis per pixel (32FC1), row-major; NaN where nothing was hit.

@@ -45,11 +45,11 @@ struct Node {
   int id = 0;  // persistent id
   std::string category;
   double score = 0;
-  BoxPx bbox;                     // at the last step it was detected
-  int mask_area_px = 0;           // visible mask pixels at the last detection
-  double visible_fraction = 0;    // estimated, at the last detection
+  BoxPx bbox;                       // at the last step it was detected
+  int mask_area_px = 0;             // visible mask pixels at the last detection
+  double visible_fraction = 0;      // estimated, at the last detection
   double max_visible_fraction = 0;  // over every step
-  Vec3 p_W;                       // metres, world frame, at the last detection
+  Vec3 p_W;                         // metres, world frame, at the last detection
   int first_step = 0;
   int last_step = 0;
   bool seen = false;         // visible fraction >= the seen threshold at some step
