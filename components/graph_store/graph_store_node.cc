@@ -317,7 +317,7 @@ void GraphStoreNode::Process(const graph::FrameDetections& frame, const Observed
   const graph::SceneGraph* updated = nullptr;
   try {
     updated = &GraphOf(frame.episode_id).Update(frame, observed.depth, push);
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {  // bad input, or a stored graph that cannot be read
     health().CountError("frame of episode '" + frame.episode_id + "' step " +
                         std::to_string(frame.step) + " ignored: " + e.what());
     return;

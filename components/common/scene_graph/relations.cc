@@ -79,6 +79,10 @@ std::vector<float> MaskDepths(const Detection& d, const DepthMap& depth, int u0,
   return out;
 }
 
+// Pixel range of a box edge, clamped to int (pixel centres at integers).
+int BoxMin(double x) { return static_cast<int>(std::clamp(std::floor(x), -1e9, 1e9)); }
+int BoxMax(double x) { return static_cast<int>(std::clamp(std::ceil(x), -1e9, 1e9)); }
+
 }  // namespace
 
 bool CalcUpper(const Detection& a, const Detection& b, const DepthMap& depth) {
@@ -97,10 +101,11 @@ bool CalcUpper(const Detection& a, const Detection& b, const DepthMap& depth) {
       return !za.empty();
     }
   }
-  // Rule 2: over the whole masks.
-  const int big = std::numeric_limits<int>::max();
-  std::vector<float> za = MaskDepths(a, depth, 0, 0, big, big);
-  std::vector<float> zb = MaskDepths(b, depth, 0, 0, big, big);
+  // Rule 2: over the whole masks (inside their own boxes: the box is the mask's).
+  std::vector<float> za = MaskDepths(a, depth, BoxMin(a.bbox.x), BoxMin(a.bbox.y),
+                                     BoxMax(a.bbox.x + a.bbox.w), BoxMax(a.bbox.y + a.bbox.h));
+  std::vector<float> zb = MaskDepths(b, depth, BoxMin(b.bbox.x), BoxMin(b.bbox.y),
+                                     BoxMax(b.bbox.x + b.bbox.w), BoxMax(b.bbox.y + b.bbox.h));
   if (!za.empty() && !zb.empty()) {
     const double ma = Median(za), mb = Median(zb);
     if (ma != mb) return ma < mb;
@@ -123,10 +128,15 @@ std::map<std::pair<int, int>, std::vector<float>> CalcContacts(const FrameDetect
   // Label image: the index of the detection owning each pixel, -1 for none.
   std::vector<int> label(static_cast<size_t>(w) * h, -1);
   for (size_t i = 0; i < frame.detections.size(); ++i) {
-    const Mask& m = frame.detections[i].mask;
-    if (m.width == 0) continue;
-    for (size_t k = 0; k < m.data.size(); ++k) {
-      if (m.data[k] != 0) label[k] = static_cast<int>(i);
+    const Detection& d = frame.detections[i];
+    if (d.mask.width == 0) continue;
+    // Inside the detection's box only (the box is the mask's).
+    const int u0 = std::max(BoxMin(d.bbox.x), 0), u1 = std::min(BoxMax(d.bbox.x + d.bbox.w), w);
+    const int v0 = std::max(BoxMin(d.bbox.y), 0), v1 = std::min(BoxMax(d.bbox.y + d.bbox.h), h);
+    for (int v = v0; v < v1; ++v) {
+      for (int u = u0; u < u1; ++u) {
+        if (d.mask.At(u, v)) label[static_cast<size_t>(v) * w + u] = static_cast<int>(i);
+      }
     }
   }
   // Each pixel against its neighbours within the radius, only towards higher labels.

@@ -159,6 +159,20 @@ double IntersectionArea(const BoxPx& a, const BoxPx& b) {
   return (iw > 0 && ih > 0) ? iw * ih : 0.0;
 }
 
+// Mask pixels inside the detection's box (the box is the mask's; cheaper than Mask::Area).
+int MaskAreaInBox(const Detection& d) {
+  if (d.mask.data.empty()) return 0;
+  const int u0 = std::max(static_cast<int>(std::floor(d.bbox.x)), 0);
+  const int v0 = std::max(static_cast<int>(std::floor(d.bbox.y)), 0);
+  const int u1 = std::min(static_cast<int>(std::ceil(d.bbox.x + d.bbox.w)), d.mask.width);
+  const int v1 = std::min(static_cast<int>(std::ceil(d.bbox.y + d.bbox.h)), d.mask.height);
+  int n = 0;
+  for (int v = v0; v < v1; ++v) {
+    for (int u = u0; u < u1; ++u) n += d.mask.At(u, v) ? 1 : 0;
+  }
+  return n;
+}
+
 std::pair<int, int> PairOf(const Edge& e) {
   return {std::min(e.src, e.dst), std::max(e.src, e.dst)};
 }
@@ -178,6 +192,12 @@ void DynamicGraph::Restore(SceneGraph g) {
       throw std::invalid_argument("restore: duplicate node id " + std::to_string(n.id));
     }
     max_id = std::max(max_id, n.id);
+  }
+  for (const Edge& e : g.edges) {
+    if (!ids.count(e.src) || !ids.count(e.dst)) {
+      throw std::invalid_argument("restore: edge " + std::to_string(e.src) + " -> " +
+                                  std::to_string(e.dst) + " names a missing node");
+    }
   }
   std::sort(g.nodes.begin(), g.nodes.end(),
             [](const Node& a, const Node& b) { return a.id < b.id; });
@@ -325,7 +345,7 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     n.category = d.category;
     n.score = d.score;
     n.bbox = d.bbox;
-    n.mask_area_px = d.mask.data.empty() ? 0 : d.mask.Area();
+    n.mask_area_px = MaskAreaInBox(d);
     n.visible_fraction = d.visible_fraction;
     n.max_visible_fraction = std::max(n.max_visible_fraction, d.visible_fraction);
     n.p_W = d.p_W;

@@ -83,7 +83,7 @@ class DynamicGraph {
 
   // Continues from a stored graph (a restarted node): the next frame must be of
   // the same episode with a later step. Throws std::invalid_argument for a graph
-  // with duplicate node ids or an empty episode id.
+  // with duplicate node ids, an edge to a missing node or an empty episode id.
   void Restore(graph::SceneGraph graph);
 
   // Adds one frame. `depth` may be empty (width 0). `push` is the push executed

@@ -255,6 +255,13 @@ TEST(DynamicGraphTest, RestoreContinuesIdsAndSteps) {
   EXPECT_EQ(restored.last_assignment().at(4), g.last_assignment().at(2));
   EXPECT_EQ(restored.last_assignment().at(5), 3);  // after the restored ids 1 and 2
   EXPECT_EQ(restored.graph().nodes.size(), 3u);
+  // A stored graph that does not hold together is refused.
+  SceneGraph broken = g.graph();
+  broken.edges.push_back(Edge{1, 42, Relation::kNearby, 0, EdgeSource::kObservedNow});
+  EXPECT_THROW(DynamicGraph().Restore(broken), std::invalid_argument);
+  broken = g.graph();
+  broken.nodes.push_back(broken.nodes[0]);
+  EXPECT_THROW(DynamicGraph().Restore(broken), std::invalid_argument);
 }
 
 }  // namespace
