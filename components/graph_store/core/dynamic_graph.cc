@@ -377,7 +377,11 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     const std::pair<int, int> pair = PairOf(e);
     if (related.count(pair)) continue;
     const bool both_visible = nodes.at(e.src).visible_now && nodes.at(e.dst).visible_now;
-    if (both_visible && !moved_since(e.src, e.step) && !moved_since(e.dst, e.step)) continue;
+    // (An inferred edge describes the state before its push: only an observation replaces it.)
+    if (e.source != EdgeSource::kInferred && both_visible && !moved_since(e.src, e.step) &&
+        !moved_since(e.dst, e.step)) {
+      continue;
+    }
     Edge kept = e;
     if (kept.source == EdgeSource::kObservedNow) kept.source = EdgeSource::kObservedEarlier;
     kept_pairs.insert(pair);

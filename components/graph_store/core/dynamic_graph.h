@@ -30,7 +30,8 @@
 //   - an older edge of a pair not related in this frame is kept (kObservedEarlier,
 //     or kInferred as it was, with its step) unless both ends are visible now
 //     and neither moved since the edge's step: then this frame contradicts it
-//     and it is dropped. So "A lay under B" survives B being pushed off A;
+//     and it is dropped (never an inferred edge: it describes the state before
+//     its push). So "A lay under B" survives B being pushed off A;
 //   - when a push moved B away (B's centre moved >= moved_px, or B was in the
 //     push corridor and is gone) and A is newly visible where B lay (A is new,
 //     was hidden, or its mask grew by >= 20 %, and A's box overlaps B's

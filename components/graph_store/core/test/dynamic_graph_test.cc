@@ -98,6 +98,10 @@ TEST(DynamicGraphTest, RevealedObjectGetsNewIdAndInferredEdge) {
   EXPECT_TRUE(HasEdge(g.graph(), {book, cup, Relation::kAbove, 1, EdgeSource::kInferred}));
   EXPECT_EQ(g.graph().edges.size(), 2u);
   EXPECT_TRUE(g.graph().IsUnder(cup, book));
+  // The next frame, nothing moved: the inference is kept, with its step.
+  g.Update(Frame(2, {Det(1, "book", {116, 60, 40, 40}), Det(2, "cup", {65, 65, 25, 25}, 0.6)}), {});
+  EXPECT_TRUE(HasEdge(g.graph(), {cup, book, Relation::kBelow, 1, EdgeSource::kInferred}));
+  EXPECT_EQ(g.graph().edges.size(), 2u);
 }
 
 // Without a push nothing is inferred: the cup is just new.
