@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "components/common/dds/conversions.h"
-#include "components/common/scene_graph/mask_rle.h"
+#include "components/common/dds/scene_graph_wire.h"
 
 namespace mqa::graph_store {
 
@@ -57,109 +57,6 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
 }
 
 // ---- conversions -------------------------------------------------------------------
-
-graph::FrameDetections FromWire(const mqa::msg::Detections& w) {
-  graph::FrameDetections f;
-  f.episode_id = w.episode_id();
-  f.step = static_cast<int>(w.step());
-  f.width = static_cast<int>(w.width());
-  f.height = static_cast<int>(w.height());
-  for (const mqa::msg::Detection& wd : w.detections()) {
-    graph::Detection d;
-    d.id = wd.id();
-    d.category = wd.category();
-    d.score = wd.score();
-    d.bbox = graph::BoxPx{wd.bbox().x(), wd.bbox().y(), wd.bbox().width(), wd.bbox().height()};
-    d.visible_fraction = wd.visible_fraction();
-    if (!wd.mask_runs().empty()) d.mask = graph::DecodeRle(wd.mask_runs(), f.width, f.height);
-    d.p_W = graph::Vec3{wd.p_WO().x(), wd.p_WO().y(), wd.p_WO().z()};
-    f.detections.push_back(std::move(d));
-  }
-  return f;
-}
-
-mqa::msg::SceneGraph ToWire(const graph::SceneGraph& c) {
-  mqa::msg::SceneGraph w;
-  w.episode_id(c.episode_id);
-  w.step(static_cast<uint32_t>(c.step));
-  w.stamp(dds::WireNow());
-  for (const graph::Node& n : c.nodes) {
-    mqa::msg::SceneNode wn;
-    wn.id(n.id);
-    wn.category(n.category);
-    wn.score(static_cast<float>(n.score));
-    mqa::msg::BoundingBox2D box;
-    box.x(static_cast<float>(n.bbox.x));
-    box.y(static_cast<float>(n.bbox.y));
-    box.width(static_cast<float>(n.bbox.w));
-    box.height(static_cast<float>(n.bbox.h));
-    wn.bbox(box);
-    wn.visible_fraction(static_cast<float>(n.visible_fraction));
-    mqa::msg::Point3 p;
-    p.x(n.p_W.x);
-    p.y(n.p_W.y);
-    p.z(n.p_W.z);
-    wn.p_WO(p);
-    wn.mask_area_px(static_cast<uint32_t>(std::max(n.mask_area_px, 0)));
-    wn.first_step(static_cast<uint32_t>(n.first_step));
-    wn.last_step(static_cast<uint32_t>(n.last_step));
-    wn.seen(n.seen);
-    wn.visible_now(n.visible_now);
-    wn.max_visible_fraction(static_cast<float>(n.max_visible_fraction));
-    w.nodes().push_back(std::move(wn));
-  }
-  for (const graph::Edge& e : c.edges) {
-    mqa::msg::SceneEdge we;
-    we.src(e.src);
-    we.dst(e.dst);
-    we.relation(e.relation == graph::Relation::kAbove   ? mqa::msg::RELATION_ABOVE
-                : e.relation == graph::Relation::kBelow ? mqa::msg::RELATION_BELOW
-                                                        : mqa::msg::RELATION_NEARBY);
-    we.step(static_cast<uint32_t>(e.step));
-    we.source(e.source == graph::EdgeSource::kObservedNow       ? mqa::msg::EDGE_OBSERVED_NOW
-              : e.source == graph::EdgeSource::kObservedEarlier ? mqa::msg::EDGE_OBSERVED_EARLIER
-                                                                : mqa::msg::EDGE_INFERRED);
-    w.edges().push_back(we);
-  }
-  return w;
-}
-
-graph::SceneGraph FromWire(const mqa::msg::SceneGraph& w) {
-  graph::SceneGraph c;
-  c.episode_id = w.episode_id();
-  c.step = static_cast<int>(w.step());
-  for (const mqa::msg::SceneNode& wn : w.nodes()) {
-    graph::Node n;
-    n.id = wn.id();
-    n.category = wn.category();
-    n.score = wn.score();
-    n.bbox = graph::BoxPx{wn.bbox().x(), wn.bbox().y(), wn.bbox().width(), wn.bbox().height()};
-    n.visible_fraction = wn.visible_fraction();
-    n.p_W = graph::Vec3{wn.p_WO().x(), wn.p_WO().y(), wn.p_WO().z()};
-    n.mask_area_px = static_cast<int>(wn.mask_area_px());
-    n.first_step = static_cast<int>(wn.first_step());
-    n.last_step = static_cast<int>(wn.last_step());
-    n.seen = wn.seen();
-    n.visible_now = wn.visible_now();
-    n.max_visible_fraction = wn.max_visible_fraction();
-    c.nodes.push_back(std::move(n));
-  }
-  for (const mqa::msg::SceneEdge& we : w.edges()) {
-    graph::Edge e;
-    e.src = we.src();
-    e.dst = we.dst();
-    e.relation = we.relation() == mqa::msg::RELATION_ABOVE   ? graph::Relation::kAbove
-                 : we.relation() == mqa::msg::RELATION_BELOW ? graph::Relation::kBelow
-                                                             : graph::Relation::kNearby;
-    e.step = static_cast<int>(we.step());
-    e.source = we.source() == mqa::msg::EDGE_OBSERVED_NOW ? graph::EdgeSource::kObservedNow
-               : we.source() == mqa::msg::EDGE_OBSERVED_EARLIER
-                   ? graph::EdgeSource::kObservedEarlier
-                   : graph::EdgeSource::kInferred;
-    c.edges.push_back(e);
-  }
-  return c;
-}
 
 graph::DepthMap DepthFromWire(const sensor_msgs::msg::Image& image) {
   dds::ValidateImage(image);
@@ -253,7 +150,7 @@ void GraphStoreNode::OnObservation(const mqa::msg::Observation& o) {
 
 void GraphStoreNode::OnDetections(const mqa::msg::Detections& d) {
   try {
-    graph::FrameDetections frame = FromWire(d);
+    graph::FrameDetections frame = dds::FromWire(d);
     if (frame.episode_id.empty()) throw std::invalid_argument("episode_id: empty");
     const FrameKey key{frame.episode_id, frame.step};
     unjoined_.erase(std::remove_if(unjoined_.begin(), unjoined_.end(),
@@ -350,7 +247,9 @@ DynamicGraph& GraphStoreNode::GraphOf(const std::string& episode_id) {
 }
 
 void GraphStoreNode::Publish(const graph::SceneGraph& graph) {
-  graph_pub_.Publish(ToWire(graph));
+  mqa::msg::SceneGraph wire = dds::ToWire(graph);
+  wire.stamp(dds::WireNow());
+  graph_pub_.Publish(wire);
   health().CountOut();
 }
 

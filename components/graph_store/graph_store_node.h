@@ -105,12 +105,10 @@ class GraphStoreNode : public Node {
   std::unique_ptr<dds::Subscriber<mqa::msg::ActionResultPubSubType>> result_sub_;
 };
 
-// Wire <-> core (public for tests). FromWire(Detections) decodes the masks
-// (mask_runs) and throws std::invalid_argument for runs that do not cover
-// width x height; DepthFromWire throws for anything but a consistent 32FC1 image.
-graph::FrameDetections FromWire(const mqa::msg::Detections& wire);
-mqa::msg::SceneGraph ToWire(const graph::SceneGraph& core);
-graph::SceneGraph FromWire(const mqa::msg::SceneGraph& wire);
+// Wire <-> core: the scene graph and detections go through the shared codec
+// (components/common/dds/scene_graph_wire.h); the depth image is converted here
+// (public for tests): throws std::invalid_argument for anything but a
+// consistent 32FC1 image.
 graph::DepthMap DepthFromWire(const sensor_msgs::msg::Image& image);
 
 }  // namespace mqa::graph_store

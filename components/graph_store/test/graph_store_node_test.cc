@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "components/common/dds/conversions.h"
+#include "components/common/dds/scene_graph_wire.h"
 #include "components/common/scene_graph/mask_rle.h"
 
 namespace mqa::graph_store {
@@ -45,7 +46,7 @@ class GraphInbox {
       : sub_(p, dds::topics::kSceneGraph,
              [this](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) {
                std::lock_guard<std::mutex> lock(mutex_);
-               graphs_.push_back(FromWire(g));
+               graphs_.push_back(dds::FromWire(g));
                cv_.notify_all();
              }) {}
   // The first graph of (episode, step), waiting up to `timeout_s`.
@@ -181,7 +182,7 @@ TEST(GraphStoreNodeTest, FrameInGraphOutLateJoinerAndRestart) {
     peer.detections.Publish(bad);
     EXPECT_FALSE(inbox.WaitFor("ep-a", 1, 1.0).has_value());
     EXPECT_TRUE(dds::WaitUntil([&] { return node.health().CalcReport().errors >= 1; }, 10.0));
-    EXPECT_NE(node.health().CalcReport().message.find("bbox"), std::string::npos)
+    EXPECT_NE(node.health().CalcReport().message.find("box"), std::string::npos)
         << node.health().CalcReport().message;
   }
   // Restart: the stored graph is republished, then the episode continues.
