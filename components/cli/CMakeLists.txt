@@ -15,8 +15,15 @@ mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_com
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
   DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json)
 
+# `mqa parse`: the QA service's question parser (components/qa/core), no DDS.
+mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
+  DEPS mqa_question_parser mqa_cli_args mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
+
+mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
+  PRIVATE_DEPS mqa_qa_eval)
 mqa_cc_binary(NAME mqa SRCS main.cc
-  DEPS mqa_topic_command mqa_ask_command mqa_episode_command mqa_bench_dds_command)
+  DEPS mqa_topic_command mqa_ask_command mqa_episode_command mqa_bench_dds_command
+  mqa_parse_command mqa_eval_command)
 foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUSH
              bench_sim:MQA_HAVE_BENCH_SIM dataset:MQA_HAVE_DATASET)
   string(REPLACE ":" ";" pair ${pair})

@@ -1,12 +1,14 @@
 // mqa: the command line of the system. One binary, subcommands:
 //   mqa topic list|echo|hz ...   inspect the DDS topics
 //   mqa ask "QUESTION"           ask the QA service and print the answer
+//   mqa parse "QUESTION"         the question program, without DDS
 //   mqa graph                    print the latest scene graph (JSON or DOT)
 //   mqa reset / mqa push         drive the simulation and the robot by hand
 //   mqa launch FILE              start the components of a launch file
 //   mqa bench dds|sim            benchmarks
 //   mqa sim snapshot|push        simulation pictures
 //   mqa dataset generate|stats|show
+//   mqa eval qa --data DIR      closed-loop QA evaluation
 // Global option: --domain-id N (else env MQA_DOMAIN_ID, else 0).
 
 #include <cstdio>
@@ -18,6 +20,8 @@
 #include "components/cli/ask_command.h"
 #include "components/cli/bench_dds_command.h"
 #include "components/cli/episode_command.h"
+#include "components/cli/eval_command.h"
+#include "components/cli/parse_command.h"
 #include "components/cli/topic_command.h"
 #ifdef MQA_HAVE_LAUNCH
 #include "components/launch/launch_command.h"
@@ -42,13 +46,15 @@ void Usage() {
       "usage: mqa [--domain-id N] COMMAND ...\n"
       "  topic list|echo TOPIC|hz TOPIC   inspect DDS topics\n"
       "  ask \"QUESTION\" [--timeout S]      ask the QA service\n"
+      "  parse \"QUESTION\" [--json]         the question program (no DDS)\n"
       "  graph [--format json|dot]         latest scene graph\n"
       "  reset [--seed N] [--difficulty D]  new scene in the simulation\n"
       "  push GX GY DIR | --stop           one push through the robot driver\n"
       "  launch FILE                       start components from a launch file\n"
       "  bench dds|sim [--quick] [--json]  benchmarks\n"
       "  sim snapshot|push ...             simulation pictures\n"
-      "  dataset generate|stats|show ...   datasets\n");
+      "  dataset generate|stats|show ...   datasets\n"
+      "  eval qa --data DIR ...            closed-loop QA evaluation (in one process)\n");
 }
 
 [[maybe_unused]] int NotBuilt(const std::string& what) {
@@ -65,6 +71,8 @@ int Dispatch(const std::vector<std::string>& args) {
   const std::string sub = args.size() > 1 ? args[1] : "";
   if (cmd == "topic") return mqa::cli::RunTopicCommand(rest);
   if (cmd == "ask") return mqa::cli::RunAskCommand(rest);
+  if (cmd == "parse") return mqa::cli::RunParseCommand(rest);
+  if (cmd == "eval") return mqa::cli::RunEvalCommand(rest);
   if (cmd == "graph") return mqa::cli::RunGraphCommand(rest);
   if (cmd == "reset") return mqa::cli::RunResetCommand(rest);
   if (cmd == "push") return mqa::cli::RunDdsPushCommand(rest);
