@@ -34,6 +34,10 @@ expect no-graph 3 "no scene graph" -- "$mqa" graph --timeout 0.5
 expect no-driver 3 "no robot driver" -- "$mqa" push 1 2 3 --timeout 0.5
 expect bad-push-args 2 "GX: expected an integer" -- "$mqa" push one 2 3
 expect bad-difficulty 2 "expected easy or hard" -- "$mqa" reset --difficulty medium
+expect parse-ok 0 "SPATIAL_YESNO(pen,notebook)" -- "$mqa" parse "Is the notebook on top of a pen?"
+expect parse-json 0 '"type":"COUNT"' -- "$mqa" parse "count the mice" --json
+expect parse-unknown 1 "unknown object 'banana'" -- "$mqa" parse "Is there a banana?"
+expect parse-usage 2 "usage: mqa parse" -- "$mqa" parse
 
 # With a peer publishing every kind of message.
 "$peer" all >/dev/null 2>&1 &
