@@ -201,6 +201,11 @@ void DynamicGraph::Restore(SceneGraph g) {
   }
   std::sort(g.nodes.begin(), g.nodes.end(),
             [](const Node& a, const Node& b) { return a.id < b.id; });
+  // Which nodes moved when is not stored: edges already in history stay there.
+  restored_history_.clear();
+  for (const Edge& e : g.edges) {
+    if (e.source == EdgeSource::kObservedEarlier) restored_history_.insert({e.src, e.dst, e.step});
+  }
   graph_ = std::move(g);
   next_id_ = max_id + 1;
   last_assignment_.clear();
@@ -378,8 +383,9 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     if (related.count(pair)) continue;
     const bool both_visible = nodes.at(e.src).visible_now && nodes.at(e.dst).visible_now;
     // (An inferred edge describes the state before its push: only an observation replaces it.)
-    if (e.source != EdgeSource::kInferred && both_visible && !moved_since(e.src, e.step) &&
-        !moved_since(e.dst, e.step)) {
+    const bool history =
+        e.source == EdgeSource::kInferred || restored_history_.count({e.src, e.dst, e.step}) > 0;
+    if (!history && both_visible && !moved_since(e.src, e.step) && !moved_since(e.dst, e.step)) {
       continue;
     }
     Edge kept = e;

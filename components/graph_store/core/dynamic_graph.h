@@ -40,8 +40,10 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "components/common/scene_graph/detection.h"
@@ -83,8 +85,10 @@ class DynamicGraph {
   explicit DynamicGraph(DynamicGraphOptions options = {});
 
   // Continues from a stored graph (a restarted node): the next frame must be of
-  // the same episode with a later step. Throws std::invalid_argument for a graph
-  // with duplicate node ids, an edge to a missing node or an empty episode id.
+  // the same episode with a later step. Its kObservedEarlier edges stay history
+  // (when the nodes moved is not stored, so they are never taken as contradicted). Throws
+  // std::invalid_argument for a graph with duplicate node ids, an edge to a missing node or an
+  // empty episode id.
   void Restore(graph::SceneGraph graph);
 
   // Adds one frame. `depth` may be empty (width 0). `push` is the push executed
@@ -107,7 +111,8 @@ class DynamicGraph {
   DynamicGraphOptions options_;
   graph::SceneGraph graph_;
   std::map<int, int> last_assignment_;
-  std::map<int, int> last_moved_step_;  // persistent id -> last step it moved at
+  std::map<int, int> last_moved_step_;                    // persistent id -> last step it moved at
+  std::set<std::tuple<int, int, int>> restored_history_;  // (src, dst, step) earlier at Restore
   int next_id_ = 1;
 };
 

@@ -202,6 +202,13 @@ TEST(DynamicGraphTest, RelationsArePutIntoHistoryWhenAPushDestroysThem) {
   // A later frame with nothing moved keeps the history (B's move came after step 0).
   g.Update(Frame(2, {Det(1, "book", {60, 60, 40, 40}, 1.0), Det(2, "box", {122, 70, 30, 30})}), {});
   EXPECT_EQ(g.graph().edges.size(), 2u);
+  // So does a graph restored from the store (a restarted node).
+  DynamicGraph restored;
+  restored.Restore(g.graph());
+  restored.Update(
+      Frame(3, {Det(1, "book", {60, 60, 40, 40}, 1.0), Det(2, "box", {122, 70, 30, 30})}), {});
+  EXPECT_TRUE(HasEdge(restored.graph(), {a, b, Relation::kBelow, 0, EdgeSource::kObservedEarlier}));
+  EXPECT_EQ(restored.graph().edges.size(), 2u);
 }
 
 // Static objects re-observed unrelated contradict an older edge: it is dropped.
