@@ -9,7 +9,7 @@ graph_store:
   fsync_each_step: false      # true: synchronous=FULL (survives power loss, slower)
   frame_cache: 8              # observations / unjoined detections kept, by (episode, step)
   episode_cache: 4            # episodes' dynamic graphs kept in memory
-  relations: paper            # paper: the paper's box rule | mask: touching masks + depth step
+  relations: mask             # mask: touching masks + depth step (ours) | paper: the paper's box rule
   alignment: tracked          # tracked: Hungarian over all nodes | paper: key-node shift
   seen_threshold: 0.5         # visible fraction that counts an object as seen
   push_length_px: 56

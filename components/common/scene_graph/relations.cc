@@ -215,8 +215,12 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
         const auto it = contacts.find({static_cast<int>(i), static_cast<int>(j)});
         if (it != contacts.end() && !it->second.empty()) {
           const double step_m = Median(it->second);  // > 0: j farther, i on top
-          if (std::abs(step_m) > options.depth_step_m) {
-            const bool i_up = step_m > 0;
+          const bool i_up = step_m > 0;
+          // The lower one must be partly covered: side by side, a taller neighbour also
+          // makes a depth step across the contact, but hides nothing of the other.
+          const Detection& lower = i_up ? dets[j] : dets[i];
+          if (std::abs(step_m) > options.depth_step_m &&
+              lower.visible_fraction < options.max_lower_visible_fraction) {
             AddStacked(i_up ? dets[i].id : dets[j].id, i_up ? dets[j].id : dets[i].id, frame.step,
                        edges);
             continue;

@@ -48,6 +48,9 @@ struct RelationOptions {
   double nearby_l = 1.0;        // both modes: l below this -> nearby
   int touch_radius_px = 2;      // mask: how far apart two mask pixels still touch
   double depth_step_m = 0.005;  // mask: depth step across the contact that means stacked
+  // mask: the lower object's (estimated) visible fraction must be below this: an object
+  // that shows whole is beside its taller neighbour, not under it.
+  double max_lower_visible_fraction = 0.97;
 };
 
 // Intersection over union of two boxes (0 when both are empty).

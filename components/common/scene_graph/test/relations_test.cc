@@ -182,6 +182,7 @@ TEST(RelationsTest, MaskModeStackedNeedsTouchAndDepthStep) {
   Fill(upper.mask, 20, 20, 30, 30);
   lower.bbox = BoxOf(lower.mask);
   upper.bbox = BoxOf(upper.mask);
+  lower.visible_fraction = 0.89;  // the upper one covers 100 of its 900 pixels
   DepthMap d = FlatDepth(1.0f);
   SetDepth(d, lower.mask, 0.95f);
   SetDepth(d, upper.mask, 0.93f);  // 2 cm step
@@ -206,11 +207,17 @@ TEST(RelationsTest, MaskModeGapsWithinTheRadiusTouch) {
   Fill(b.mask, 21, 10, 31, 30);
   a.bbox = BoxOf(a.mask);
   b.bbox = BoxOf(b.mask);
+  b.visible_fraction = 0.8;  // partly under a
   SetDepth(d, a.mask, 0.90f);
   SetDepth(d, b.mask, 0.95f);
   std::vector<Edge> edges = CalcFrameRelations(Frame({a, b}), d, MaskMode());
   ASSERT_EQ(edges.size(), 2u);
   EXPECT_EQ(edges[0], (Edge{1, 2, Relation::kAbove, 4, EdgeSource::kObservedNow}));
+  // The same contact and step, but b shows whole: a taller neighbour beside it, not on it.
+  Detection whole = b;
+  whole.visible_fraction = 1.0;
+  edges = CalcFrameRelations(Frame({a, whole}), d, MaskMode());
+  EXPECT_EQ(edges, (std::vector<Edge>{{1, 2, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
   // Three empty columns apart: not touching, so only nearby whatever the depth.
   Detection far = b;
   far.mask = Mask{};

@@ -1,0 +1,60 @@
+#include "components/cli/eval_command.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "components/eval/qa_eval.h"
+
+namespace mqa::cli {
+
+int RunEvalCommand(const std::vector<std::string>& args) {
+  CLI::App app{"mqa eval: evaluation of the system's cores in one process", "mqa eval"};
+  app.require_subcommand(1);
+  CLI::App* qa = app.add_subcommand("qa", "closed-loop question answering over a dataset split");
+  std::string data, json_path, alignment = "tracked", relations = "mask";
+  eval::QaEvalOptions o;
+  bool quiet = false;
+  qa->add_option("--data", data, "dataset directory (mqa dataset generate)")->required();
+  qa->add_option("--max-steps", o.max_steps, "push budget per question")->check(CLI::Range(0, 100));
+  qa->add_option("--perception", o.perception, "perception backend")
+      ->check(CLI::IsMember({"ground-truth", "learned"}));
+  qa->add_option("--planner", o.planner, "planner")
+      ->check(CLI::IsMember({"graph", "oracle", "none"}));
+  qa->add_option("--alignment", alignment, "dynamic-graph alignment")
+      ->check(CLI::IsMember({"paper", "tracked"}));
+  qa->add_option("--relations", relations, "relation rule of one frame")
+      ->check(CLI::IsMember({"paper", "mask"}));
+  qa->add_option("--limit", o.limit, "at most this many episodes (0: all)")
+      ->check(CLI::Range(0, 1000000));
+  qa->add_option("--json", json_path, "write the report as JSON to this file");
+  qa->add_flag("--quiet", quiet, "no progress on stderr");
+
+  // CLI11 wants argv order reversed in a vector.
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  o.graph.alignment = graph_store::ParseAlignmentMode(alignment);
+  o.graph.relations.mode = graph::ParseRelationMode(relations);
+  try {
+    const eval::QaEvalReport report = eval::RunQaEval(data, o, [&](int done, int total) {
+      if (!quiet) std::fprintf(stderr, "\r[eval qa] %d/%d episodes", done, total);
+    });
+    if (!quiet) std::fprintf(stderr, "\n");
+    std::printf("%s", eval::ToMarkdown(report).c_str());
+    if (!json_path.empty()) {
+      std::ofstream(json_path) << eval::ToJson(report) << "\n";
+      std::printf("report: %s\n", json_path.c_str());
+    }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mqa eval qa: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace mqa::cli

@@ -1,0 +1,15 @@
+#pragma once
+// `mqa eval qa --data DIR [--max-steps N] [--perception P] [--planner P]
+//   [--alignment paper|tracked] [--limit N] [--json FILE] [--quiet]`:
+// the in-process closed-loop QA evaluation (components/eval/qa_eval.h). Prints the
+// per-type table; --json writes every episode and score. Exit 0 on success, 2 on bad
+// usage or an unreadable dataset.
+
+#include <string>
+#include <vector>
+
+namespace mqa::cli {
+
+int RunEvalCommand(const std::vector<std::string>& args);
+
+}  // namespace mqa::cli

@@ -1,0 +1,323 @@
+#include "components/eval/qa_eval.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "components/common/config/deploy_path.h"
+#include "components/perception/core/ground_truth_detector.h"
+#include "components/planner/core/graph_planner.h"
+#include "components/qa/core/answerer.h"
+#include "components/qa/core/question_parser.h"
+#include "simulation/catalogue/catalogue.h"
+#include "simulation/dataset/dataset_format.h"
+#include "simulation/dataset/make_episode_world.h"
+#include "simulation/oracle/oracle.h"
+#include "simulation/questions/answerability.h"
+
+namespace mqa::eval {
+namespace {
+
+using nlohmann::json;
+
+// The frame the sim world rendered, as the perception core takes it (0 depth = no hit).
+perception::RgbdFrame ToRgbdFrame(const dataset::Frame& f, int step) {
+  perception::RgbdFrame r;
+  r.episode_id = "eval";
+  r.step = step;
+  r.color_width = f.rgb.cols;
+  r.color_height = f.rgb.rows;
+  r.rgb.assign(f.rgb.datastart, f.rgb.dataend);
+  r.depth.width = f.depth_m.cols;
+  r.depth.height = f.depth_m.rows;
+  r.depth.data.resize(static_cast<size_t>(f.depth_m.total()));
+  for (int v = 0; v < f.depth_m.rows; ++v) {
+    for (int u = 0; u < f.depth_m.cols; ++u) {
+      const float d = f.depth_m.at<float>(v, u);
+      r.depth.data[static_cast<size_t>(v) * f.depth_m.cols + u] =
+          d > 0 ? d : std::numeric_limits<float>::quiet_NaN();
+    }
+  }
+  return r;
+}
+
+perception::SimTruth ToSimTruth(const dataset::Frame& f, const sim::FrameTruth& t, int step) {
+  perception::SimTruth s;
+  s.episode_id = "eval";
+  s.step = step;
+  s.width = f.ids.cols;
+  s.height = f.ids.rows;
+  s.ids.assign(reinterpret_cast<const uint16_t*>(f.ids.datastart),
+               reinterpret_cast<const uint16_t*>(f.ids.dataend));
+  for (const auto& o : t.objects) s.objects.push_back({o.id, o.category, o.visible_fraction});
+  return s;
+}
+
+double Ratio(int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; }
+
+Scores ScoreOf(const std::vector<const EpisodeResult*>& rs, bool yes_no) {
+  Scores s;
+  s.episodes = static_cast<int>(rs.size());
+  if (rs.empty()) return s;
+  int correct = 0, pushes = 0;
+  for (const auto* r : rs) {
+    correct += r->correct;
+    pushes += r->pushes;
+  }
+  s.accuracy = Ratio(correct, s.episodes);
+  s.mean_pushes = static_cast<double>(pushes) / s.episodes;
+  if (yes_no) {
+    // Positive class: yes.
+    int tp = 0, predicted = 0, actual = 0;
+    for (const auto* r : rs) {
+      tp += r->answer == "yes" && r->truth == "yes";
+      predicted += r->answer == "yes";
+      actual += r->truth == "yes";
+    }
+    s.precision = Ratio(tp, predicted);
+    s.recall = Ratio(tp, actual);
+  } else {
+    // Macro average over the answer classes present in the truth.
+    std::set<std::string> classes;
+    for (const auto* r : rs) classes.insert(r->truth);
+    double p = 0, rc = 0;
+    for (const auto& c : classes) {
+      int tp = 0, predicted = 0, actual = 0;
+      for (const auto* r : rs) {
+        tp += r->answer == c && r->truth == c;
+        predicted += r->answer == c;
+        actual += r->truth == c;
+      }
+      p += Ratio(tp, predicted);
+      rc += Ratio(tp, actual);
+    }
+    s.precision = p / classes.size();
+    s.recall = rc / classes.size();
+  }
+  return s;
+}
+
+json ToJson(const Scores& s) {
+  return {{"episodes", s.episodes},
+          {"accuracy", s.accuracy},
+          {"precision", s.precision},
+          {"recall", s.recall},
+          {"mean_pushes", s.mean_pushes}};
+}
+
+}  // namespace
+
+std::map<std::string, Scores> ScoreByType(const std::vector<EpisodeResult>& results) {
+  std::map<std::string, std::vector<const EpisodeResult*>> groups;
+  for (const auto& r : results) {
+    groups[r.type].push_back(&r);
+    groups["ALL"].push_back(&r);
+    if (r.type == "SPATIAL_YESNO" || r.type == "SPATIAL_WHAT") groups["SPATIAL"].push_back(&r);
+  }
+  std::map<std::string, Scores> out;
+  for (const auto& [type, rs] : groups) {
+    out[type] = ScoreOf(rs, type == "EXIST" || type == "SPATIAL_YESNO");
+  }
+  // SPATIAL and ALL: accuracy over the union; precision/recall the mean of the parts.
+  for (const std::string& u : {std::string("SPATIAL"), std::string("ALL")}) {
+    if (out.count(u) == 0) continue;
+    double p = 0, rc = 0;
+    int parts = 0;
+    for (const auto& [type, s] : out) {
+      const bool part = u == "ALL" ? (type != "ALL" && type != "SPATIAL")
+                                   : (type == "SPATIAL_YESNO" || type == "SPATIAL_WHAT");
+      if (!part) continue;
+      p += s.precision;
+      rc += s.recall;
+      ++parts;
+    }
+    out[u].precision = parts ? p / parts : 0;
+    out[u].recall = parts ? rc / parts : 0;
+  }
+  return out;
+}
+
+QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options,
+                       const Progress& progress) {
+  if (options.planner != "graph" && options.planner != "oracle" && options.planner != "none") {
+    throw std::invalid_argument("--planner: expected graph, oracle or none, got '" +
+                                options.planner + "'");
+  }
+  if (options.perception != "ground-truth") {
+    throw std::invalid_argument("--perception: '" + options.perception +
+                                "' is not available (this release ships ground-truth only)");
+  }
+  if (options.max_steps < 0) throw std::invalid_argument("--max-steps must be >= 0");
+  const dataset::Manifest manifest = dataset::ReadManifest(data_dir);
+  if (!manifest.complete) {
+    throw std::invalid_argument(data_dir + ": the dataset is not complete (manifest)");
+  }
+
+  QaEvalReport report;
+  report.options = options;
+  report.data_dir = data_dir;
+  report.difficulty = std::string(dataset::DifficultyName(manifest.config.difficulty));
+
+  // The cores, built once.
+  const sim::Catalogue catalogue = sim::Catalogue::LoadFile(sim::DefaultCataloguePath());
+  std::vector<std::string> categories;
+  for (const auto& c : catalogue.categories()) categories.push_back(c.name);
+  const qa::QuestionParser parser(
+      qa::LoadVocabulary(DeployPath("question_vocabulary.yaml"), sim::DefaultCataloguePath()));
+  std::unique_ptr<dataset::EpisodeWorld> world =
+      dataset::MakeEpisodeWorld(manifest.config.backend, categories);
+  perception::GroundTruthDetector detector;
+
+  std::vector<std::string> ids = manifest.episodes;
+  if (options.limit > 0 && static_cast<int>(ids.size()) > options.limit) ids.resize(options.limit);
+  int done = 0;
+  for (const std::string& id : ids) {
+    const json ep = dataset::ReadJsonFile(data_dir + "/episodes/" + id + "/episode.json");
+    const questions::Question question = dataset::QuestionFromJson(ep.at("question"));
+    EpisodeResult r;
+    r.id = id;
+    r.difficulty = ep.at("difficulty").get<std::string>();
+    r.type = std::string(questions::TypeName(question.program.type));
+    r.text = question.text;
+    r.truth = question.answer;
+    r.needs_manipulation = !ep.at("frames").at(0).at("answerable").get<bool>();
+
+    // Frame 0.
+    world->Reset(ep.at("scene_seed").get<uint64_t>(),
+                 dataset::ParseDifficulty(ep.at("difficulty").get<std::string>()));
+    oracle::Observation obs = world->Observe();
+    const sim::FrameTruth initial = obs.truth;
+    questions::SeenHistory seen;
+    seen.Add(obs.truth);
+    graph_store::DynamicGraph graph(options.graph);
+    int step = 0;
+    const auto perceive = [&](const std::optional<graph_store::PushCore>& push) {
+      const dataset::Frame& f = world->LastFrame();
+      const perception::RgbdFrame frame = ToRgbdFrame(f, step);
+      const perception::SimTruth truth = ToSimTruth(f, obs.truth, step);
+      graph::FrameDetections d = detector.Detect(frame, &truth);
+      d.episode_id = id;
+      graph.Update(d, frame.depth, push);
+    };
+    perceive(std::nullopt);
+
+    // Explore.
+    planner::PlannerMemory memory;
+    std::set<std::pair<int, int>> oracle_failed;
+    while (r.pushes < options.max_steps && options.planner != "none") {
+      oracle::PushAction action;
+      int pushed_node = 0;
+      if (options.planner == "graph") {
+        const planner::PlanStep plan =
+            planner::PlanGraphStep(question.program, graph.graph(), memory);
+        if (plan.stop) break;
+        action = {plan.push.grid_x, plan.push.grid_y, plan.push.direction, false};
+        pushed_node = plan.pushed_node;
+      } else {
+        if (questions::IsAnswerable(question.program, initial, seen)) break;
+        const auto plan = oracle::PlanPush(question.program, initial, seen, obs, oracle_failed);
+        if (!plan) break;
+        action = plan->action;
+        pushed_node = plan->occluder;
+      }
+      const oracle::PushResult result = world->Push(action);
+      if (!result.accepted) {
+        memory.failed.insert({pushed_node, action.direction});
+        oracle_failed.insert({pushed_node, action.direction});
+        if (++r.rejected > options.max_rejections) break;
+        continue;
+      }
+      memory.pushed.insert(pushed_node);
+      ++r.pushes;
+      ++step;
+      obs = world->Observe();
+      seen.Add(obs.truth);
+      perceive(graph_store::PushCore{action.grid_x, action.grid_y, action.direction, true});
+    }
+
+    // Answer from the final graph, from the question as a person would type it.
+    try {
+      const questions::Program program = parser.Parse(question.text);
+      const qa::AnswerResult a = qa::AnswerQuestion(program, graph.graph());
+      r.answer = a.answer;
+      r.evidence = a.evidence_ids;
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    r.correct = r.error.empty() && r.answer == r.truth;
+    report.episodes.push_back(std::move(r));
+    if (progress) progress(++done, static_cast<int>(ids.size()));
+  }
+
+  report.by_type = ScoreByType(report.episodes);
+  std::vector<EpisodeResult> needs;
+  for (const auto& e : report.episodes) {
+    if (e.needs_manipulation) needs.push_back(e);
+  }
+  report.by_type_needs_manipulation = ScoreByType(needs);
+  return report;
+}
+
+std::string ToJson(const QaEvalReport& report) {
+  json j;
+  j["data"] = report.data_dir;
+  j["difficulty"] = report.difficulty;
+  j["max_steps"] = report.options.max_steps;
+  j["perception"] = report.options.perception;
+  j["planner"] = report.options.planner;
+  j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
+  j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
+  for (const auto& [type, s] : report.by_type) j["scores"][type] = ToJson(s);
+  for (const auto& [type, s] : report.by_type_needs_manipulation) {
+    j["scores_needs_manipulation"][type] = ToJson(s);
+  }
+  json episodes = json::array();
+  for (const auto& e : report.episodes) {
+    episodes.push_back({{"id", e.id},
+                        {"type", e.type},
+                        {"text", e.text},
+                        {"truth", e.truth},
+                        {"answer", e.answer},
+                        {"error", e.error},
+                        {"correct", e.correct},
+                        {"pushes", e.pushes},
+                        {"rejected", e.rejected},
+                        {"needs_manipulation", e.needs_manipulation},
+                        {"evidence", e.evidence}});
+  }
+  j["episodes"] = episodes;
+  return j.dump(2);
+}
+
+std::string ToMarkdown(const QaEvalReport& report) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(3);
+  const auto table = [&](const std::map<std::string, Scores>& scores, const char* title) {
+    out << "\n"
+        << title << "\n\n| type | episodes | accuracy | precision | recall | pushes |\n"
+        << "|---|---|---|---|---|---|\n";
+    for (const std::string t :
+         {"EXIST", "COUNT", "SPATIAL_YESNO", "SPATIAL_WHAT", "SPATIAL", "ALL"}) {
+      auto it = scores.find(t);
+      if (it == scores.end()) continue;
+      const Scores& s = it->second;
+      out << "| " << t << " | " << s.episodes << " | " << s.accuracy << " | " << s.precision
+          << " | " << s.recall << " | " << s.mean_pushes << " |\n";
+    }
+  };
+  out << "mqa eval qa: " << report.data_dir << " (" << report.difficulty << "), perception "
+      << report.options.perception << ", planner " << report.options.planner << ", relations "
+      << graph::RelationModeName(report.options.graph.relations.mode) << ", alignment "
+      << graph_store::AlignmentModeName(report.options.graph.alignment) << ", max steps "
+      << report.options.max_steps << "\n";
+  table(report.by_type, "All episodes:");
+  table(report.by_type_needs_manipulation, "Needs manipulation (not answerable at frame 0):");
+  return out.str();
+}
+
+}  // namespace mqa::eval

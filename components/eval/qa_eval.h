@@ -1,0 +1,88 @@
+#pragma once
+// `mqa eval qa`: the system's cores in one process, closed loop in the simulator,
+// over the episodes of a dataset (simulation/dataset/FORMAT.md). For each episode:
+// reset the scene of its seed, then frame -> perception -> dynamic scene graph ->
+// planner -> push (the dataset's push path, EpisodeWorld::Push) -> ... until the
+// planner stops or max_steps pushes were made; then the question text is parsed and
+// answered from the final graph and compared with the dataset's answer (computed from
+// the whole scene of frame 0, hidden objects included).
+//
+// Only this evaluation and the `ground-truth` perception backend read the simulator's
+// truth; the `graph` planner, the graph and the answerer see detections only. The
+// `oracle` planner is the dataset's least-action oracle (it reads the truth: the ceiling).
+//
+// Metrics per question type (README, "Evaluation"): accuracy; precision and recall with
+// "yes" as the positive class for EXIST and SPATIAL_YESNO, and macro averages over the
+// answer classes present in the truth for COUNT and SPATIAL_WHAT; SPATIAL is the union of
+// SPATIAL_YESNO and SPATIAL_WHAT (the paper's column) with the macro average of the two.
+// Every figure is also given on the needs-manipulation subset: episodes whose question
+// was not answerable at frame 0 by the dataset's rule (frames[0].answerable false).
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "components/graph_store/core/dynamic_graph.h"
+
+namespace mqa::eval {
+
+struct QaEvalOptions {
+  int max_steps = 5;
+  std::string perception = "ground-truth";  // ground-truth (learned: when a model ships)
+  std::string planner = "graph";            // graph | oracle | none
+  graph_store::DynamicGraphOptions graph;
+  int limit = 0;           // at most this many episodes (0: all)
+  int max_rejections = 8;  // refused pushes per episode before the planner gives up
+};
+
+struct EpisodeResult {
+  std::string id;
+  std::string difficulty;
+  std::string type;  // EXIST, COUNT, SPATIAL_YESNO, SPATIAL_WHAT
+  std::string text;
+  std::string truth;
+  std::string answer;  // "" with `error` set when parsing or answering failed
+  std::string error;
+  bool correct = false;
+  int pushes = 0;
+  int rejected = 0;
+  bool needs_manipulation = false;
+  std::vector<int> evidence;
+};
+
+struct Scores {
+  int episodes = 0;
+  double accuracy = 0;
+  double precision = 0;
+  double recall = 0;
+  double mean_pushes = 0;
+};
+
+struct QaEvalReport {
+  QaEvalOptions options;
+  std::string data_dir;
+  std::string difficulty;
+  std::vector<EpisodeResult> episodes;
+  // Keyed by type name, plus "SPATIAL" (union) and "ALL".
+  std::map<std::string, Scores> by_type;
+  std::map<std::string, Scores> by_type_needs_manipulation;
+};
+
+// Progress: (episodes done, total).
+using Progress = std::function<void(int, int)>;
+
+// Throws std::invalid_argument for an unknown planner/perception or a directory that is
+// not a complete dataset.
+QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options,
+                       const Progress& progress = {});
+
+// The scores of a set of results (exposed for tests).
+std::map<std::string, Scores> ScoreByType(const std::vector<EpisodeResult>& results);
+
+// JSON (stable key order, no timestamps: the same run gives the same bytes).
+std::string ToJson(const QaEvalReport& report);
+// A Markdown table of the scores (all episodes and the needs-manipulation subset).
+std::string ToMarkdown(const QaEvalReport& report);
+
+}  // namespace mqa::eval
