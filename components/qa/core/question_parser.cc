@@ -80,7 +80,7 @@ const std::vector<std::string> kTrailers = {
     "currently",       "at all",      "if any",       "if anything",
     "by any chance",   "do you know", "do you think", "can you tell",
     "can you tell me", "in total",    "altogether",   "in all",
-    "all together",    "overall"};
+    "all together",    "overall",     "lying around", "around"};
 
 // Nouns that mean the bin ("in the box", "inside the container").
 const std::vector<std::string> kPlaceNouns = {"bin",   "box",     "container", "tray",
@@ -254,7 +254,8 @@ const std::vector<std::string> kCountOpeners = {"how many of the",
 const std::vector<std::string> kDeterminers = {
     "at least one", "all of the", "any of the", "one of the", "a",     "an",      "the",  "any",
     "some",         "one",        "single",     "all",        "these", "those",   "this", "that",
-    "my",           "your",       "our",        "of",         "other", "another", "more"};
+    "my",           "your",       "our",        "of",         "other", "another", "more", "still",
+    "really",       "actually",   "even",       "perhaps",    "maybe"};
 
 // Words after an object that do not change the question ("pens are there").
 const std::vector<std::string> kTailWords = {
@@ -530,6 +531,14 @@ Program QuestionParser::Parse(std::string_view raw) const {
     // Contractions: "what's" -> "what is", "isn't" -> "is not", "i'd" -> "i d".
     std::string out;
     for (std::string w : Words(s)) {
+      // Without the apostrophe, as people type: "whats", "theres", "isnt".
+      static const std::vector<std::pair<std::string, std::string>> bare = {
+          {"whats", "what is"},   {"theres", "there is"}, {"wheres", "where is"},
+          {"isnt", "is not"},     {"arent", "are not"},   {"dont", "do not"},
+          {"doesnt", "does not"}, {"cant", "can not"},    {"whatre", "what are"}};
+      for (const auto& [from, to] : bare) {
+        if (w == from) w = to;
+      }
       if (w.size() > 3 && w.compare(w.size() - 3, 3, "n't") == 0) {
         w = (w == "can't" ? "can" : w == "won't" ? "will" : w.substr(0, w.size() - 3)) + " not";
       } else if (w.size() > 2 && w.compare(w.size() - 2, 2, "'s") == 0) {
@@ -619,6 +628,11 @@ Program QuestionParser::Parse(std::string_view raw) const {
     if (phrase.empty()) {
       throw fail(ParseError::Kind::kMalformed, "no object named in '" + normalised + "'");
     }
+    if (IsAnything(phrase)) {
+      throw fail(ParseError::Kind::kUnsupported,
+                 "asking about any object at all ('" + phrase +
+                     "') is not supported here; name one of the objects");
+    }
     const std::vector<std::string> w = Words(phrase);
     const bool digits = w[0].find_first_not_of("0123456789") == std::string::npos;
     if (digits || Contains(kNumberWords, w[0])) {
@@ -666,9 +680,48 @@ Program QuestionParser::Parse(std::string_view raw) const {
                      "under the <object>?' or 'How many <objects> are in the bin?'");
     }
     const bool under = rel->kind == RelationMatch::Kind::kUnder;
+    static const std::vector<std::string> what_words = ByLengthDesc(kWhatWords);
+    static const std::vector<std::string> exist = ByLengthDesc(kExistOpeners);
+    // Fronted: "Under which object is the pen?" asks what is above the pen.
+    if (rel->left.empty() && starts_with_what(rel->right)) {
+      if (under) throw fail(ParseError::Kind::kUnsupported, above_refusal);
+      std::string subject = rel->right;
+      while (!vocabulary_.FindCategory(subject) && !StripAnyPrefix(subject, what_words).empty()) {
+      }
+      return Program{QuestionType::kSpatialWhat, resolve(subject), ""};
+    }
+    // Fronted: "Under the clock, what is there?", "Beneath the book, is there a key?".
+    if (rel->left.empty()) {
+      const std::vector<std::string> w = Words(rel->right);
+      for (size_t k = 1; k < w.size(); ++k) {
+        if (!Contains({"what", "which", "is", "are", "do", "does", "can", "could"}, w[k])) {
+          continue;
+        }
+        const std::string reference = resolve(Join(w, 0, k));
+        std::string rest = Join(w, k, w.size());
+        if (starts_with_what(rest)) {
+          while (!StripAnyPrefix(rest, what_words).empty()) {
+          }
+          if (!rest.empty()) {
+            throw fail(ParseError::Kind::kMalformed,
+                       "cannot read '" + rest + "' in '" + normalised + "'");
+          }
+          if (!under) throw fail(ParseError::Kind::kUnsupported, above_refusal);
+          return Program{QuestionType::kSpatialWhat, reference, ""};
+        }
+        StripAnyPrefix(rest, exist);
+        const std::string other = resolve_or_anything(rest, true);
+        if (!under) {
+          // "On top of the pen, is there a book?": the pen is under the book.
+          if (other.empty()) throw fail(ParseError::Kind::kUnsupported, above_refusal);
+          return Program{QuestionType::kSpatialYesNo, reference, other};
+        }
+        if (other.empty()) return Program{QuestionType::kSpatialWhat, reference, ""};
+        return Program{QuestionType::kSpatialYesNo, other, reference};
+      }
+    }
     // "What ... under X?" / "What is X on top of?" / "What does X cover?"
     if (starts_with_what(rel->left)) {
-      static const std::vector<std::string> what_words = ByLengthDesc(kWhatWords);
       if (!rel->right.empty()) {
         if (!under) throw fail(ParseError::Kind::kUnsupported, above_refusal);
         std::string rest = rel->left;
@@ -689,7 +742,6 @@ Program QuestionParser::Parse(std::string_view raw) const {
       return Program{QuestionType::kSpatialWhat, resolve(subject), ""};
     }
     // Yes/no: "Is there a pen under the book?", "Is the book on top of a pen?".
-    static const std::vector<std::string> exist = ByLengthDesc(kExistOpeners);
     std::string left = rel->left;
     StripAnyPrefix(left, exist);
     if (left.empty() || rel->right.empty()) {

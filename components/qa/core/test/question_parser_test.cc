@@ -114,6 +114,13 @@ const Phrasing kPhrasings[] = {
     {"What is the book resting on?", What("book")},
     {"Is the calculator on top of anything?", What("calculator")},
     {"What\xE2\x80\x99s below the pair of scissors?", What("scissors")},
+    {"whats under the clock", What("clock")},
+    {"Are there any pens lying around?", Exist("pen")},
+    {"Is there still a key somewhere in the tray?", Exist("key")},
+    {"On top of which object is the pen?", What("pen")},
+    {"Under the clock, what is there?", What("clock")},
+    {"Beneath the book, is there a key?", Under("key", "book")},
+    {"On top of the pen, is there a notebook?", Under("pen", "notebook")},
 };
 
 TEST(QuestionParserTest, PhrasingTable) {
@@ -163,6 +170,12 @@ const Rejection kRejections[] = {
      "ssel?",
      ParseError::Kind::kNotEnglish, "English"},
     {"What is the pen hidden under?", ParseError::Kind::kUnsupported, "on top of"},
+    {"Is the key under the book or the cup?", ParseError::Kind::kUnsupported, "one object"},
+    {"Is the cup upside down?", ParseError::Kind::kUnknownObject, "'cup upside down'"},
+    {"Under the clock, what is on it?", ParseError::Kind::kMalformed, "cannot read"},
+    {"Under which object is the pen?", ParseError::Kind::kUnsupported, "on top of"},
+    {"How many objects are in the bin?", ParseError::Kind::kUnsupported, "any object"},
+    {"What's under it?", ParseError::Kind::kMalformed, "no object"},
 };
 
 TEST(QuestionParserTest, RejectionsNameTheProblemAndWhatIsSupported) {
