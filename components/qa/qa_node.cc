@@ -11,6 +11,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr size_t kMaxEpisodes = 8;  // episodes whose latest graph is kept
+
 Clock::duration Seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
@@ -143,6 +145,10 @@ QaNode::QaNode(QaNodeOptions options)
           std::lock_guard<std::mutex> lock(mutex_);
           graphs_[g.episode_id()] = g;
           latest_episode_ = g.episode_id();
+          // Bounded: keep the latest graph of a few episodes only.
+          for (auto it = graphs_.begin(); graphs_.size() > kMaxEpisodes && it != graphs_.end();) {
+            it = it->first == latest_episode_ ? std::next(it) : graphs_.erase(it);
+          }
         }
         cv_.notify_all();
       });
@@ -264,7 +270,14 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
                                 std::string(dds::topics::kHealth) + " within " + health_timeout +
                                 " s)");
     }
-    if (episode.empty()) episode = latest_episode_;
+    // No episode named: the latest graph's (waiting for a first graph, which the
+    // graph store sends on matching, transient local).
+    if (episode.empty()) {
+      cv_.wait_for(lock, Seconds(options_.graph_timeout_s),
+                   [&] { return stopping_ || !graphs_.empty(); });
+      if (stopping_) return ErrorAnswer(q, "the QA service is stopping");
+      episode = latest_episode_;
+    }
     finished_.erase(q.question_id());
   }
 

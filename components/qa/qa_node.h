@@ -10,7 +10,9 @@
 // anything moves); queue (one question explores at a time; the next ones wait
 // in a bounded queue, a full queue answers ERROR "queue full"); check that
 // every required component sent health within health_timeout_s (else ERROR
-// "<name> is not running"); send an ExplorationRequest; wait for the
+// "<name> is not running"); send an ExplorationRequest for the question's
+// episode, or when it names none the latest graph's (waiting up to
+// graph_timeout_s for a first graph); wait for the
 // ExplorationStatus DONE or FAILED with that question id (FAILED, a required
 // component going silent, or exploration_timeout_s -> ERROR with the reason);
 // take the latest SceneGraph of the episode with step >= status.step (waiting
