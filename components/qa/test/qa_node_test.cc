@@ -22,6 +22,8 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
+// This binary's DDS domains (one per test, so ctest -j and leftovers cannot mix): 151..156.
+constexpr int kDomain = 151;
 constexpr double kWait_s = 20.0;  // generous: conditions, not sleeps, end every wait
 
 template <class T>
@@ -189,7 +191,7 @@ class Harness {
 };
 
 TEST(QaNodeTest, CountAnsweredFromTheSceneGraphWithEvidence) {
-  Harness h(81, {});
+  Harness h(kDomain + 0, {});
   h.Ask("q1", "How many pens are in the bin?");
   const auto a = h.AnswerTo("q1");
   ASSERT_TRUE(a);
@@ -218,7 +220,7 @@ TEST(QaNodeTest, CountAnsweredFromTheSceneGraphWithEvidence) {
 }
 
 TEST(QaNodeTest, MalformedQuestionAnsweredAtOnceWhileAnotherExplores) {
-  Harness h(82, {.hold = true});
+  Harness h(kDomain + 1, {.hold = true});
   h.Ask("slow", "What is under the book?");
   ASSERT_TRUE(h.requests.WaitFor(1));  // exploring, held by the planner
   h.Ask("bad", "Is there a banana in the bin?");
@@ -235,7 +237,7 @@ TEST(QaNodeTest, MalformedQuestionAnsweredAtOnceWhileAnotherExplores) {
 }
 
 TEST(QaNodeTest, TwoQuestionsInFlightAreBothAnsweredInTurn) {
-  Harness h(83, {.hold = true});
+  Harness h(kDomain + 2, {.hold = true});
   h.Ask("first", "Is there a cup?");
   h.Ask("second", "How many books are there");
   ASSERT_TRUE(h.requests.WaitFor(1));
@@ -253,7 +255,7 @@ TEST(QaNodeTest, TwoQuestionsInFlightAreBothAnsweredInTurn) {
 }
 
 TEST(QaNodeTest, FullQueueRefusedWithAReason) {
-  Harness h(84, {.hold = true, .queue_size = 0});
+  Harness h(kDomain + 3, {.hold = true, .queue_size = 0});
   h.Ask("first", "Is there a cup?");
   ASSERT_TRUE(h.requests.WaitFor(1));
   h.Ask("second", "Is there a pen?");
@@ -266,7 +268,7 @@ TEST(QaNodeTest, FullQueueRefusedWithAReason) {
 }
 
 TEST(QaNodeTest, FailedExplorationAnswersErrorWithTheReason) {
-  Harness h(85, {.fail = true});
+  Harness h(kDomain + 4, {.fail = true});
   h.Ask("q", "Is there a key under the book?");
   const auto a = h.AnswerTo("q");
   ASSERT_TRUE(a);
@@ -275,7 +277,7 @@ TEST(QaNodeTest, FailedExplorationAnswersErrorWithTheReason) {
 }
 
 TEST(QaNodeTest, NoPlannerHealthAnswersErrorNamingThePlanner) {
-  Harness h(86, {.planner_health = false});
+  Harness h(kDomain + 5, {.planner_health = false});
   h.Ask("q", "How many pens are in the bin?");
   const auto a = h.AnswerTo("q");
   ASSERT_TRUE(a);
