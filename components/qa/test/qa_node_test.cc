@@ -22,7 +22,7 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-// This binary's DDS domains (one per test, so ctest -j and leftovers cannot mix): 151..156.
+// This binary's DDS domains (one per test, so ctest -j and leftovers cannot mix): 151..157.
 constexpr int kDomain = 151;
 constexpr double kWait_s = 20.0;  // generous: conditions, not sleeps, end every wait
 
@@ -103,16 +103,18 @@ class Harness {
 
   Harness(int domain, Config config)
       : config_(config),
-        planner_(Component(config.planner_health ? "planner" : "not-the-planner", domain)),
+        planner_(std::make_unique<Node>(
+            Component(config.planner_health ? "planner" : "not-the-planner", domain))),
         graph_store_(Component("graph_store", domain)),
         asker_(Component("asker", domain)),
-        status_pub_(planner_.participant(), dds::topics::kExplorationStatus),
+        status_pub_(std::make_unique<dds::Publisher<mqa::msg::ExplorationStatusPubSubType>>(
+            planner_->participant(), dds::topics::kExplorationStatus)),
         graph_pub_(graph_store_.participant(), dds::topics::kSceneGraph),
         question_pub_(asker_.participant(), dds::topics::kQuestion) {
-    planner_.health().SetState(HealthState::kOk);
+    planner_->health().SetState(HealthState::kOk);
     graph_store_.health().SetState(HealthState::kOk);
     request_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ExplorationRequestPubSubType>>(
-        planner_.participant(), dds::topics::kExplorationRequest,
+        planner_->participant(), dds::topics::kExplorationRequest,
         [this](const mqa::msg::ExplorationRequest& r, const dds::ReceiveInfo&) {
           requests.Push(r);
           if (!config_.hold) Reply(r);
@@ -130,7 +132,7 @@ class Harness {
     o.graph_timeout_s = 10.0;
     qa_ = std::make_unique<QaNode>(o);
     EXPECT_TRUE(question_pub_.WaitForSubscribers(1, kWait_s));
-    EXPECT_TRUE(status_pub_.WaitForSubscribers(1, kWait_s));
+    EXPECT_TRUE(status_pub_->WaitForSubscribers(1, kWait_s));
     EXPECT_TRUE(answer_sub_->WaitForPublishers(1, kWait_s));
     EXPECT_TRUE(graph_pub_.WaitForSubscribers(1, kWait_s));
   }
@@ -159,7 +161,14 @@ class Harness {
     s.state(config_.fail ? mqa::msg::EXPLORATION_FAILED : mqa::msg::EXPLORATION_DONE);
     s.reason(config_.fail ? "the driver rejected every push" : "confident");
     s.pushes_used(2);
-    status_pub_.Publish(s);
+    status_pub_->Publish(s);
+  }
+
+  // The planner process dies: its endpoints and its health go.
+  void KillPlanner() {
+    request_sub_.reset();
+    status_pub_.reset();
+    planner_.reset();
   }
 
   // The answer to question `id`, waiting for it.
@@ -181,8 +190,9 @@ class Harness {
 
  private:
   Config config_;
-  Node planner_, graph_store_, asker_;
-  dds::Publisher<mqa::msg::ExplorationStatusPubSubType> status_pub_;
+  std::unique_ptr<Node> planner_;
+  Node graph_store_, asker_;
+  std::unique_ptr<dds::Publisher<mqa::msg::ExplorationStatusPubSubType>> status_pub_;
   dds::Publisher<mqa::msg::SceneGraphPubSubType> graph_pub_;
   dds::Publisher<mqa::msg::QuestionPubSubType> question_pub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::ExplorationRequestPubSubType>> request_sub_;
@@ -284,6 +294,17 @@ TEST(QaNodeTest, NoPlannerHealthAnswersErrorNamingThePlanner) {
   EXPECT_EQ(a->status(), mqa::msg::ANSWER_STATUS_ERROR);
   EXPECT_THAT(a->error_message(), HasSubstr("planner is not running"));
   EXPECT_EQ(h.requests.size(), 0u);
+}
+
+TEST(QaNodeTest, PlannerGoneWhileExploringAnswersErrorInsteadOfHanging) {
+  Harness h(kDomain + 6, {.hold = true});
+  h.Ask("q", "Is there a pen under the book?");
+  ASSERT_TRUE(h.requests.WaitFor(1));
+  h.KillPlanner();
+  const auto a = h.AnswerTo("q");
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->status(), mqa::msg::ANSWER_STATUS_ERROR);
+  EXPECT_THAT(a->error_message(), HasSubstr("planner is not running"));
 }
 
 TEST(QaNodeTest, OptionsAreValidated) {
