@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "components/common/config/deploy_path.h"
+#include "components/common/dds/scene_graph_wire.h"
 #include "simulation/catalogue/catalogue.h"
 
 namespace mqa::qa {
@@ -55,57 +56,7 @@ QaNodeOptions QaNodeOptions::Load(ConfigReader& config, const ComponentArgs& arg
   return o;
 }
 
-// ---- conversions -------------------------------------------------------------------
-
-graph::SceneGraph SceneGraphFromWire(const mqa::msg::SceneGraph& w) {
-  graph::SceneGraph g;
-  g.episode_id = w.episode_id();
-  g.step = static_cast<int>(w.step());
-  for (const mqa::msg::SceneNode& n : w.nodes()) {
-    graph::Node c;
-    c.id = n.id();
-    c.category = n.category();
-    c.score = n.score();
-    c.bbox = {n.bbox().x(), n.bbox().y(), n.bbox().width(), n.bbox().height()};
-    c.mask_area_px = static_cast<int>(n.mask_area_px());
-    c.visible_fraction = n.visible_fraction();
-    c.max_visible_fraction = n.max_visible_fraction();
-    c.p_W = {n.p_WO().x(), n.p_WO().y(), n.p_WO().z()};
-    c.first_step = static_cast<int>(n.first_step());
-    c.last_step = static_cast<int>(n.last_step());
-    c.seen = n.seen();
-    c.visible_now = n.visible_now();
-    g.nodes.push_back(c);
-  }
-  std::sort(g.nodes.begin(), g.nodes.end(),
-            [](const graph::Node& a, const graph::Node& b) { return a.id < b.id; });
-  for (const mqa::msg::SceneEdge& e : w.edges()) {
-    graph::Edge c;
-    c.src = e.src();
-    c.dst = e.dst();
-    switch (e.relation()) {
-      case mqa::msg::RELATION_ABOVE:
-        c.relation = graph::Relation::kAbove;
-        break;
-      case mqa::msg::RELATION_BELOW:
-        c.relation = graph::Relation::kBelow;
-        break;
-      case mqa::msg::RELATION_NEARBY:
-        c.relation = graph::Relation::kNearby;
-        break;
-      default:
-        throw std::invalid_argument("scene graph: edge " + std::to_string(c.src) + "->" +
-                                    std::to_string(c.dst) + ": unknown relation " +
-                                    std::to_string(e.relation()));
-    }
-    c.step = static_cast<int>(e.step());
-    c.source = e.source() == mqa::msg::EDGE_OBSERVED_EARLIER ? graph::EdgeSource::kObservedEarlier
-               : e.source() == mqa::msg::EDGE_INFERRED       ? graph::EdgeSource::kInferred
-                                                             : graph::EdgeSource::kObservedNow;
-    g.edges.push_back(c);
-  }
-  return g;
-}
+// ---- answers -------------------------------------------------------------------
 
 mqa::msg::Answer ErrorAnswer(const mqa::msg::Question& question, const std::string& message) {
   mqa::msg::Answer a;
@@ -356,7 +307,14 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
   }
 
   // 5. Answer from the graph.
-  const AnswerResult r = AnswerQuestion(job.program, SceneGraphFromWire(wire));
+  graph::SceneGraph graph;
+  try {
+    graph = dds::FromWire(wire);
+  } catch (const std::invalid_argument& e) {
+    return ErrorAnswer(q, "the scene graph of episode '" + wire.episode_id() + "' step " +
+                              std::to_string(wire.step()) + " is invalid: " + e.what());
+  }
+  const AnswerResult r = AnswerQuestion(job.program, graph);
   mqa::msg::Answer a;
   a.episode_id(wire.episode_id());
   a.question_id(q.question_id());

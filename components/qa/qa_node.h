@@ -103,8 +103,6 @@ class QaNode : public Node {
   std::unique_ptr<dds::Subscriber<mqa::msg::QuestionPubSubType>> question_sub_;
 };
 
-// Wire -> core (public for tests).
-graph::SceneGraph SceneGraphFromWire(const mqa::msg::SceneGraph& wire);
 // An Answer with status ERROR for `question`.
 mqa::msg::Answer ErrorAnswer(const mqa::msg::Question& question, const std::string& message);
 
