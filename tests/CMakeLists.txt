@@ -30,3 +30,9 @@ add_test(NAME cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
 set_tests_properties(cli_test PROPERTIES TIMEOUT 300 LABELS dds
   ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
 
+
+# The whole system answering over DDS (six processes); serial: it needs both cores.
+mqa_cc_test(NAME qa_system_test SRCS qa_system_test.cc DEPS mqa_dds LABELS "dds;system"
+  TIMEOUT 900 SERIAL)
+add_dependencies(qa_system_test mqa-sim-node mqa-ur-driver-node mqa-perception-node
+  mqa-graph-store-node mqa-planner-node mqa-qa-node)

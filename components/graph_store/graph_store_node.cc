@@ -213,7 +213,11 @@ void GraphStoreNode::Process(const graph::FrameDetections& frame, const Observed
   }
   const graph::SceneGraph* updated = nullptr;
   try {
-    updated = &GraphOf(frame.episode_id).Update(frame, observed.depth, push);
+    DynamicGraph& g = GraphOf(frame.episode_id);
+    // The first frame after a reset (step 0, no push) starts the episode's graph afresh,
+    // also when an earlier run used the same episode id.
+    if (frame.step == 0 && observed.action_id == 0 && !g.empty()) g = DynamicGraph(options_.graph);
+    updated = &g.Update(frame, observed.depth, push);
   } catch (const std::exception& e) {  // bad input, or a stored graph that cannot be read
     health().CountError("frame of episode '" + frame.episode_id + "' step " +
                         std::to_string(frame.step) + " ignored: " + e.what());

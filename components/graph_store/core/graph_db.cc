@@ -174,7 +174,9 @@ void GraphDb::WriteStep(const graph::SceneGraph& graph, int64_t written_unix_ns)
   Statement episode(db,
                     "INSERT OR IGNORE INTO episodes(episode_id, created_unix_ns) VALUES (?, ?)");
   episode.Bind(1, graph.episode_id).Bind(2, written_unix_ns).Step();
-  Statement remove(db, "DELETE FROM steps WHERE episode_id = ? AND step = ?");
+  // Step 0 starts the episode afresh (its scene was reset): the old steps go with it.
+  Statement remove(db, graph.step == 0 ? "DELETE FROM steps WHERE episode_id = ? AND step >= ?"
+                                       : "DELETE FROM steps WHERE episode_id = ? AND step = ?");
   remove.Bind(1, graph.episode_id).Bind(2, int64_t{graph.step}).Step();
   Statement insert(db,
                    "INSERT INTO steps(episode_id, step, graph_json, node_count, edge_count, "

@@ -66,6 +66,7 @@ class GraphDb {
   // One transaction: the episode (when new) and the step. Throws
   // std::runtime_error in read-only mode or on an SQLite error (nothing written),
   // std::invalid_argument for an empty episode id or a negative step.
+  // A step-0 graph replaces the whole episode (the scene was reset under the same id).
   void WriteStep(const graph::SceneGraph& graph, int64_t written_unix_ns);
 
   // Episodes by first write, with their step counts and node counts.

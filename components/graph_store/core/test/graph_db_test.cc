@@ -79,6 +79,12 @@ TEST(GraphDbTest, RoundTripAndListing) {
   EXPECT_EQ(db.LoadStep("a", 1), changed);
   EXPECT_EQ(db.LoadLatest(), changed);
   EXPECT_EQ(db.ListSteps("a").size(), 4u);
+  // A step-0 graph is a reset under the same id: the episode starts afresh.
+  db.WriteStep(MakeGraph("a", 0), 4000);
+  ASSERT_EQ(db.ListSteps("a").size(), 1u);
+  EXPECT_EQ(db.LoadLatest("a"), MakeGraph("a", 0));
+  EXPECT_FALSE(db.LoadStep("a", 3).has_value());
+  EXPECT_EQ(db.ListSteps("b").size(), 2u);  // other episodes untouched
   EXPECT_THROW(db.WriteStep(MakeGraph("", 0), 0), std::invalid_argument);
 }
 
