@@ -224,6 +224,20 @@ TEST(LaunchFileTest, DeployExamplesParse) {
   std::vector<std::string> executables;
   for (const ComponentSpec& c : demo.components) executables.push_back(c.executable);
   EXPECT_THAT(executables, ::testing::IsSupersetOf({"mqa-sim-node", "mqa-ur-driver-node"}));
+  // The whole system on one host, and the answering half of a two-machine setup.
+  const LaunchFile local = ParseLaunchFile(std::string(source_dir) + "/deploy/launch/local.yaml");
+  executables.clear();
+  for (const ComponentSpec& c : local.components) executables.push_back(c.executable);
+  EXPECT_THAT(executables, ::testing::UnorderedElementsAre(
+                               "mqa-sim-node", "mqa-ur-driver-node", "mqa-perception-node",
+                               "mqa-graph-store-node", "mqa-planner-node", "mqa-qa-node"));
+  const LaunchFile answering =
+      ParseLaunchFile(std::string(source_dir) + "/deploy/launch/answering.yaml");
+  executables.clear();
+  for (const ComponentSpec& c : answering.components) executables.push_back(c.executable);
+  EXPECT_THAT(executables,
+              ::testing::UnorderedElementsAre("mqa-perception-node", "mqa-graph-store-node",
+                                              "mqa-planner-node", "mqa-qa-node"));
 }
 
 }  // namespace
