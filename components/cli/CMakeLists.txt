@@ -10,6 +10,12 @@ mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
   DEPS mqa_typed_echo mqa_cli_args mqa_signals)
 mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
   DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
+mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
+  DEPS mqa_dds mqa_wire_format mqa_mailbox
+  PRIVATE_DEPS mqa_scene_graph_wire mqa_graph_db mqa_graph_picture mqa_deploy_path yaml-cpp
+  mqa::opencv)
+mqa_cc_library(NAME mqa_bench_graph_command SRCS bench_graph_command.cc HDRS bench_graph_command.h
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_command.h
   DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
@@ -20,10 +26,10 @@ mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
   DEPS mqa_question_parser mqa_cli_args mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
 
 mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
-  PRIVATE_DEPS mqa_qa_eval)
+  PRIVATE_DEPS mqa_qa_eval mqa_graph_eval)
 mqa_cc_binary(NAME mqa SRCS main.cc
   DEPS mqa_topic_command mqa_ask_command mqa_episode_command mqa_bench_dds_command
-  mqa_parse_command mqa_eval_command)
+  mqa_parse_command mqa_eval_command mqa_graph_command mqa_bench_graph_command)
 foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUSH
              bench_sim:MQA_HAVE_BENCH_SIM dataset:MQA_HAVE_DATASET)
   string(REPLACE ":" ";" pair ${pair})
@@ -35,4 +41,8 @@ foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUS
 endforeach()
 
 mqa_cc_test(NAME cli_args_test SRCS test/cli_args_test.cc DEPS mqa_cli_args)
+mqa_cc_test(NAME graph_command_test SRCS test/graph_command_test.cc
+  DEPS mqa_graph_command mqa_graph_db mqa::opencv)
+mqa_cc_test(NAME bench_graph_command_test SRCS test/bench_graph_command_test.cc
+  DEPS mqa_bench_graph_command)
 mqa_cc_test(NAME wire_format_test SRCS test/wire_format_test.cc DEPS mqa_wire_format)

@@ -141,31 +141,4 @@ int RunAskCommand(const std::vector<std::string>& raw) {
   return answer->status() == mqa::msg::ANSWER_STATUS_OK ? 0 : 1;
 }
 
-int RunGraphCommand(const std::vector<std::string>& raw) {
-  const CliArgs args(raw, {"--format", "--timeout"}, {});
-  const std::string format = args.Get("--format", "json");
-  if (format != "json" && format != "dot") {
-    throw std::invalid_argument("--format: expected json or dot, got '" + format + "'");
-  }
-  const double timeout_s = args.GetDouble("--timeout", 5.0, 0.0, 86400.0);
-  Mailbox<mqa::msg::SceneGraph> mailbox;
-  dds::ParticipantOptions o;
-  o.name = "mqa-graph";
-  dds::Participant participant(o);
-  // Transient local: the latest graph arrives as soon as we match the store.
-  dds::Subscriber<mqa::msg::SceneGraphPubSubType> sub(
-      participant, dds::topics::kSceneGraph,
-      [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) { mailbox.Put(g); });
-  const std::optional<mqa::msg::SceneGraph> graph = mailbox.WaitFor(timeout_s);
-  if (!graph) {
-    std::fprintf(stderr, "mqa graph: no scene graph on %s within %.1f s (%d publishers)\n",
-                 std::string(dds::topics::kSceneGraph).c_str(), timeout_s,
-                 sub.matched_publishers());
-    return 3;
-  }
-  std::printf("%s\n",
-              (format == "json" ? SceneGraphToJson(*graph) : SceneGraphToDot(*graph)).c_str());
-  return 0;
-}
-
 }  // namespace mqa::cli

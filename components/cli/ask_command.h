@@ -8,6 +8,4 @@ namespace mqa::cli {
 // Exit 0 with an OK answer, 1 with an ERROR answer, 2 on bad arguments,
 // 3 when no answer came in time.
 int RunAskCommand(const std::vector<std::string>& args);
-// mqa graph [--format json|dot] [--timeout S]: the latest scene graph.
-int RunGraphCommand(const std::vector<std::string>& args);
 }  // namespace mqa::cli

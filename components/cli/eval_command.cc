@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "components/eval/graph_eval.h"
 #include "components/eval/qa_eval.h"
 
 namespace mqa::cli {
@@ -31,12 +32,53 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   qa->add_option("--json", json_path, "write the report as JSON to this file");
   qa->add_flag("--quiet", quiet, "no progress on stderr");
 
+  CLI::App* gr = app.add_subcommand(
+      "graph", "the dynamic scene graph over a dataset's recorded frames against its truth");
+  std::vector<std::string> graph_data;
+  std::string graph_json, graph_alignment = "tracked", graph_relations = "mask";
+  eval::GraphEvalOptions go;
+  gr->add_option("--data", graph_data, "dataset directory; repeat for easy and hard")->required();
+  gr->add_option("--perception", go.perception, "perception backend")
+      ->check(CLI::IsMember({"ground-truth", "learned"}));
+  gr->add_option("--alignment", graph_alignment, "dynamic-graph alignment")
+      ->check(CLI::IsMember({"paper", "tracked"}));
+  gr->add_option("--relations", graph_relations, "relation rule of one frame")
+      ->check(CLI::IsMember({"paper", "mask"}));
+  gr->add_option("--limit", go.limit, "at most this many episodes per directory (0: all)")
+      ->check(CLI::Range(0, 1000000));
+  gr->add_option("--json", graph_json, "write every figure as JSON to this file");
+  gr->add_option("--db", go.db_path, "also write every step's graph to this SQLite store");
+  gr->add_flag("--quiet", quiet, "no progress on stderr");
+
   // CLI11 wants argv order reversed in a vector.
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (gr->parsed()) {
+    go.graph.alignment = graph_store::ParseAlignmentMode(graph_alignment);
+    go.graph.relations.mode = graph::ParseRelationMode(graph_relations);
+    try {
+      std::vector<eval::GraphEvalReport> reports;
+      for (const std::string& dir : graph_data) {
+        reports.push_back(eval::RunGraphEval(dir, go, [&](int done, int total) {
+          if (!quiet)
+            std::fprintf(stderr, "\r[eval graph] %s: %d/%d episodes", dir.c_str(), done, total);
+        }));
+        if (!quiet) std::fprintf(stderr, "\n");
+      }
+      std::printf("%s", eval::GraphEvalToMarkdown(reports).c_str());
+      if (!graph_json.empty()) {
+        std::ofstream(graph_json) << eval::GraphEvalToJson(reports) << "\n";
+        std::printf("report: %s\n", graph_json.c_str());
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mqa eval graph: %s\n", e.what());
+      return 2;
+    }
+    return 0;
   }
   o.graph.alignment = graph_store::ParseAlignmentMode(alignment);
   o.graph.relations.mode = graph::ParseRelationMode(relations);

@@ -4,6 +4,10 @@
 // the in-process closed-loop QA evaluation (components/eval/qa_eval.h). Prints the
 // per-type table; --json writes every episode and score. Exit 0 on success, 2 on bad
 // usage or an unreadable dataset.
+// `mqa eval graph --data DIR [--data DIR2] [--perception ground-truth]
+//   [--relations paper|mask] [--alignment paper|tracked] [--limit N] [--json FILE] [--quiet]`:
+// the dynamic scene graph replayed over the datasets' frames and actions, scored against their
+// truth (components/eval/graph_eval.h); one table row per directory.
 
 #include <string>
 #include <vector>

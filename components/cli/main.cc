@@ -2,13 +2,13 @@
 //   mqa topic list|echo|hz ...   inspect the DDS topics
 //   mqa ask "QUESTION"           ask the QA service and print the answer
 //   mqa parse "QUESTION"         the question program, without DDS
-//   mqa graph                    print the latest scene graph (JSON or DOT)
+//   mqa graph [episodes]         the latest scene graph (DDS) or the store's history
 //   mqa reset / mqa push         drive the simulation and the robot by hand
 //   mqa launch FILE              start the components of a launch file
-//   mqa bench dds|sim            benchmarks
+//   mqa bench dds|sim|graph      benchmarks
 //   mqa sim snapshot|push        simulation pictures
 //   mqa dataset generate|stats|show
-//   mqa eval qa --data DIR      closed-loop QA evaluation
+//   mqa eval qa|graph --data DIR  closed-loop QA / scene-graph evaluation
 // Global option: --domain-id N (else env MQA_DOMAIN_ID, else 0).
 
 #include <cstdio>
@@ -19,8 +19,10 @@
 
 #include "components/cli/ask_command.h"
 #include "components/cli/bench_dds_command.h"
+#include "components/cli/bench_graph_command.h"
 #include "components/cli/episode_command.h"
 #include "components/cli/eval_command.h"
+#include "components/cli/graph_command.h"
 #include "components/cli/parse_command.h"
 #include "components/cli/topic_command.h"
 #ifdef MQA_HAVE_LAUNCH
@@ -47,14 +49,17 @@ void Usage() {
       "  topic list|echo TOPIC|hz TOPIC   inspect DDS topics\n"
       "  ask \"QUESTION\" [--timeout S]      ask the QA service\n"
       "  parse \"QUESTION\" [--json]         the question program (no DDS)\n"
-      "  graph [--format json|dot]         latest scene graph\n"
+      "  graph [--format json|dot|png]     latest scene graph (DDS)\n"
+      "  graph --episode E [--step K] ...  a stored step (graph store, read-only)\n"
+      "  graph episodes [--db FILE]        stored episodes\n"
       "  reset [--seed N] [--difficulty D]  new scene in the simulation\n"
       "  push GX GY DIR | --stop           one push through the robot driver\n"
       "  launch FILE                       start components from a launch file\n"
-      "  bench dds|sim [--quick] [--json]  benchmarks\n"
+      "  bench dds|sim|graph [--quick]     benchmarks\n"
       "  sim snapshot|push ...             simulation pictures\n"
       "  dataset generate|stats|show ...   datasets\n"
-      "  eval qa --data DIR ...            closed-loop QA evaluation (in one process)\n");
+      "  eval qa --data DIR ...            closed-loop QA evaluation (in one process)\n"
+      "  eval graph --data DIR ...         scene-graph relations and alignment vs truth\n");
 }
 
 [[maybe_unused]] int NotBuilt(const std::string& what) {
@@ -84,6 +89,7 @@ int Dispatch(const std::vector<std::string>& args) {
 #endif
   }
   if (cmd == "bench" && sub == "dds") return mqa::cli::RunBenchDdsCommand(rest_after(2));
+  if (cmd == "bench" && sub == "graph") return mqa::cli::RunBenchGraphCommand(rest_after(2));
   if (cmd == "bench" && sub == "sim") {
 #ifdef MQA_HAVE_BENCH_SIM
     return mqa::cli::RunBenchSimCommand(rest_after(2));

@@ -5,3 +5,10 @@ mqa_cc_library(NAME mqa_qa_eval SRCS qa_eval.cc HDRS qa_eval.h
   PRIVATE_DEPS mqa_ground_truth_detector mqa_graph_planner mqa_answerer mqa_question_parser
   mqa_catalogue mqa_dataset_format mqa_make_episode_world mqa_oracle mqa_answerability
   mqa_deploy_path nlohmann_json::nlohmann_json)
+# `mqa eval graph`: the dynamic graph replayed over a dataset's recorded frames and actions,
+# scored against the frames' truth (relations, alignment).
+mqa_cc_library(NAME mqa_graph_eval SRCS graph_eval.cc HDRS graph_eval.h
+  DEPS mqa_dynamic_graph mqa_scene_graph
+  PRIVATE_DEPS mqa_ground_truth_detector mqa_dataset_format mqa_graph_db mqa::opencv
+  nlohmann_json::nlohmann_json)
+mqa_cc_test(NAME graph_eval_test SRCS test/graph_eval_test.cc DEPS mqa_graph_eval)

@@ -7,3 +7,7 @@ mqa_cc_library(NAME mqa_relations SRCS relations.cc HDRS relations.h DEPS mqa_sc
 mqa_cc_test(NAME scene_graph_test SRCS test/scene_graph_test.cc DEPS mqa_scene_graph)
 mqa_cc_test(NAME mask_rle_test SRCS test/mask_rle_test.cc DEPS mqa_mask_rle mqa_random)
 mqa_cc_test(NAME relations_test SRCS test/relations_test.cc DEPS mqa_relations)
+# The graph drawn over its RGB frame (OpenCV).
+mqa_cc_library(NAME mqa_graph_picture SRCS graph_picture.cc HDRS graph_picture.h
+  DEPS mqa_scene_graph mqa::opencv)
+mqa_cc_test(NAME graph_picture_test SRCS test/graph_picture_test.cc DEPS mqa_graph_picture)

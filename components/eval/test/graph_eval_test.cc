@@ -1,0 +1,119 @@
+#include "components/eval/graph_eval.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace mqa::eval {
+namespace {
+
+using graph::EdgeSource;
+using graph::Relation;
+
+graph::Edge E(int src, int dst, Relation r, int step, EdgeSource s = EdgeSource::kObservedNow) {
+  return {src, dst, r, step, s};
+}
+
+// Persistent ids 10, 20, 30, 40 stand for truth objects 1, 2, 3, 4.
+graph::SceneGraph Graph() {
+  graph::SceneGraph g;
+  g.episode_id = "e";
+  g.step = 2;
+  g.edges = {
+      E(10, 20, Relation::kAbove, 2),
+      E(20, 10, Relation::kBelow, 2),  // right: 1 above 2
+      E(30, 40, Relation::kAbove, 2),
+      E(40, 30, Relation::kBelow, 2),                                // wrong way round
+      E(10, 30, Relation::kNearby, 2),                               // right
+      E(20, 40, Relation::kNearby, 2),                               // not in the truth
+      E(30, 20, Relation::kAbove, 1, EdgeSource::kObservedEarlier),  // not of this frame
+      E(40, 10, Relation::kAbove, 2, EdgeSource::kInferred),         // not observed
+  };
+  return g;
+}
+
+const std::map<int, int> kNodeToTruth = {{10, 1}, {20, 2}, {30, 3}, {40, 4}};
+
+TEST(ScoreFrameRelations, CountsOrderedStackedAndUnorderedNearbyPairs) {
+  const std::vector<TruthRelation> truth = {
+      {1, 2, Relation::kAbove},  {2, 1, Relation::kBelow},   // found
+      {4, 3, Relation::kAbove},  {3, 4, Relation::kBelow},   // the graph has it reversed
+      {5, 1, Relation::kAbove},  {1, 5, Relation::kBelow},   // 5 not detected
+      {3, 1, Relation::kNearby}, {1, 3, Relation::kNearby},  // both spellings: one pair
+      {2, 3, Relation::kNearby},                             // missed
+  };
+  const FrameRelationScore s = ScoreFrameRelations(Graph(), kNodeToTruth, truth, {1, 2, 3, 4});
+  EXPECT_EQ(s.above_below.predicted, 2);
+  EXPECT_EQ(s.above_below.tp, 1);
+  EXPECT_EQ(s.above_below.truth, 2);
+  EXPECT_EQ(s.above_below.truth_all, 3);
+  EXPECT_DOUBLE_EQ(s.above_below.Precision(), 0.5);
+  EXPECT_DOUBLE_EQ(s.above_below.Recall(), 0.5);
+  EXPECT_DOUBLE_EQ(s.above_below.RecallAll(), 1.0 / 3);
+  EXPECT_EQ(s.nearby.predicted, 2);
+  EXPECT_EQ(s.nearby.tp, 1);
+  EXPECT_EQ(s.nearby.truth, 2);
+  EXPECT_DOUBLE_EQ(s.nearby.Precision(), 0.5);
+  EXPECT_DOUBLE_EQ(s.nearby.Recall(), 0.5);
+}
+
+TEST(ScoreFrameRelations, UnmappedNodesAreWrongAndEmptyIsZero) {
+  graph::SceneGraph g;
+  g.step = 0;
+  g.edges = {E(7, 8, Relation::kAbove, 0), E(8, 7, Relation::kBelow, 0)};
+  const FrameRelationScore s = ScoreFrameRelations(g, {}, {{1, 2, Relation::kAbove}}, {1, 2});
+  EXPECT_EQ(s.above_below.predicted, 1);
+  EXPECT_EQ(s.above_below.tp, 0);
+  EXPECT_EQ(s.above_below.truth, 1);
+  EXPECT_DOUBLE_EQ(s.nearby.Precision(), 0.0);
+  EXPECT_DOUBLE_EQ(s.nearby.Recall(), 0.0);
+}
+
+TEST(NodeToTruth, InvertsTheAssignment) {
+  const std::map<int, int> m = NodeToTruth({{3, 1}, {5, 2}});
+  EXPECT_EQ(m, (std::map<int, int>{{1, 3}, {2, 5}}));
+  EXPECT_EQ(NodeToTruth({{3, 1}, {5, 2}}, {{3, 30}}), (std::map<int, int>{{1, 30}}));
+  EXPECT_THROW(NodeToTruth({{3, 1}, {5, 1}}), std::invalid_argument);
+}
+
+TEST(ScoreAlignment, ANodeIsRightOnlyWhenItKeepsOneTruthObject) {
+  // Node 1 always object 7; node 2 swaps from 8 to 9 at step 1 (misaligned); node 3 takes 8
+  // at step 1 (object 8 now has two ids); node 4 appears at step 2 only.
+  const std::vector<std::map<int, int>> steps = {
+      {{1, 7}, {2, 8}},
+      {{1, 7}, {2, 9}, {3, 8}},
+      {{1, 7}, {4, 10}},
+  };
+  const AlignmentCounts a = ScoreAlignment(steps);
+  EXPECT_EQ(a.nodes, 4);
+  EXPECT_EQ(a.consistent, 3);
+  EXPECT_DOUBLE_EQ(a.Accuracy(), 0.75);
+  EXPECT_EQ(a.truth_objects, 4);
+  EXPECT_EQ(a.truth_unique, 3);  // 8 carried ids 2 and 3
+  EXPECT_EQ(a.inconsistent_episodes, 1);
+
+  AlignmentCounts pooled = a;
+  pooled += ScoreAlignment({{{1, 1}}, {{1, 1}}});
+  EXPECT_EQ(pooled.nodes, 5);
+  EXPECT_EQ(pooled.consistent, 4);
+  EXPECT_EQ(pooled.inconsistent_episodes, 1);
+  EXPECT_DOUBLE_EQ(AlignmentCounts{}.Accuracy(), 1.0);
+}
+
+TEST(ScoreAlignment, HiddenStepsAreNeitherRightNorWrong) {
+  // Node 1 is object 7, unmatched at step 1 (hidden), object 7 again at step 2.
+  const AlignmentCounts a = ScoreAlignment({{{1, 7}}, {}, {{1, 7}}});
+  EXPECT_EQ(a.nodes, 1);
+  EXPECT_EQ(a.consistent, 1);
+}
+
+TEST(RunGraphEval, RejectsUnknownBackendAndMissingData) {
+  GraphEvalOptions o;
+  o.perception = "learned";
+  EXPECT_THROW(RunGraphEval("/nonexistent", o), std::invalid_argument);
+  o.perception = "ground-truth";
+  EXPECT_ANY_THROW(RunGraphEval("/nonexistent/mqa-graph-eval", o));
+}
+
+}  // namespace
+}  // namespace mqa::eval
