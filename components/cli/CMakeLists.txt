@@ -26,10 +26,12 @@ mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
   DEPS mqa_question_parser mqa_cli_args mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
 
 mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
-  PRIVATE_DEPS mqa_qa_eval mqa_graph_eval)
+  PRIVATE_DEPS mqa_qa_eval mqa_results_report mqa_graph_eval)
+mqa_cc_library(NAME mqa_watch_command SRCS watch_command.cc HDRS watch_command.h
+  PRIVATE_DEPS mqa_dds mqa_scene_graph_wire mqa_graph_picture mqa_signals mqa::opencv)
 mqa_cc_binary(NAME mqa SRCS main.cc
   DEPS mqa_topic_command mqa_ask_command mqa_episode_command mqa_bench_dds_command
-  mqa_parse_command mqa_eval_command mqa_graph_command mqa_bench_graph_command)
+  mqa_parse_command mqa_eval_command mqa_graph_command mqa_bench_graph_command mqa_watch_command)
 foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUSH
              bench_sim:MQA_HAVE_BENCH_SIM dataset:MQA_HAVE_DATASET)
   string(REPLACE ":" ";" pair ${pair})

@@ -7,6 +7,7 @@
 
 #include "components/eval/graph_eval.h"
 #include "components/eval/qa_eval.h"
+#include "components/eval/results_report.h"
 
 namespace mqa::cli {
 
@@ -50,6 +51,17 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   gr->add_option("--db", go.db_path, "also write every step's graph to this SQLite store");
   gr->add_flag("--quiet", quiet, "no progress on stderr");
 
+  CLI::App* all = app.add_subcommand("all", "every QA table of the paper, into OUT.md and OUT/");
+  eval::ResultsOptions ro;
+  std::string all_relations = "mask", all_alignment = "tracked";
+  all->add_option("--easy", ro.easy_dir, "easy test split");
+  all->add_option("--hard", ro.hard_dir, "hard test split");
+  all->add_option("--out", ro.out_dir, "output (docs/results: docs/results.md + docs/results/)")
+      ->required();
+  all->add_option("--limit", ro.limit, "episodes per run (0: all)")->check(CLI::Range(0, 1000000));
+  all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask"}));
+  all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
+
   // CLI11 wants argv order reversed in a vector.
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
@@ -76,6 +88,18 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mqa eval graph: %s\n", e.what());
+      return 2;
+    }
+    return 0;
+  }
+  if (all->parsed()) {
+    ro.graph.alignment = graph_store::ParseAlignmentMode(all_alignment);
+    ro.graph.relations.mode = graph::ParseRelationMode(all_relations);
+    try {
+      std::printf("%s", eval::RunAllEvaluations(ro).c_str());
+      std::printf("written: %s.md, %s/\n", ro.out_dir.c_str(), ro.out_dir.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mqa eval all: %s\n", e.what());
       return 2;
     }
     return 0;

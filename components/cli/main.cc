@@ -8,7 +8,8 @@
 //   mqa bench dds|sim|graph      benchmarks
 //   mqa sim snapshot|push        simulation pictures
 //   mqa dataset generate|stats|show
-//   mqa eval qa|graph --data DIR  closed-loop QA / scene-graph evaluation
+//   mqa eval qa|graph|all         closed-loop QA / scene-graph evaluation, every table
+//   mqa watch --out DIR           a picture per step while the system runs
 // Global option: --domain-id N (else env MQA_DOMAIN_ID, else 0).
 
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include "components/cli/graph_command.h"
 #include "components/cli/parse_command.h"
 #include "components/cli/topic_command.h"
+#include "components/cli/watch_command.h"
 #ifdef MQA_HAVE_LAUNCH
 #include "components/launch/launch_command.h"
 #endif
@@ -59,7 +61,9 @@ void Usage() {
       "  sim snapshot|push ...             simulation pictures\n"
       "  dataset generate|stats|show ...   datasets\n"
       "  eval qa --data DIR ...            closed-loop QA evaluation (in one process)\n"
-      "  eval graph --data DIR ...         scene-graph relations and alignment vs truth\n");
+      "  eval graph --data DIR ...         scene-graph relations and alignment vs truth\n"
+      "  eval all --easy D --hard D --out docs/results   every QA table (docs/results.md)\n"
+      "  watch --out DIR                   a picture per step while the system runs\n");
 }
 
 [[maybe_unused]] int NotBuilt(const std::string& what) {
@@ -78,6 +82,7 @@ int Dispatch(const std::vector<std::string>& args) {
   if (cmd == "ask") return mqa::cli::RunAskCommand(rest);
   if (cmd == "parse") return mqa::cli::RunParseCommand(rest);
   if (cmd == "eval") return mqa::cli::RunEvalCommand(rest);
+  if (cmd == "watch") return mqa::cli::RunWatchCommand(rest);
   if (cmd == "graph") return mqa::cli::RunGraphCommand(rest);
   if (cmd == "reset") return mqa::cli::RunResetCommand(rest);
   if (cmd == "push") return mqa::cli::RunDdsPushCommand(rest);
