@@ -337,7 +337,13 @@ PhysicsState PhysicsWorld::Save() const {
 }
 
 void PhysicsWorld::Restore(const PhysicsState& s) {
-  MQA_DEMAND(static_cast<int>(s.motion.size()) == num_bodies());
+  if (static_cast<int>(s.motion.size()) != num_bodies() ||
+      static_cast<int>(s.awake.size()) != num_bodies() ||
+      static_cast<int>(s.calm_s.size()) != num_bodies()) {
+    throw std::invalid_argument("physics: Restore: state of " + std::to_string(s.motion.size()) +
+                                " bodies for a world of " + std::to_string(num_bodies()) +
+                                " (a state restores only into the world it was saved from)");
+  }
   for (int b = 0; b < num_bodies(); ++b) {
     const BodyMotion& m = s.motion[b];
     impl_->SetBody(b, m.R_WO, m.p_WO, m.w_W, m.v_W);

@@ -96,6 +96,7 @@ class PhysicsWorld {
   void Step(bool settle_damping);
 
   PhysicsState Save() const;
+  // Throws std::invalid_argument for a state of another body count (saved from another world).
   void Restore(const PhysicsState& state);
 
   // Deepest proxy overlap (m), brute force (tests).

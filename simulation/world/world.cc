@@ -90,10 +90,13 @@ ResetStats World::ResetWith(std::vector<ObjectGeometry> objects,
 ResetStats World::Build(std::vector<ObjectGeometry> objects,
                         const std::vector<Eigen::Isometry3d>& X_WO, bool settle) {
   const auto start = std::chrono::steady_clock::now();
-  objects_ = std::move(objects);
-  physics_ = std::make_unique<PhysicsWorld>(objects_, options_.physics);
-  physics_->SetPoses(X_WO);
-  ++generation_;
+  auto scene = std::make_shared<SceneModel>();
+  scene->objects = std::move(objects);
+  auto physics = std::make_unique<PhysicsWorld>(scene->objects, options_.physics);
+  physics->SetPoses(X_WO);
+  objects_ = scene->objects;
+  scene_ = std::move(scene);
+  physics_ = std::move(physics);
   ResetStats r;
   r.num_objects = static_cast<int>(objects_.size());
   if (settle) {
@@ -160,21 +163,40 @@ ResetStats World::DisplaceObject(int id, const Eigen::Isometry3d& X_WO) {
   return r;
 }
 
+const std::vector<ObjectGeometry>& WorldState::objects() const {
+  static const std::vector<ObjectGeometry> kNone;
+  return scene_ ? scene_->objects : kNone;
+}
+
 WorldState World::SaveState() const {
+  if (!scene_ || !physics_) throw std::logic_error("world: SaveState: no scene (call Reset first)");
   WorldState s;
-  s.objects = objects_;
-  if (physics_) s.physics = physics_->Save();
-  s.generation = generation_;
+  s.scene_ = scene_;
+  s.physics_ = physics_->Save();
   return s;
 }
 
 void World::RestoreState(const WorldState& state) {
-  if (state.generation != generation_ || !physics_) {
-    objects_ = state.objects;
-    physics_ = std::make_unique<PhysicsWorld>(objects_, options_.physics);
-    generation_ = state.generation;
+  if (state.empty()) {
+    throw std::invalid_argument(
+        "world: RestoreState: the state holds no scene (default-constructed; use a state "
+        "returned by SaveState)");
   }
-  if (!state.physics.motion.empty()) physics_->Restore(state.physics);
+  if (state.scene_->objects.size() != state.physics_.motion.size()) {
+    throw std::logic_error("world: RestoreState: the state's physics holds " +
+                           std::to_string(state.physics_.motion.size()) + " bodies for " +
+                           std::to_string(state.scene_->objects.size()) + " objects");
+  }
+  if (state.scene_ != scene_) {
+    // A state of another scene: its own model comes back with it, never the current objects.
+    auto physics = std::make_unique<PhysicsWorld>(state.scene_->objects, options_.physics);
+    physics->Restore(state.physics_);
+    objects_ = state.scene_->objects;
+    scene_ = state.scene_;
+    physics_ = std::move(physics);
+    return;
+  }
+  physics_->Restore(state.physics_);
 }
 
 bool World::IsSettled() const { return physics_ && physics_->CountAwake() == 0; }

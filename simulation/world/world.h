@@ -6,7 +6,7 @@
 //   ResetStats r = world.Reset(seed, Difficulty::kHard);  // generate + settle
 //   for (const ObjectGeometry& o : world.objects()) ...   // shapes, colours, ids >= 1
 //   std::vector<Eigen::Isometry3d> X_WO = world.CalcPoses();  // same order as objects()
-//   WorldState saved = world.SaveState();               // reuse a settled scene
+//   WorldState saved = world.SaveState();               // reuse a settled scene (tied to it)
 //   ToolPathResult push = world.ExecuteToolPath({{0, p0}, {1.0, p1}});
 //   world.RestoreState(saved);
 //
@@ -55,11 +55,26 @@ struct ToolPathResult {
   SettleStats settle;          // re-settling after the tool was removed
 };
 
-// A saved scene (objects and physics state). Cheap to copy; restore any number of times.
-struct WorldState {
+// The immutable part of a scene: its objects. Each Reset/ResetWith/LoadSceneJson makes a new
+// one; the World and every WorldState saved from that scene share it (identity = the pointer).
+struct SceneModel {
   std::vector<ObjectGeometry> objects;
-  PhysicsState physics;
-  uint64_t generation = 0;
+};
+
+// A saved scene: the scene model it belongs to and the physics state of its bodies. Cheap to
+// copy (the model is shared); restore any number of times. A default-constructed state holds
+// no scene and cannot be restored.
+class WorldState {
+ public:
+  WorldState() = default;
+  bool empty() const { return scene_ == nullptr; }
+  // The scene's objects (empty for an empty state).
+  const std::vector<ObjectGeometry>& objects() const;
+
+ private:
+  friend class World;
+  std::shared_ptr<const SceneModel> scene_;
+  PhysicsState physics_;
 };
 
 class World {
@@ -90,7 +105,12 @@ class World {
   // Moves one object (velocity zero) and re-settles the scene (the re-settle benchmark).
   ResetStats DisplaceObject(int id, const Eigen::Isometry3d& X_WO);
 
+  // Saves the current scene (its model and physics state). Throws std::logic_error before
+  // the first Reset (there is no scene to save).
   WorldState SaveState() const;
+  // Restores a state saved from this World, of the current scene or of an earlier one (the
+  // state's scene model replaces the current one, objects() included). Throws
+  // std::invalid_argument for an empty state.
   void RestoreState(const WorldState& state);
 
   // The scene as JSON: {"format": "mqa.scene/1", "bin": {...}, "objects": [{id, category,
@@ -113,9 +133,9 @@ class World {
                    bool settle);
   WorldOptions options_;
   Catalogue catalogue_;
-  std::vector<ObjectGeometry> objects_;
+  std::shared_ptr<const SceneModel> scene_;  // nullptr before the first reset
+  std::vector<ObjectGeometry> objects_;      // == scene_->objects (stable reference)
   std::unique_ptr<PhysicsWorld> physics_;
-  uint64_t generation_ = 0;
 };
 
 }  // namespace mqa::sim

@@ -76,6 +76,23 @@ TEST(PhysicsWorldTest, SaveRestoreReproducesTheFuture) {
   }
 }
 
+TEST(PhysicsWorldTest, RestoringAStateOfAnotherBodyCountThrowsInsteadOfAborting) {
+  PhysicsWorld two({Box(1, 0.03, 0.03, 0.02, 0.2), Box(2, 0.04, 0.02, 0.01, 0.1)}, PhysicsParams{});
+  two.SetPoses({PoseAt(0, 0, 0.05), PoseAt(0.1, 0.0, 0.05)});
+  PhysicsWorld one({Box(1, 0.03, 0.03, 0.02, 0.2)}, PhysicsParams{});
+  one.SetPoses({PoseAt(0, 0, 0.05)});
+  const auto before = one.CalcPoses();
+  try {
+    one.Restore(two.Save());
+    FAIL() << "restored a 2-body state into a 1-body world";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("state of 2 bodies for a world of 1"), std::string::npos)
+        << e.what();
+  }
+  // Nothing changed.
+  EXPECT_LT((one.CalcPoses()[0].matrix() - before[0].matrix()).norm(), 1e-15);
+}
+
 TEST(PhysicsWorldTest, BadInputThrows) {
   PhysicsWorld world({Box(1, 0.03, 0.03, 0.02, 0.2)}, PhysicsParams{});
   Eigen::Isometry3d bad = PoseAt(0, 0, 0.1);

@@ -108,6 +108,92 @@ TEST(WorldTest, ToolPushMovesTheObjectInThePushDirectionAndNotAFarOne) {
   EXPECT_LT((restored[0].translation() - before[0].translation()).norm(), 1e-12);
 }
 
+void ExpectSameScene(const World& world, const std::vector<ObjectGeometry>& objects,
+                     const std::vector<Eigen::Isometry3d>& X_WO) {
+  ASSERT_EQ(world.objects().size(), objects.size());
+  const auto poses = world.CalcPoses();
+  ASSERT_EQ(poses.size(), X_WO.size());
+  for (size_t i = 0; i < objects.size(); ++i) {
+    EXPECT_EQ(world.objects()[i].id, objects[i].id);
+    EXPECT_EQ(world.objects()[i].category, objects[i].category);
+    EXPECT_EQ(world.objects()[i].mass_kg, objects[i].mass_kg);
+    EXPECT_LT((poses[i].matrix() - X_WO[i].matrix()).norm(), 1e-12) << "object " << i;
+  }
+}
+
+// Issue 8: Reset(1), save A; Reset(2), save B; Restore(A); Reset(3); Restore(B) used to put
+// B's poses on scene 3's objects (the scene was matched by a counter that Restore(A) wound
+// back), and aborted when the object counts differed.
+TEST(WorldTest, RestoringAStateBringsBackItsOwnSceneAfterOtherResets) {
+  World world;
+  world.Reset(1, Difficulty::kEasy);
+  const WorldState a = world.SaveState();
+  const std::vector<ObjectGeometry> objects_a = world.objects();
+  const auto poses_a = world.CalcPoses();
+  world.Reset(2, Difficulty::kEasy);
+  const WorldState b = world.SaveState();
+  const std::vector<ObjectGeometry> objects_b = world.objects();
+  const auto poses_b = world.CalcPoses();
+  world.RestoreState(a);
+  ExpectSameScene(world, objects_a, poses_a);
+  world.Reset(3, Difficulty::kEasy);
+  const std::vector<ObjectGeometry> objects_3 = world.objects();
+  world.RestoreState(b);
+  ExpectSameScene(world, objects_b, poses_b);
+  EXPECT_EQ(b.objects().size(), objects_b.size());
+  // The scenes really differ, so the old code could not have passed by luck.
+  bool differ = objects_3.size() != objects_b.size();
+  for (size_t i = 0; !differ && i < objects_3.size(); ++i) {
+    differ = objects_3[i].category != objects_b[i].category ||
+             objects_3[i].mass_kg != objects_b[i].mass_kg;
+  }
+  EXPECT_TRUE(differ);
+  // B was saved settled, so the restored scene is settled too.
+  EXPECT_TRUE(world.IsSettled());
+}
+
+TEST(WorldTest, RestoringAStateOfADifferentObjectCountDoesNotAbort) {
+  World world;
+  world.ResetWith({Box(1, 0.04, 0.03, 0.02, 0.2)}, {PoseAt(0, 0, 0.021)}, false);
+  const WorldState one = world.SaveState();
+  world.ResetWith({Box(1, 0.04, 0.03, 0.02, 0.2), Box(2, 0.03, 0.03, 0.015, 0.1)},
+                  {PoseAt(-0.1, 0, 0.021), PoseAt(0.1, 0.1, 0.016)}, false);
+  const WorldState two = world.SaveState();
+  world.RestoreState(one);
+  ASSERT_EQ(world.objects().size(), 1u);
+  EXPECT_LT((world.CalcPoses()[0].translation() - Eigen::Vector3d(0, 0, 0.021)).norm(), 1e-12);
+  world.ResetWith({Box(1, 0.04, 0.03, 0.02, 0.2), Box(2, 0.03, 0.03, 0.015, 0.1),
+                   Box(3, 0.03, 0.03, 0.015, 0.1)},
+                  {PoseAt(0, 0, 0.021), PoseAt(0.1, 0.1, 0.016), PoseAt(-0.1, -0.1, 0.016)}, false);
+  world.RestoreState(two);
+  ASSERT_EQ(world.objects().size(), 2u);
+  EXPECT_LT((world.CalcPoses()[0].translation() - Eigen::Vector3d(-0.1, 0, 0.021)).norm(), 1e-12);
+  EXPECT_LT((world.CalcPoses()[1].translation() - Eigen::Vector3d(0.1, 0.1, 0.016)).norm(), 1e-12);
+}
+
+TEST(WorldTest, MisusedStatesThrowWithAMessage) {
+  World world;
+  try {
+    world.SaveState();
+    FAIL() << "saved a state before any reset";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "world: SaveState: no scene (call Reset first)");
+  }
+  world.ResetWith({Box(1, 0.04, 0.03, 0.02, 0.2)}, {PoseAt(0, 0, 0.021)}, false);
+  const WorldState empty;
+  EXPECT_TRUE(empty.empty());
+  EXPECT_TRUE(empty.objects().empty());
+  try {
+    world.RestoreState(empty);
+    FAIL() << "restored an empty state";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("world: RestoreState: the state holds no scene"),
+              std::string::npos)
+        << e.what();
+  }
+  ASSERT_EQ(world.objects().size(), 1u);
+}
+
 TEST(WorldTest, JsonRoundTripKeepsShapesAndPoses) {
   World world;
   world.Reset(2, Difficulty::kEasy);
