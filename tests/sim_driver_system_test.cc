@@ -4,10 +4,20 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <atomic>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
@@ -26,6 +36,51 @@ namespace {
 
 using systest::Latest;
 using systest::Process;
+
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+// Runs a shell command line (bounded by `timeout`, so a wrongly accepted config cannot hang).
+CommandResult RunCapture(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = popen(("timeout 300 " + command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::string Bin(const std::string& name) {
+  return std::string(std::getenv("MQA_BIN_DIR")) + "/" + name;
+}
+
+// A push through the most visible object of the frame from its left (reachable).
+mqa::msg::PushAction PushThroughAVisibleObject(const mqa::msg::GroundTruth& truth) {
+  const mqa::msg::ObjectTruth* target = nullptr;
+  for (const auto& o : truth.objects()) {
+    if (o.bbox().x() < 24 || o.bbox().x() + o.bbox().width() / 2 > 112) continue;
+    if (target == nullptr || o.visible_pixels() > target->visible_pixels()) target = &o;
+  }
+  mqa::msg::PushAction a;
+  a.episode_id(truth.episode_id());
+  a.step(1);
+  if (target == nullptr) return a;
+  a.grid_x(static_cast<int>(target->bbox().x() - 6) / 8);
+  a.grid_y(static_cast<int>(target->bbox().y() + target->bbox().height() / 2) / 8);
+  a.direction(0);
+  return a;
+}
 
 TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   setenv("MQA_DOMAIN_ID", "76", 1);
@@ -215,6 +270,43 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   EXPECT_EQ(status_sub.matched_publishers(), 0);
+}
+
+// Issue 8: an empty config, a directory or a duplicate key started the sim on defaults, and a
+// missing catalogue did not name the config line that pointed to it.
+TEST(SimDriverSystemTest, TheSimRefusesBadConfigsNamingFileLineAndKey) {
+  setenv("MQA_DOMAIN_ID", "163", 1);
+  const std::string sim = Bin("mqa-sim-node");
+  const std::string empty = WriteTempFile("sim_empty.yaml", "# nothing here\n");
+  CommandResult r = RunCapture(sim + " --config " + empty);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(empty + ":1: configuration file is empty"), std::string::npos)
+      << r.output;
+
+  const std::string dir = ::testing::TempDir() + "/sim_dir.yaml";
+  std::filesystem::create_directories(dir);
+  r = RunCapture(sim + " --config " + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(dir + ": is a directory"), std::string::npos) << r.output;
+
+  const std::string dup = WriteTempFile("sim_dup.yaml",
+                                        "sim:\n  noise_seed: 1\n  publish_instances: true\n"
+                                        "  noise_seed: 2\n");
+  r = RunCapture(sim + " --config " + dup);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(dup + ":4: key 'sim.noise_seed': duplicate key (first at line 2)"),
+            std::string::npos)
+      << r.output;
+
+  const std::string missing = WriteTempFile(
+      "sim_missing_catalogue.yaml",
+      "dds:\n  health_period_s: 1.0\nsim:\n  catalogue: /nonexistent/catalogue.yaml\n");
+  r = RunCapture(sim + " --config " + missing);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(missing +
+                          ":4: key 'sim.catalogue': no such file '/nonexistent/catalogue.yaml'"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "components/sim/sim_node.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "components/common/dds/conversions.h"
 
@@ -19,6 +20,16 @@ SimNodeOptions SimNodeOptions::Load(ConfigReader& config, const ComponentArgs& a
   ConfigReader sim = config.Child("sim");
   o.core.world.catalogue_path = sim.GetString("catalogue", "");
   o.core.urdf_path = sim.GetString("urdf", "");
+  // A missing file is this config's error: name the line that points to it.
+  const auto require_file = [&](const char* key, const std::string& path) {
+    std::error_code ec;
+    if (!path.empty() && !std::filesystem::is_regular_file(path, ec)) {
+      sim.Fail(key, "no such file '" + path + "' (relative to the working directory " +
+                        std::filesystem::current_path(ec).string() + ")");
+    }
+  };
+  require_file("catalogue", o.core.world.catalogue_path);
+  require_file("urdf", o.core.urdf_path);
   o.core.renderer.rgb_noise_stddev = sim.GetDouble("rgb_noise_stddev", 0.0, 0.0, 100.0);
   o.core.renderer.depth_noise_m = sim.GetDouble("depth_noise_m", 0.0, 0.0, 0.1);
   o.core.renderer.noise_seed = static_cast<uint64_t>(sim.GetInt("noise_seed", 0, 0));

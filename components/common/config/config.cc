@@ -1,7 +1,9 @@
 #include "components/common/config/config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace mqa {
@@ -13,14 +15,51 @@ std::string Scalar(const YAML::Node& n) {
   if (n.IsMap()) return "a mapping";
   return "nothing";
 }
+
+// Throws for the first key that appears twice in one mapping (yaml-cpp keeps both and a
+// lookup would silently take the first).
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& source,
+                         const std::string& key_path) {
+  if (node.IsSequence()) {
+    size_t i = 0;
+    for (const auto& item : node) {
+      RejectDuplicateKeys(item, source, key_path + "[" + std::to_string(i++) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+    const std::string full = key_path.empty() ? key : key_path + "." + key;
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, inserted] = first_line.emplace(key, line);
+    if (!inserted) {
+      throw ConfigError(source + ":" + std::to_string(line) + ": key '" + full +
+                        "': duplicate key (first at line " + std::to_string(it->second) + ")");
+    }
+    RejectDuplicateKeys(kv.second, source, full);
+  }
+}
 }  // namespace
 
 ConfigReader ConfigReader::LoadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(path + ": is a directory, not a configuration file");
+  }
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open configuration file");
   std::stringstream text;
   text << in.rdbuf();
-  return Parse(text.str(), path);
+  if (in.bad()) throw ConfigError(path + ": cannot read configuration file");
+  ConfigReader reader = Parse(text.str(), path);
+  // A file named on purpose that holds nothing is a mistake (a wrong or truncated file),
+  // not a request for the defaults.
+  if (reader.node_.IsNull() || !reader.node_.IsDefined() || reader.node_.size() == 0) {
+    throw ConfigError(path + ":1: configuration file is empty (expected a mapping of keys)");
+  }
+  return reader;
 }
 
 ConfigReader ConfigReader::Parse(const std::string& yaml_text, const std::string& source_name) {
@@ -35,6 +74,7 @@ ConfigReader ConfigReader::Parse(const std::string& yaml_text, const std::string
     throw ConfigError(source_name + ":" + std::to_string(root.Mark().line + 1) +
                       ": expected a mapping of keys at the top level");
   }
+  RejectDuplicateKeys(root, source_name, "");
   return ConfigReader(root, source_name, "");
 }
 

@@ -24,8 +24,10 @@ class ConfigError : public std::invalid_argument {
 
 class ConfigReader {
  public:
-  // Throws ConfigError for a missing file or malformed YAML (with the line).
+  // Throws ConfigError for a missing file, a directory, an empty file (nothing but
+  // comments), malformed YAML or a duplicate key (with the line and key).
   static ConfigReader LoadFile(const std::string& path);
+  // Empty text reads as an empty mapping; a duplicate key throws (line and key).
   static ConfigReader Parse(const std::string& yaml_text, const std::string& source_name);
 
   // `node` must be a mapping (or null, read as empty).

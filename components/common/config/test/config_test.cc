@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 namespace mqa {
 namespace {
 
@@ -57,6 +60,41 @@ TEST(ConfigTest, RangeChoiceMissingMalformed) {
             std::string::npos);
   auto list = ConfigReader::Parse("items:\n  - {x: 1}\n  - 5\n", "l.yaml");
   EXPECT_NE(ErrorOf([&] { list.ChildList("items"); }).find("items[1]"), std::string::npos);
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Issue 8: each of these used to start the component on its defaults.
+TEST(ConfigTest, EmptyFileDirectoryAndDuplicateKeyAreRefused) {
+  const std::string empty = WriteTemp("empty.yaml", "");
+  EXPECT_EQ(ErrorOf([&] { ConfigReader::LoadFile(empty); }),
+            empty + ":1: configuration file is empty (expected a mapping of keys)");
+  const std::string comments = WriteTemp("comments.yaml", "# sim:\n#   noise_seed: 3\n");
+  EXPECT_EQ(ErrorOf([&] { ConfigReader::LoadFile(comments); }),
+            comments + ":1: configuration file is empty (expected a mapping of keys)");
+  const std::string dir = ::testing::TempDir() + "/config_dir.yaml";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(ErrorOf([&] { ConfigReader::LoadFile(dir); }),
+            dir + ": is a directory, not a configuration file");
+  const std::string dup =
+      WriteTemp("dup.yaml", "sim:\n  noise_seed: 1\n  rgb_noise_stddev: 2\n  noise_seed: 3\n");
+  EXPECT_EQ(ErrorOf([&] { ConfigReader::LoadFile(dup); }),
+            dup + ":4: key 'sim.noise_seed': duplicate key (first at line 2)");
+  EXPECT_EQ(ErrorOf([] { ConfigReader::Parse("a: 1\nb: 2\na: 3\n", "top.yaml"); }),
+            "top.yaml:3: key 'a': duplicate key (first at line 1)");
+  EXPECT_EQ(ErrorOf([] { ConfigReader::Parse("items:\n  - {x: 1, x: 2}\n", "list.yaml"); }),
+            "list.yaml:2: key 'items[0].x': duplicate key (first at line 2)");
+  // The same keys in different mappings are fine, and a good file still loads.
+  const std::string good = WriteTemp("good.yaml", "a:\n  x: 1\nb:\n  x: 2\n");
+  auto r = ConfigReader::LoadFile(good);
+  EXPECT_EQ(r.Child("a").GetInt("x"), 1);
+  EXPECT_EQ(r.Child("b").GetInt("x"), 2);
+  // Parse of empty text (the in-memory defaults) still reads as an empty mapping.
+  EXPECT_NO_THROW(ConfigReader::Parse("", "(defaults)").Finish());
 }
 
 }  // namespace
