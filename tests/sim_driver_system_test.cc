@@ -272,6 +272,74 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   EXPECT_EQ(status_sub.matched_publishers(), 0);
 }
 
+// Issue 8: a restarted sim silently loaded seed 1; now every start says the episode is lost.
+TEST(SimDriverSystemTest, ARestartedSimAnnouncesThatItLostTheEpisode) {
+  setenv("MQA_DOMAIN_ID", "162", 1);
+  dds::Participant p(dds::ParticipantOptions::Named("planner-stand-in"));
+  std::atomic<int> phase{0};
+  Latest<mqa::msg::SimStatus> statuses[3];
+  dds::Subscriber<mqa::msg::SimStatusPubSubType> status_sub(
+      p, dds::topics::kSimStatus,
+      [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) { statuses[phase].Set(s); });
+  dds::Publisher<mqa::msg::EpisodeControlPubSubType> control(p, dds::topics::kEpisodeControl);
+  const std::string kNoScene =
+      "no scene: the simulator (re)started and any earlier episode is lost; send an "
+      "EpisodeControl reset";
+  const auto idle_no_scene = [&](const mqa::msg::SimStatus& s) {
+    return s.state() == mqa::msg::SIM_IDLE && s.episode_id().empty() && s.message() == kNoScene;
+  };
+  {
+    Process sim("mqa-sim-node");
+    ASSERT_TRUE(statuses[0].WaitFor(idle_no_scene, 60)) << "no start-up status";
+    ASSERT_TRUE(control.WaitForSubscribers(1, 60.0));
+    mqa::msg::EpisodeControl reset;
+    reset.episode_id("ep-lost");
+    reset.command(mqa::msg::EPISODE_RESET);
+    reset.seed(3);
+    reset.difficulty(mqa::msg::DIFFICULTY_EASY);
+    control.Publish(reset);
+    ASSERT_TRUE(statuses[0].WaitFor(
+        [](const mqa::msg::SimStatus& s) {
+          return s.episode_id() == "ep-lost" && s.state() == mqa::msg::SIM_SETTLED;
+        },
+        120));
+    EXPECT_EQ(sim.Stop(SIGKILL), 128 + SIGKILL);
+  }
+  phase = 1;
+  {
+    // Restarted with no initial_reset: it says the episode is gone and holds no scene.
+    Process sim("mqa-sim-node");
+    auto s = statuses[1].WaitFor([](const mqa::msg::SimStatus&) { return true; }, 60);
+    ASSERT_TRUE(s.has_value());
+    EXPECT_TRUE(idle_no_scene(*s))
+        << int(s->state()) << " '" << s->episode_id() << "' " << s->message();
+    EXPECT_EQ(sim.Stop(), 0);
+  }
+  phase = 2;
+  {
+    // With initial_reset the scene it loads is announced as what it is.
+    const std::string config =
+        WriteTempFile("sim_initial.yaml", "sim:\n  initial_reset: {seed: 4, difficulty: hard}\n");
+    Process sim("mqa-sim-node", {"--config", config});
+    auto settled = statuses[2].WaitFor(
+        [](const mqa::msg::SimStatus& s) { return s.state() == mqa::msg::SIM_SETTLED; }, 120);
+    ASSERT_TRUE(settled.has_value());
+    EXPECT_EQ(settled->episode_id(), "initial");
+    EXPECT_EQ(settled->message(),
+              "settled: initial scene seed 4 (hard) as episode 'initial' (the simulator "
+              "(re)started; any earlier episode is lost)");
+    for (const auto& s : statuses[2].All()) {
+      EXPECT_NE(s.episode_id(), "ep-lost");
+      if (s.state() == mqa::msg::SIM_IDLE) {
+        EXPECT_EQ(s.message(),
+                  "the simulator (re)started: any earlier episode is lost; loading the initial "
+                  "scene seed 4 (hard) as episode 'initial'");
+      }
+    }
+    EXPECT_EQ(sim.Stop(), 0);
+  }
+}
+
 // Issue 8: an empty config, a directory or a duplicate key started the sim on defaults, and a
 // missing catalogue did not name the config line that pointed to it.
 TEST(SimDriverSystemTest, TheSimRefusesBadConfigsNamingFileLineAndKey) {

@@ -9,6 +9,14 @@ namespace mqa::sim_node {
 
 namespace {
 constexpr const char* kCameraFrame = "camera_color_optical_frame";
+constexpr const char* kInitialEpisode = "initial";
+
+// "initial scene seed 1 (easy) as episode 'initial'"
+std::string InitialSceneText(const InitialReset& r) {
+  return "initial scene seed " + std::to_string(r.seed) + " (" +
+         (r.difficulty == sim::Difficulty::kHard ? "hard" : "easy") + ") as episode '" +
+         kInitialEpisode + "'";
+}
 
 }  // namespace
 
@@ -125,7 +133,17 @@ SimNode::SimNode(SimNodeOptions options)
   color_info_pub_.Publish(info);
   depth_info_pub_.Publish(info);
   PublishJointState();
-  PublishStatus("", 0, 0, mqa::msg::SIM_IDLE, "no scene yet: send an EpisodeControl reset");
+  // A (re)started sim holds no episode: say so, so that a planner whose episode was lost
+  // learns it from the status instead of finding another scene under its feet.
+  if (options_.initial_reset) {
+    PublishStatus("", 0, 0, mqa::msg::SIM_IDLE,
+                  "the simulator (re)started: any earlier episode is lost; loading the " +
+                      InitialSceneText(*options_.initial_reset));
+  } else {
+    PublishStatus("", 0, 0, mqa::msg::SIM_IDLE,
+                  "no scene: the simulator (re)started and any earlier episode is lost; send an "
+                  "EpisodeControl reset");
+  }
 
   // Subscriptions only post work; the worker owns the core.
   control_sub_ = std::make_unique<dds::Subscriber<mqa::msg::EpisodeControlPubSubType>>(
@@ -149,9 +167,10 @@ SimNode::SimNode(SimNodeOptions options)
   if (options_.initial_reset) {
     const InitialReset r = *options_.initial_reset;
     work_.Post([this, r] {
-      DoReset("initial", r.seed,
+      DoReset(kInitialEpisode, r.seed,
               r.difficulty == sim::Difficulty::kHard ? mqa::msg::DIFFICULTY_HARD
-                                                     : mqa::msg::DIFFICULTY_EASY);
+                                                     : mqa::msg::DIFFICULTY_EASY,
+              InitialSceneText(r) + " (the simulator (re)started; any earlier episode is lost)");
     });
   }
   health().SetState(HealthState::kOk);
@@ -165,7 +184,8 @@ SimNode::~SimNode() {
   StopHealth();
 }
 
-void SimNode::DoReset(const std::string& episode_id, uint64_t seed, uint8_t difficulty) {
+void SimNode::DoReset(const std::string& episode_id, uint64_t seed, uint8_t difficulty,
+                      const std::string& note) {
   if (difficulty != mqa::msg::DIFFICULTY_EASY && difficulty != mqa::msg::DIFFICULTY_HARD) {
     PublishStatus(
         episode_id, 0, 0, mqa::msg::SIM_ERROR,
@@ -179,7 +199,7 @@ void SimNode::DoReset(const std::string& episode_id, uint64_t seed, uint8_t diff
         episode_id, seed,
         difficulty == mqa::msg::DIFFICULTY_HARD ? sim::Difficulty::kHard : sim::Difficulty::kEasy);
     PublishJointState();
-    PublishFrame(f, 0, {});
+    PublishFrame(f, 0, {}, note);
   } catch (const std::exception& e) {
     health().CountError(e.what());
     PublishStatus(episode_id, 0, 0, mqa::msg::SIM_ERROR, std::string("reset failed: ") + e.what());
@@ -203,7 +223,8 @@ void SimNode::DoTrajectory(const mqa::msg::JointTrajectory& wire) {
   }
 }
 
-void SimNode::PublishFrame(const SimFrame& f, uint64_t action_id, const std::vector<int>& moved) {
+void SimNode::PublishFrame(const SimFrame& f, uint64_t action_id, const std::vector<int>& moved,
+                           const std::string& note) {
   // Frames of a settled scene with the arm at home: images, truth, then status.
   const auto stamp = dds::WireNow();
   dds::FillImage(static_cast<uint32_t>(f.frame.rgb.width),
@@ -241,9 +262,10 @@ void SimNode::PublishFrame(const SimFrame& f, uint64_t action_id, const std::vec
   truth.instances(instances_msg_);
   truth_pub_.Publish(truth);
   for (int i = 0; i < 4 + static_cast<int>(options_.publish_instances); ++i) health().CountOut();
-  PublishStatus(f.episode_id, f.step, action_id, mqa::msg::SIM_SETTLED,
-                f.settled ? "settled" : "settle time cap reached; frame published anyway",
-                f.settle_time_s, f.wall_time_s, moved);
+  std::string message = f.settled ? "settled" : "settle time cap reached; frame published anyway";
+  if (!note.empty()) message += ": " + note;
+  PublishStatus(f.episode_id, f.step, action_id, mqa::msg::SIM_SETTLED, message, f.settle_time_s,
+                f.wall_time_s, moved);
 }
 
 void SimNode::PublishStatus(const std::string& episode_id, uint32_t step, uint64_t action_id,

@@ -13,6 +13,10 @@
 // all carry the same header stamp, and observation/truth/status the same episode and step.
 // Work runs on one worker thread, never in a DDS callback; a bad message gives
 // an ERROR status naming the problem and changes nothing.
+// At start-up (a first start or a restart: the sim cannot tell them apart) the status says
+// that any earlier episode is lost: IDLE "no scene: ...; send an EpisodeControl reset", or,
+// with sim.initial_reset, IDLE "... loading the initial scene seed N (easy) as episode
+// 'initial'" and then SETTLED "settled: initial scene seed N (easy) as episode 'initial' ...".
 
 #include <memory>
 #include <mutex>
@@ -60,11 +64,14 @@ class SimNode : public Node {
   ~SimNode() override;
 
   // Called on the worker thread (public for tests that run the node in-process).
-  void DoReset(const std::string& episode_id, uint64_t seed, uint8_t difficulty);
+  // `note` is appended to the SETTLED status message (the initial scene says what it is).
+  void DoReset(const std::string& episode_id, uint64_t seed, uint8_t difficulty,
+               const std::string& note = "");
   void DoTrajectory(const mqa::msg::JointTrajectory& trajectory);
 
  private:
-  void PublishFrame(const SimFrame& frame, uint64_t action_id, const std::vector<int>& moved);
+  void PublishFrame(const SimFrame& frame, uint64_t action_id, const std::vector<int>& moved,
+                    const std::string& note = "");
   void PublishStatus(const std::string& episode_id, uint32_t step, uint64_t action_id,
                      uint8_t state, const std::string& message, double settle_s = 0,
                      double wall_s = 0, const std::vector<int>& moved = {});
