@@ -8,6 +8,7 @@ driver:
   connect_timeout_ms: 2000
   send_timeout_ms: 2000
   sim_timeout_s: 60
+  sim_health_timeout_s: 3   # a push in flight fails when the sim's heartbeat is silent this long
   frame_timeout_s: 5        # a push waits this long for the frame after the last push
   joint_speed_rad_s: 1.05
   joint_accel_rad_s2: 1.4

@@ -272,6 +272,73 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   EXPECT_EQ(status_sub.matched_publishers(), 0);
 }
 
+// Issue 8: a push in flight when the sim dies was reported only after sim_timeout_s (60 s).
+// The driver watches the sim's heartbeat and answers at once; sim_timeout_s is 3600 here, so
+// only the heartbeat watch can answer within the wait below.
+TEST(SimDriverSystemTest, APushInFlightWhenTheSimDiesIsRejectedNamingTheSim) {
+  setenv("MQA_DOMAIN_ID", "161", 1);
+  const std::string driver_config = WriteTempFile(
+      "driver_sim_dies.yaml", "driver:\n  sim_timeout_s: 3600\n  sim_health_timeout_s: 3\n");
+  dds::Participant p(dds::ParticipantOptions::Named("planner-stand-in"));
+  Latest<mqa::msg::SimStatus> statuses;
+  Latest<mqa::msg::GroundTruth> truths;
+  Latest<mqa::msg::ActionResult> results;
+  dds::Subscriber<mqa::msg::SimStatusPubSubType> status_sub(
+      p, dds::topics::kSimStatus,
+      [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) { statuses.Set(s); });
+  dds::Subscriber<mqa::msg::GroundTruthPubSubType> truth_sub(
+      p, dds::topics::kGroundTruthObjects,
+      [&](const mqa::msg::GroundTruth& g, const dds::ReceiveInfo&) { truths.Set(g); });
+  dds::Subscriber<mqa::msg::ActionResultPubSubType> result_sub(
+      p, dds::topics::kActionResult,
+      [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) { results.Set(r); });
+  dds::Publisher<mqa::msg::EpisodeControlPubSubType> control(p, dds::topics::kEpisodeControl);
+  dds::Publisher<mqa::msg::PushActionPubSubType> push(p, dds::topics::kPushAction);
+
+  Process sim("mqa-sim-node");
+  Process driver("mqa-ur-driver-node", {"--config", driver_config});
+  ASSERT_TRUE(control.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(push.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(result_sub.WaitForPublishers(1, 60.0));
+  mqa::msg::EpisodeControl reset;
+  reset.episode_id("ep-dies");
+  reset.command(mqa::msg::EPISODE_RESET);
+  reset.seed(5);
+  reset.difficulty(mqa::msg::DIFFICULTY_EASY);
+  control.Publish(reset);
+  ASSERT_TRUE(statuses.WaitFor(
+      [](const mqa::msg::SimStatus& s) {
+        return s.episode_id() == "ep-dies" && s.state() == mqa::msg::SIM_SETTLED;
+      },
+      120));
+  auto truth = truths.WaitFor(
+      [](const mqa::msg::GroundTruth& g) { return g.episode_id() == "ep-dies"; }, 30);
+  ASSERT_TRUE(truth.has_value());
+  mqa::msg::PushAction a = PushThroughAVisibleObject(*truth);
+  a.action_id(41);
+  push.Publish(a);
+  // The driver accepted it and the sim is executing it: kill the sim now.
+  ASSERT_TRUE(statuses.WaitFor(
+      [](const mqa::msg::SimStatus& s) {
+        return s.action_id() == 41 && s.state() == mqa::msg::SIM_BUSY;
+      },
+      60));
+  EXPECT_EQ(sim.Stop(SIGKILL), 128 + SIGKILL);
+  auto r =
+      results.WaitFor([](const mqa::msg::ActionResult& x) { return x.action_id() == 41; }, 120);
+  ASSERT_TRUE(r.has_value()) << "no answer for the push in flight";
+  EXPECT_FALSE(r->accepted());
+  EXPECT_EQ(r->reject_code(), mqa::msg::REJECT_EXECUTION_FAILED) << r->reason();
+  EXPECT_NE(r->reason().find("the sim went silent while action 41 was in flight"),
+            std::string::npos)
+      << r->reason();
+  EXPECT_NE(r->reason().find("no health from component 'sim'"), std::string::npos) << r->reason();
+  EXPECT_EQ(r->reason().find("did not report the motion settled"), std::string::npos)
+      << r->reason();
+  EXPECT_TRUE(driver.Alive());
+  EXPECT_EQ(driver.Stop(), 0);
+}
+
 // Issue 8: a restarted sim silently loaded seed 1; now every start says the episode is lost.
 TEST(SimDriverSystemTest, ARestartedSimAnnouncesThatItLostTheEpisode) {
   setenv("MQA_DOMAIN_ID", "162", 1);

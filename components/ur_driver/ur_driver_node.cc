@@ -28,6 +28,7 @@ UrDriverNodeOptions UrDriverNodeOptions::Load(ConfigReader& config, const Compon
   m.push_speed_m_s = d.GetDouble("push_speed_m_s", m.push_speed_m_s, 0.001, 1.0);
   o.sim_timeout_s = d.GetDouble("sim_timeout_s", o.sim_timeout_s, 1.0, 3600.0);
   o.frame_timeout_s = d.GetDouble("frame_timeout_s", o.frame_timeout_s, 0.0, 600.0);
+  o.sim_health_timeout_s = d.GetDouble("sim_health_timeout_s", o.sim_health_timeout_s, 0.1, 3600.0);
   d.Finish();
   return o;
 }
@@ -78,7 +79,8 @@ UrDriverNode::UrDriverNode(UrDriverNodeOptions options)
       options_(std::move(options)),
       result_pub_(participant(), dds::topics::kActionResult),
       trajectory_pub_(participant(), dds::topics::kJointTrajectory),
-      core_(robot::MakeDefaultPushPlanner(), options_.driver) {
+      core_(robot::MakeDefaultPushPlanner(), options_.driver),
+      backend_is_sim_(options_.driver.backend == Backend::kSim) {
   watchdog_ = std::thread([this] { WatchdogLoop(); });
   observation_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ObservationPubSubType>>(
       participant(), dds::topics::kObservation,
@@ -106,6 +108,9 @@ UrDriverNode::UrDriverNode(UrDriverNodeOptions options)
         health().CountIn();
         OnSimStatus(s);
       });
+  health_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ComponentHealthPubSubType>>(
+      participant(), dds::topics::kHealth,
+      [this](const mqa::msg::ComponentHealth& h, const dds::ReceiveInfo&) { OnHealth(h); });
   push_sub_ = std::make_unique<dds::Subscriber<mqa::msg::PushActionPubSubType>>(
       participant(), dds::topics::kPushAction,
       [this](const mqa::msg::PushAction& a, const dds::ReceiveInfo&) {
@@ -117,6 +122,7 @@ UrDriverNode::UrDriverNode(UrDriverNodeOptions options)
 
 UrDriverNode::~UrDriverNode() {
   push_sub_.reset();
+  health_sub_.reset();
   status_sub_.reset();
   observation_sub_.reset();
   work_.Stop();
@@ -162,6 +168,7 @@ void UrDriverNode::OnPush(const mqa::msg::PushAction& wire) {
       r = core_.Handle(action, depth_ ? *depth_ : sim::DepthImage());
     }
     if (!r.final) {
+      trajectory_sent_ = std::chrono::steady_clock::now();
       deadline_ = {action.action_id,
                    std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -197,20 +204,47 @@ void UrDriverNode::OnSimStatus(const mqa::msg::SimStatus& s) {
   Publish(*result);
 }
 
+void UrDriverNode::OnHealth(const mqa::msg::ComponentHealth& h) {
+  if (h.component_name() != "sim") return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_sim_health_ = std::chrono::steady_clock::now();
+    sim_stopping_ = h.state() == mqa::msg::HEALTH_STOPPING
+                        ? (h.message().empty() ? std::string("stopping") : h.message())
+                        : std::string();
+  }
+  cv_.notify_all();
+}
+
 void UrDriverNode::WatchdogLoop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stopping_) {
-    if (deadline_ && std::chrono::steady_clock::now() > deadline_->second) {
-      const uint64_t id = deadline_->first;
-      deadline_.reset();
-      ActionResultCore r =
-          core_.OnTrajectoryDone(id, false, {},
-                                 "the sim did not report the motion settled within " +
-                                     std::to_string(options_.sim_timeout_s) + " s");
-      lock.unlock();
-      Publish(r);
-      lock.lock();
-      continue;
+    if (deadline_) {
+      const auto now = std::chrono::steady_clock::now();
+      const auto heard = std::max(last_sim_health_, trajectory_sent_);
+      const double silent_s = std::chrono::duration<double>(now - heard).count();
+      std::string reason;
+      if (backend_is_sim_ && !sim_stopping_.empty()) {
+        reason = "the sim stopped while action " + std::to_string(deadline_->first) +
+                 " was in flight (health STOPPING: " + sim_stopping_ + ")";
+      } else if (backend_is_sim_ && silent_s > options_.sim_health_timeout_s) {
+        reason = "the sim went silent while action " + std::to_string(deadline_->first) +
+                 " was in flight: no health from component 'sim' for " +
+                 std::to_string(options_.sim_health_timeout_s) +
+                 " s (sim_health_timeout_s); is the sim running?";
+      } else if (now > deadline_->second) {
+        reason = "the sim did not report the motion settled within " +
+                 std::to_string(options_.sim_timeout_s) + " s";
+      }
+      if (!reason.empty()) {
+        const uint64_t id = deadline_->first;
+        deadline_.reset();
+        ActionResultCore r = core_.OnTrajectoryDone(id, false, {}, reason);
+        lock.unlock();
+        Publish(r);
+        lock.lock();
+        continue;
+      }
     }
     cv_.wait_for(lock, std::chrono::milliseconds(100));
   }
