@@ -47,6 +47,14 @@ RenderBenchResult BenchRender(const std::vector<ObjectGeometry>& objects,
   result.median_ms = Percentile(times, 0.5);
   result.p90_ms = Percentile(times, 0.9);
   result.silhouettes_median_ms = Percentile(silhouette_times, 0.5);
+  result.object_pixels.assign(objects.size(), 0);
+  for (const auto id : frame.ids.data) {
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      if (id != 0 && static_cast<int>(id) == objects[k].id) ++result.object_pixels[k];
+    }
+  }
+  result.silhouette_frames = static_cast<int>(silhouette_times.size());
+  result.silhouette_count = silhouette_frames > 0 ? silhouettes.count : 0;
   return result;
 }
 

@@ -16,6 +16,11 @@ struct RenderBenchResult {
   double median_ms = 0.0;  // Render(): draw + read back RGB, depth, ids
   double p90_ms = 0.0;
   double silhouettes_median_ms = 0.0;  // RenderSilhouettes() of every object
+  // What was drawn (not timed): pixels of the last frame per object (same order as the
+  // objects), the silhouette passes run and the masks per pass.
+  std::vector<int> object_pixels;
+  int silhouette_frames = 0;
+  int silhouette_count = 0;
 };
 
 // Renders `frames` frames (plus 3 warm-up frames) and times each; also times

@@ -5,7 +5,8 @@
 namespace mqa::sim {
 namespace {
 
-// Only the plumbing: timings are not asserted (tests never depend on wall time).
+// Timings are not asserted beyond their order (tests never depend on wall time); what was
+// rendered is.
 TEST(RenderBenchTest, ReportsOrderedFigures) {
   ObjectGeometry box;
   box.id = 1;
@@ -20,6 +21,19 @@ TEST(RenderBenchTest, ReportsOrderedFigures) {
   EXPECT_GT(r.median_ms, 0.0);
   EXPECT_GE(r.p90_ms, r.median_ms);
   EXPECT_GT(r.silhouettes_median_ms, 0.0);
+  // The known outcome of the work timed (timings themselves are never asserted beyond order):
+  // the 0.10 x 0.10 m top face at 0.96 m from the camera covers about
+  // (0.10 * 373.33 / 0.96)^2 = 1512 px; both silhouette passes ran, one mask each.
+  ASSERT_EQ(r.object_pixels.size(), 1u);
+  EXPECT_NEAR(r.object_pixels[0], 1512, 90);
+  EXPECT_EQ(r.silhouette_frames, 2);
+  EXPECT_EQ(r.silhouette_count, 1);
+  // No silhouette pass asked for: none ran.
+  const RenderBenchResult none = BenchRender({box}, {X}, 1, 0);
+  EXPECT_EQ(none.frames, 1);
+  EXPECT_EQ(none.silhouette_frames, 0);
+  EXPECT_EQ(none.silhouettes_median_ms, 0.0);
+  EXPECT_NEAR(none.object_pixels[0], 1512, 90);
 }
 
 }  // namespace

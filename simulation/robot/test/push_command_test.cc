@@ -19,13 +19,18 @@ TEST(PushCommandTest, WritesPicturesAndSummary) {
   const std::string out = TempDir("ok");
   const int rc = RunPushCommand({"--seed", "3", "--difficulty", "easy", "--x", "14", "--y", "14",
                                  "--dir", "0", "--out", out});
-  ASSERT_TRUE(rc == 0 || rc == 3) << rc;
+  // Seed 3, cell (14, 14), direction 0 is a known reachable push through the pile.
+  ASSERT_EQ(rc, 0);
   EXPECT_GT(std::filesystem::file_size(out + "/before.png"), 1000u);
   EXPECT_GT(std::filesystem::file_size(out + "/after.png"), 1000u);
   nlohmann::json j;
   std::ifstream(out + "/push.json") >> j;
   EXPECT_EQ(j["seed"], 3);
   EXPECT_EQ(j["accepted"], rc == 0);
+  EXPECT_EQ(j["accepted"], true);
+  EXPECT_EQ(j["reason"], "");
+  EXPECT_FALSE(j["moved_ids"].empty()) << j.dump();
+  EXPECT_NEAR(j["push_length_m"].get<double>(), 0.15, 1e-3);
 }
 
 TEST(PushCommandTest, RejectionAndUsageErrors) {

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "components/ur_driver/core/ur_driver_core.h"
+#include "simulation/render/camera_model.h"
+#include "simulation/robot/arm_model.h"
 #include "simulation/robot/push_planner.h"
 
 namespace mqa::sim_node {
@@ -79,6 +81,26 @@ TEST_F(SimCoreTest, DriverTrajectoryPushesTheObjectInFrontOfTheTool) {
   EXPECT_GT(after->X_WO.translation().x() - target->X_WO.translation().x(), 0.02);
   // The arm ends at home: out of the picture, the frame is of the objects only.
   for (const auto& o : m.after.truth.objects) EXPECT_GE(o.id, 1);
+  const Eigen::VectorXd q_home = robot::MakeDefaultPushPlanner().q_home();
+  ASSERT_EQ(core.q().size(), q_home.size());
+  EXPECT_LT((core.q() - q_home).cwiseAbs().maxCoeff(), 1e-3) << core.q().transpose();
+  // No point of the arm's chain (base, every link origin, the tool tip, and the segments
+  // between them) projects into the camera image.
+  const robot::ArmModel arm = robot::ArmModel::FromUrdfFile(robot::DefaultUr5UrdfPath());
+  std::vector<Eigen::Isometry3d> X_BL;
+  arm.CalcBodyPoses(core.q(), &X_BL);
+  const Eigen::Isometry3d X_WB = robot::DefaultX_WB();
+  std::vector<Eigen::Vector3d> chain{X_WB.translation()};
+  for (const Eigen::Isometry3d& X : X_BL) chain.push_back(X_WB * X.translation());
+  chain.push_back(X_WB * arm.CalcToolPose(core.q()).translation());
+  const sim::CameraModel camera = sim::CameraModel::DefaultTopDown();
+  for (size_t i = 0; i + 1 < chain.size(); ++i) {
+    for (int k = 0; k <= 10; ++k) {
+      const Eigen::Vector3d p_W = chain[i] + (chain[i + 1] - chain[i]) * (k / 10.0);
+      EXPECT_FALSE(camera.WorldToPixel(p_W).has_value())
+          << "arm point " << p_W.transpose() << " (segment " << i << ") is in view";
+    }
+  }
 }
 
 TEST_F(SimCoreTest, BadTrajectoriesAreRejectedWithReasons) {
