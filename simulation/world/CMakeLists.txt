@@ -18,3 +18,5 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/simulation/robot/push_bench.h)
   target_compile_definitions(mqa_bench_sim_command PRIVATE MQA_HAVE_PUSH_BENCH=1)
 endif()
 mqa_cc_binary(NAME mqa-bench-sim SRCS bench_sim_main.cc DEPS mqa_bench_sim_command)
+mqa_cc_test(NAME bench_sim_command_test SRCS test/bench_sim_command_test.cc
+  DEPS mqa_bench_sim_command nlohmann_json::nlohmann_json)

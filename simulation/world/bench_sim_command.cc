@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -63,7 +64,9 @@ void Add(Series* s, const sim::ResetStats& r) {
 }
 
 int Usage() {
-  std::fprintf(stderr, "usage: mqa bench sim [--seeds N] [--json] [--quick]\n");
+  std::fprintf(stderr,
+               "usage: mqa bench sim [--seeds N] [--json] [--quick]\n"
+               "  --quick   2 seeds and 10 render frames per scene (default 8 seeds, 30 frames)\n");
   return 2;
 }
 
@@ -71,20 +74,33 @@ int Usage() {
 
 int RunBenchSimCommand(const std::vector<std::string>& args) {
   try {
-    int seeds = 8;
-    bool json = false;
+    // --quick: a smoke-sized run (kQuickSeeds seeds, fewer render frames) for a first look or
+    // a before/after check; --seeds N overrides its seed count.
+    constexpr int kFullSeeds = 8, kQuickSeeds = 2;
+    constexpr int kFullRenderFrames = 30, kQuickRenderFrames = 10;
+    std::optional<int> seeds_arg;
+    bool json = false, quick = false;
     for (size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "--json") {
         json = true;
       } else if (args[i] == "--quick") {
-        seeds = 8;
+        quick = true;
       } else if (args[i] == "--seeds" && i + 1 < args.size()) {
-        seeds = std::stoi(args[++i]);
-        if (seeds < 1) return Usage();
+        size_t used = 0;
+        int n = 0;
+        try {
+          n = std::stoi(args[++i], &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != args[i].size() || n < 1) return Usage();
+        seeds_arg = n;
       } else {
         return Usage();
       }
     }
+    const int seeds = seeds_arg.value_or(quick ? kQuickSeeds : kFullSeeds);
+    const int render_frames = quick ? kQuickRenderFrames : kFullRenderFrames;
     sim::World world;
     Series easy, hard, resettle;
     std::vector<double> render_median_ms, render_p90_ms;
@@ -92,7 +108,8 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
       Add(&easy, world.Reset(static_cast<uint64_t>(s), sim::Difficulty::kEasy));
       Add(&hard, world.Reset(static_cast<uint64_t>(s), sim::Difficulty::kHard));
 #ifdef MQA_HAVE_RENDER_BENCH
-      const sim::RenderBenchResult rb = sim::BenchRender(world.objects(), world.CalcPoses(), 30, 0);
+      const sim::RenderBenchResult rb =
+          sim::BenchRender(world.objects(), world.CalcPoses(), render_frames, 0);
       render_median_ms.push_back(rb.median_ms);
       render_p90_ms.push_back(rb.p90_ms);
 #endif
@@ -119,8 +136,8 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
                     "render     median %7.3f ms p90 %7.3f ms (RGB+depth+ids, hard scenes, "
-                    "median over scenes of per-scene figures, 30 frames each; target <= 2 ms: %s)",
-                    med, p90, med <= 2.0 ? "met" : "NOT met");
+                    "median over scenes of per-scene figures, %d frames each; target <= 2 ms: %s)",
+                    med, p90, render_frames, med <= 2.0 ? "met" : "NOT met");
       render_line = buf;
     }
 #ifdef MQA_HAVE_PUSH_BENCH
@@ -151,6 +168,8 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
     const double hard_median = hard.Median(hard.wall_s), easy_median = easy.Median(easy.wall_s);
     if (json) {
       nlohmann::json out{{"seeds", seeds},
+                         {"quick", quick},
+                         {"render_frames", render_frames},
                          {"cores", cores},
                          {"settle_easy", easy.Json()},
                          {"settle_hard", hard.Json()},
@@ -162,7 +181,8 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
                            {"settle_easy_median_le_0_5s", easy_median <= 0.5}}}};
       std::printf("%s\n", out.dump().c_str());
     } else {
-      std::printf("mqa bench sim: %d seeds, %u cores (wall time per scene)\n", seeds, cores);
+      std::printf("mqa bench sim: %d seeds%s, %u cores (wall time per scene)\n", seeds,
+                  quick ? " (--quick)" : "", cores);
       easy.Print("easy");
       hard.Print("hard");
       resettle.Print("re-settle");
