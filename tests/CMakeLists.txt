@@ -24,7 +24,7 @@ set_tests_properties(format_test PROPERTIES TIMEOUT 120
 
 mqa_cc_test(NAME sim_driver_system_test SRCS sim_driver_system_test.cc DEPS mqa_dds LABELS "dds;system"
   TIMEOUT 600)
-add_dependencies(sim_driver_system_test mqa-sim-node mqa-ur-driver-node)
+add_dependencies(sim_driver_system_test mqa-sim-node mqa-ur-driver-node mqa)
 
 add_test(NAME cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
 set_tests_properties(cli_test PROPERTIES TIMEOUT 300 LABELS dds

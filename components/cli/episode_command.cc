@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -111,9 +112,24 @@ int RunDdsPushCommand(const std::vector<std::string>& raw) {
         if (r.action_id() == action.action_id()) mailbox.Put(r);
       });
   dds::Publisher<mqa::msg::PushActionPubSubType> pub(participant, dds::topics::kPushAction);
-  if (!pub.WaitForSubscribers(1, timeout_s)) {
+  // Discovery both ways before the push: the driver's push reader (it gets the push) and its
+  // result writer (the result is volatile: written before our reader matched, it would be
+  // lost and the caller told nothing). Many callers starting at once make discovery slow, so
+  // wait on the matches, within the same --timeout as the answer.
+  const auto start = std::chrono::steady_clock::now();
+  const auto left_s = [&] {
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::max(0.0, timeout_s - spent);
+  };
+  if (!pub.WaitForSubscribers(1, left_s())) {
     std::fprintf(stderr, "mqa push: no robot driver subscribes to %s within %.1f s\n",
                  std::string(dds::topics::kPushAction).c_str(), timeout_s);
+    return 3;
+  }
+  if (!sub.WaitForPublishers(1, left_s())) {
+    std::fprintf(stderr, "mqa push: no robot driver publishes %s within %.1f s\n",
+                 std::string(dds::topics::kActionResult).c_str(), timeout_s);
     return 3;
   }
   pub.Publish(action);
