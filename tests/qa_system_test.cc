@@ -18,11 +18,9 @@
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
 #include "mqa/msg/AnswerPubSubTypes.h"
-#include "mqa/msg/EpisodeControlPubSubTypes.h"
-#include "mqa/msg/GroundTruthPubSubTypes.h"
 #include "mqa/msg/QuestionPubSubTypes.h"
 #include "mqa/msg/SceneGraphPubSubTypes.h"
-#include "mqa/msg/SimStatusPubSubTypes.h"
+#include "tests/cell_client.h"
 #include "tests/system_test_helpers.h"
 
 namespace mqa {
@@ -53,25 +51,16 @@ TEST(QaSystemTest, AnswersQuestionsOverDdsAgainstTheTruth) {
   const std::string store_config = (data / "graph_store.yaml").string();
   std::ofstream(store_config) << "graph_store:\n  data_dir: " << data.string() << "\n";
 
-  dds::Participant p(dds::ParticipantOptions::Named("asker"));
-  Latest<mqa::msg::SimStatus> statuses;
-  Latest<mqa::msg::GroundTruth> truths;
+  systest::CellClient cell("asker");
   Latest<mqa::msg::Answer> answers;
   Latest<mqa::msg::SceneGraph> graphs;
-  dds::Subscriber<mqa::msg::SimStatusPubSubType> status_sub(
-      p, dds::topics::kSimStatus,
-      [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) { statuses.Set(s); });
-  dds::Subscriber<mqa::msg::GroundTruthPubSubType> truth_sub(
-      p, dds::topics::kGroundTruthObjects,
-      [&](const mqa::msg::GroundTruth& g, const dds::ReceiveInfo&) { truths.Set(g); });
   dds::Subscriber<mqa::msg::AnswerPubSubType> answer_sub(
-      p, dds::topics::kAnswer,
+      cell.participant, dds::topics::kAnswer,
       [&](const mqa::msg::Answer& a, const dds::ReceiveInfo&) { answers.Set(a); });
   dds::Subscriber<mqa::msg::SceneGraphPubSubType> graph_sub(
-      p, dds::topics::kSceneGraph,
+      cell.participant, dds::topics::kSceneGraph,
       [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) { graphs.Set(g); });
-  dds::Publisher<mqa::msg::EpisodeControlPubSubType> control(p, dds::topics::kEpisodeControl);
-  dds::Publisher<mqa::msg::QuestionPubSubType> ask(p, dds::topics::kQuestion);
+  dds::Publisher<mqa::msg::QuestionPubSubType> ask(cell.participant, dds::topics::kQuestion);
 
   Process sim("mqa-sim-node", {"--config", Source("deploy/sim.yaml")});
   Process driver("mqa-ur-driver-node", {"--config", Source("deploy/ur_driver.yaml")});
@@ -79,18 +68,11 @@ TEST(QaSystemTest, AnswersQuestionsOverDdsAgainstTheTruth) {
   Process store("mqa-graph-store-node", {"--config", store_config});
   Process planner("mqa-planner-node", {"--config", Source("deploy/planner.yaml")});
   Process qa("mqa-qa-node", {"--config", Source("deploy/qa.yaml")});
-  ASSERT_TRUE(control.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(cell.control.WaitForSubscribers(1, 60.0));
   ASSERT_TRUE(ask.WaitForSubscribers(1, 60.0));
 
   // A seeded easy scene; its first frame's truth is what the answers are checked against.
-  mqa::msg::EpisodeControl reset;
-  reset.episode_id("e2e");
-  reset.command(mqa::msg::EPISODE_RESET);
-  reset.seed(3);
-  reset.difficulty(mqa::msg::DIFFICULTY_EASY);
-  control.Publish(reset);
-  auto truth = truths.WaitFor(
-      [](const mqa::msg::GroundTruth& g) { return g.episode_id() == "e2e" && g.step() == 0; }, 120);
+  auto truth = cell.Reset("e2e", 3, mqa::msg::DIFFICULTY_EASY);
   ASSERT_TRUE(truth.has_value());
   auto graph0 = graphs.WaitFor(
       [](const mqa::msg::SceneGraph& g) { return g.episode_id() == "e2e" && g.step() == 0; }, 60);

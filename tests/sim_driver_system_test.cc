@@ -29,6 +29,7 @@
 #include "mqa/msg/PushActionPubSubTypes.h"
 #include "mqa/msg/SimStatusPubSubTypes.h"
 #include "sensor_msgs/msg/ImagePubSubTypes.h"
+#include "tests/cell_client.h"
 #include "tests/system_test_helpers.h"
 
 namespace mqa {
@@ -279,53 +280,26 @@ TEST(SimDriverSystemTest, APushInFlightWhenTheSimDiesIsRejectedNamingTheSim) {
   setenv("MQA_DOMAIN_ID", "161", 1);
   const std::string driver_config = WriteTempFile(
       "driver_sim_dies.yaml", "driver:\n  sim_timeout_s: 3600\n  sim_health_timeout_s: 3\n");
-  dds::Participant p(dds::ParticipantOptions::Named("planner-stand-in"));
-  Latest<mqa::msg::SimStatus> statuses;
-  Latest<mqa::msg::GroundTruth> truths;
-  Latest<mqa::msg::ActionResult> results;
-  dds::Subscriber<mqa::msg::SimStatusPubSubType> status_sub(
-      p, dds::topics::kSimStatus,
-      [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) { statuses.Set(s); });
-  dds::Subscriber<mqa::msg::GroundTruthPubSubType> truth_sub(
-      p, dds::topics::kGroundTruthObjects,
-      [&](const mqa::msg::GroundTruth& g, const dds::ReceiveInfo&) { truths.Set(g); });
-  dds::Subscriber<mqa::msg::ActionResultPubSubType> result_sub(
-      p, dds::topics::kActionResult,
-      [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) { results.Set(r); });
-  dds::Publisher<mqa::msg::EpisodeControlPubSubType> control(p, dds::topics::kEpisodeControl);
-  dds::Publisher<mqa::msg::PushActionPubSubType> push(p, dds::topics::kPushAction);
-
+  systest::CellClient cell("planner-stand-in");
   Process sim("mqa-sim-node");
   Process driver("mqa-ur-driver-node", {"--config", driver_config});
-  ASSERT_TRUE(control.WaitForSubscribers(1, 60.0));
-  ASSERT_TRUE(push.WaitForSubscribers(1, 60.0));
-  ASSERT_TRUE(result_sub.WaitForPublishers(1, 60.0));
-  mqa::msg::EpisodeControl reset;
-  reset.episode_id("ep-dies");
-  reset.command(mqa::msg::EPISODE_RESET);
-  reset.seed(5);
-  reset.difficulty(mqa::msg::DIFFICULTY_EASY);
-  control.Publish(reset);
-  ASSERT_TRUE(statuses.WaitFor(
-      [](const mqa::msg::SimStatus& s) {
-        return s.episode_id() == "ep-dies" && s.state() == mqa::msg::SIM_SETTLED;
-      },
-      120));
-  auto truth = truths.WaitFor(
-      [](const mqa::msg::GroundTruth& g) { return g.episode_id() == "ep-dies"; }, 30);
+  ASSERT_TRUE(cell.control.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(cell.push.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(cell.WaitForResultWriter(60.0));
+  auto truth = cell.Reset("ep-dies", 5, mqa::msg::DIFFICULTY_EASY);
   ASSERT_TRUE(truth.has_value());
   mqa::msg::PushAction a = PushThroughAVisibleObject(*truth);
   a.action_id(41);
-  push.Publish(a);
+  cell.push.Publish(a);
   // The driver accepted it and the sim is executing it: kill the sim now.
-  ASSERT_TRUE(statuses.WaitFor(
+  ASSERT_TRUE(cell.statuses.WaitFor(
       [](const mqa::msg::SimStatus& s) {
         return s.action_id() == 41 && s.state() == mqa::msg::SIM_BUSY;
       },
       60));
   EXPECT_EQ(sim.Stop(SIGKILL), 128 + SIGKILL);
-  auto r =
-      results.WaitFor([](const mqa::msg::ActionResult& x) { return x.action_id() == 41; }, 120);
+  auto r = cell.results.WaitFor([](const mqa::msg::ActionResult& x) { return x.action_id() == 41; },
+                                120);
   ASSERT_TRUE(r.has_value()) << "no answer for the push in flight";
   EXPECT_FALSE(r->accepted());
   EXPECT_EQ(r->reject_code(), mqa::msg::REJECT_EXECUTION_FAILED) << r->reason();
@@ -453,34 +427,12 @@ TEST(SimDriverSystemTest, TheSimRefusesBadConfigsNamingFileLineAndKey) {
 // Run it with --gtest_also_run_disabled_tests.
 TEST(SimDriverSystemTest, DISABLED_TwentyConcurrentMqaPushCallersAllGetAnAnswer) {
   setenv("MQA_DOMAIN_ID", "164", 1);
-  dds::Participant p(dds::ParticipantOptions::Named("planner-stand-in"));
-  Latest<mqa::msg::SimStatus> statuses;
-  Latest<mqa::msg::GroundTruth> truths;
-  dds::Subscriber<mqa::msg::SimStatusPubSubType> status_sub(
-      p, dds::topics::kSimStatus,
-      [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) { statuses.Set(s); });
-  dds::Subscriber<mqa::msg::GroundTruthPubSubType> truth_sub(
-      p, dds::topics::kGroundTruthObjects,
-      [&](const mqa::msg::GroundTruth& g, const dds::ReceiveInfo&) { truths.Set(g); });
-  dds::Publisher<mqa::msg::EpisodeControlPubSubType> control(p, dds::topics::kEpisodeControl);
-  dds::Publisher<mqa::msg::PushActionPubSubType> push(p, dds::topics::kPushAction);
+  systest::CellClient client("planner-stand-in");
   Process sim("mqa-sim-node");
   Process driver("mqa-ur-driver-node");
-  ASSERT_TRUE(control.WaitForSubscribers(1, 60.0));
-  ASSERT_TRUE(push.WaitForSubscribers(1, 60.0));
-  mqa::msg::EpisodeControl reset;
-  reset.episode_id("ep-many");
-  reset.command(mqa::msg::EPISODE_RESET);
-  reset.seed(5);
-  reset.difficulty(mqa::msg::DIFFICULTY_EASY);
-  control.Publish(reset);
-  ASSERT_TRUE(statuses.WaitFor(
-      [](const mqa::msg::SimStatus& s) {
-        return s.episode_id() == "ep-many" && s.state() == mqa::msg::SIM_SETTLED;
-      },
-      120));
-  auto truth = truths.WaitFor(
-      [](const mqa::msg::GroundTruth& g) { return g.episode_id() == "ep-many"; }, 30);
+  ASSERT_TRUE(client.control.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(client.push.WaitForSubscribers(1, 60.0));
+  auto truth = client.Reset("ep-many", 5, mqa::msg::DIFFICULTY_EASY);
   ASSERT_TRUE(truth.has_value());
   const mqa::msg::PushAction cell = PushThroughAVisibleObject(*truth);
   const std::string command = Bin("mqa") + " push --episode ep-many --timeout 240 " +
