@@ -5,4 +5,3 @@ perception:
   backend: ground-truth       # ground-truth: from the sim's truth topic | learned: the trained model
   model: models/perception.pt # learned: the weights (relative paths are under deploy/); not shipped yet
   max_pending_frames: 4       # observations / truths waiting for their partner (1..64)
-  first_publish_wait_s: 2.0   # before the first detections, wait this long (from start) for a reader

@@ -23,7 +23,6 @@ PerceptionNodeOptions PerceptionNodeOptions::Load(ConfigReader& config, const Co
   o.model_path = model.empty() || model.front() == '/' ? model : DeployPath(model);
   o.max_pending_frames =
       static_cast<int>(p.GetInt("max_pending_frames", o.max_pending_frames, 1, 64));
-  o.first_publish_wait_s = p.GetDouble("first_publish_wait_s", o.first_publish_wait_s, 0.0, 60.0);
   p.Finish();
   return o;
 }
@@ -130,8 +129,7 @@ PerceptionNode::PerceptionNode(PerceptionNodeOptions options)
       options_(std::move(options)),
       detector_(MakeDetector(options_.backend, {options_.model_path})),
       detections_pub_(participant(), dds::topics::kDetections),
-      joiner_(static_cast<size_t>(options_.max_pending_frames), detector_->needs_truth()),
-      start_(std::chrono::steady_clock::now()) {
+      joiner_(static_cast<size_t>(options_.max_pending_frames), detector_->needs_truth()) {
   // Subscriptions last: their transient-local history may arrive at once.
   observation_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ObservationPubSubType>>(
       participant(), dds::topics::kObservation,
@@ -189,14 +187,7 @@ void PerceptionNode::Process(const JoinedFrame& joined) {
     wire.header().stamp().sec(static_cast<int32_t>(joined.frame.stamp_ns / 1000000000));
     wire.header().stamp().nanosec(static_cast<uint32_t>(joined.frame.stamp_ns % 1000000000));
     wire.header().frame_id(joined.frame.frame_id);
-    // First publication: give readers that were already up a moment to match.
-    if (!published_) {
-      const double waited_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      detections_pub_.WaitForSubscribers(1,
-                                         std::max(0.0, options_.first_publish_wait_s - waited_s));
-      published_ = true;
-    }
+    // Latest-state QoS: a reader that matches later still gets these detections.
     detections_pub_.Publish(wire);
     health().CountOut();
   } catch (const std::exception& e) {

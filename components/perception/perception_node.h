@@ -41,13 +41,9 @@ struct PerceptionNodeOptions {
   std::string backend = "ground-truth";  // a name of DetectorBackendNames()
   std::string model_path;                // learned backends: the weights file
   int max_pending_frames = 4;            // per input, waiting for its partner
-  // Before its first publication the node waits up to this long (from start-up)
-  // for a reader of rt/mqa/detections, so that consumers already running get
-  // the detections of the transient-local frame a late-started node finds.
-  double first_publish_wait_s = 2.0;
 
   // deploy/perception.yaml: `dds:` and `perception:` (backend, model,
-  // max_pending_frames, first_publish_wait_s). A relative `model` is under deploy/ (DeployPath).
+  // max_pending_frames). A relative `model` is under deploy/ (DeployPath).
   static PerceptionNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
 };
 
@@ -73,8 +69,6 @@ class PerceptionNode : public Node {
   dds::Publisher<mqa::msg::DetectionsPubSubType> detections_pub_;
   std::mutex mutex_;  // guards joiner_
   FrameJoiner joiner_;
-  const std::chrono::steady_clock::time_point start_;
-  bool published_ = false;  // worker thread only
   WorkQueue work_;
   std::unique_ptr<dds::Subscriber<mqa::msg::ObservationPubSubType>> observation_sub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::GroundTruthPubSubType>> truth_sub_;

@@ -331,8 +331,8 @@ TEST(PerceptionNodeTest, ConfigIsValidated) {
   EXPECT_THAT(error_of("perception:\n  backnd: learned\n"), HasSubstr("perception.backnd"));
   EXPECT_THAT(error_of("perception:\n  max_pending_frames: 0\n"),
               HasSubstr("perception.max_pending_frames"));
-  EXPECT_THAT(error_of("perception:\n  first_publish_wait_s: -1\n"),
-              HasSubstr("perception.first_publish_wait_s"));
+  EXPECT_THAT(error_of("perception:\n  first_publish_wait_s: 2\n"),
+              HasSubstr("perception.first_publish_wait_s"));  // removed: unknown key
 }
 
 // ---- conversions (no DDS) ----
