@@ -33,6 +33,8 @@ expect unknown-option 2 "unknown option '--colour'" -- "$mqa" graph --colour
 expect no-graph 3 "no scene graph" -- "$mqa" graph --timeout 0.5
 expect no-driver 3 "no robot driver" -- "$mqa" push 1 2 3 --timeout 0.5
 expect bad-push-args 2 "GX: expected an integer" -- "$mqa" push one 2 3
+expect push-out-of-range 2 "GX: 4294967306 is out of range" -- "$mqa" push 4294967306 14 2
+expect push-stop-extra 2 "--stop takes no cell" -- "$mqa" push --stop 1 2 3
 expect bad-difficulty 2 "expected easy or hard" -- "$mqa" reset --difficulty medium
 expect parse-ok 0 "SPATIAL_YESNO(pen,notebook)" -- "$mqa" parse "Is the notebook on top of a pen?"
 expect parse-json 0 '"type":"COUNT"' -- "$mqa" parse "count the mice" --json

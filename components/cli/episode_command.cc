@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -39,6 +40,10 @@ int64_t ParseIntArg(const std::string& text, const char* name) {
   }
   if (used != text.size()) {
     throw std::invalid_argument(std::string(name) + ": expected an integer, got '" + text + "'");
+  }
+  // The wire field is int32: a larger value would wrap into another cell.
+  if (v < INT32_MIN || v > INT32_MAX) {
+    throw std::invalid_argument(std::string(name) + ": " + text + " is out of range");
   }
   return v;
 }
@@ -91,6 +96,10 @@ int RunDdsPushCommand(const std::vector<std::string>& raw) {
   action.episode_id(args.Get("--episode", ""));
   action.step(static_cast<uint32_t>(args.GetInt("--step", 1, 0, 1000000)));
   if (args.Has("--stop")) {
+    if (!args.positional().empty()) {
+      throw std::invalid_argument("--stop takes no cell or direction (got '" +
+                                  args.positional()[0] + "')");
+    }
     action.stop(true);
   } else {
     if (args.positional().size() != 3) {
