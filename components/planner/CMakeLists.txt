@@ -7,3 +7,5 @@ mqa_cc_test(NAME graph_planner_test SRCS core/test/graph_planner_test.cc DEPS mq
 mqa_cc_library(NAME mqa_planner_node SRCS planner_node.cc HDRS planner_node.h
   DEPS mqa_graph_planner mqa_node mqa_component_main mqa_scene_graph_wire)
 mqa_cc_binary(NAME mqa-planner-node SRCS main.cc DEPS mqa_planner_node)
+mqa_cc_test(NAME planner_node_test SRCS test/planner_node_test.cc
+  DEPS mqa_planner_node mqa_scene_graph_wire LABELS dds)

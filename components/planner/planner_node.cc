@@ -143,6 +143,9 @@ void PlannerNode::WorkerLoop() {
     }
     const std::string planner =
         request.wire.planner().empty() ? options_.default_planner : request.wire.planner();
+    // Statuses are volatile: give the asker's reader a moment to match before the first one
+    // (a fast answer, e.g. max_steps 0, could otherwise go out before discovery finished).
+    status_pub_.WaitForSubscribers(1, 2.0);
     Outcome outcome;
     try {
       outcome = Explore(request.wire, planner);

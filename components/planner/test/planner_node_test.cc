@@ -1,0 +1,207 @@
+// The planner node over DDS against a scripted driver and graph store: it pushes the
+// occluder of a hidden target and ends DONE when the next graph shows the target; with
+// max_steps 0 it ends DONE at once; a bad program and a silent driver end FAILED with the
+// reason (a required component is given health_timeout_s from start-up to be heard). Its own
+// DDS domain.
+
+#include "components/planner/planner_node.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "components/common/dds/scene_graph_wire.h"
+
+namespace mqa::planner {
+namespace {
+
+// A key mostly under a book; `seen` makes the key visible.
+graph::SceneGraph KeyUnderBook(const std::string& episode, int step, bool key_seen) {
+  graph::SceneGraph g;
+  g.episode_id = episode;
+  g.step = step;
+  graph::Node key;
+  key.id = 1;
+  key.category = "key";
+  key.bbox = {100, 100, 20, 10};
+  key.visible_fraction = key.max_visible_fraction = key_seen ? 0.9 : 0.2;
+  key.seen = key_seen;
+  key.visible_now = true;
+  graph::Node book = key;
+  book.id = 2;
+  book.category = "book";
+  book.bbox = {90, 90, 50, 40};
+  book.visible_fraction = book.max_visible_fraction = 1.0;
+  book.seen = true;
+  g.nodes = {key, book};
+  if (!key_seen) {
+    g.edges.push_back({2, 1, graph::Relation::kAbove, step, graph::EdgeSource::kObservedNow});
+    g.edges.push_back({1, 2, graph::Relation::kBelow, step, graph::EdgeSource::kObservedNow});
+  }
+  return g;
+}
+
+// Scripted peers on the planner's topics.
+class Harness {
+ public:
+  explicit Harness(bool driver_alive)
+      : driver_alive_(driver_alive),
+        participant_(dds::ParticipantOptions::Named("planner-test")),
+        request_pub_(participant_, dds::topics::kExplorationRequest),
+        graph_pub_(participant_, dds::topics::kSceneGraph),
+        result_pub_(participant_, dds::topics::kActionResult),
+        health_pub_(participant_, dds::topics::kHealth),
+        status_sub_(participant_, dds::topics::kExplorationStatus,
+                    [this](const mqa::msg::ExplorationStatus& s, const dds::ReceiveInfo&) {
+                      std::lock_guard<std::mutex> lock(mutex_);
+                      statuses_.push_back(s);
+                      cv_.notify_all();
+                    }),
+        push_sub_(participant_, dds::topics::kPushAction,
+                  [this](const mqa::msg::PushAction& a, const dds::ReceiveInfo&) {
+                    // The driver accepts; the graph store then shows the key uncovered.
+                    // A dead driver answers nothing.
+                    ++pushes_;
+                    if (!driver_alive_) return;
+                    mqa::msg::ActionResult r;
+                    r.episode_id(a.episode_id());
+                    r.step(a.step());
+                    r.action_id(a.action_id());
+                    r.accepted(true);
+                    result_pub_.Publish(r);
+                    graph_pub_.Publish(dds::ToWire(
+                        KeyUnderBook(a.episode_id(), static_cast<int>(a.step()), true)));
+                  }) {
+    if (driver_alive) {
+      heartbeat_ = std::thread([this] {
+        while (!stop_) {
+          mqa::msg::ComponentHealth h;
+          h.component_name("ur_driver");
+          h.state(mqa::msg::HEALTH_OK);
+          health_pub_.Publish(h);
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+      });
+    }
+  }
+  ~Harness() {
+    stop_ = true;
+    if (heartbeat_.joinable()) heartbeat_.join();
+  }
+
+  void Start(PlannerNode*) {
+    EXPECT_TRUE(request_pub_.WaitForSubscribers(1, 30));
+    EXPECT_TRUE(graph_pub_.WaitForSubscribers(1, 30));
+    EXPECT_TRUE(status_sub_.WaitForPublishers(1, 30));
+    EXPECT_TRUE(push_sub_.WaitForPublishers(1, 30));
+    graph_pub_.Publish(dds::ToWire(KeyUnderBook("ep", 0, false)));
+  }
+  void Request(const std::string& question_id, const std::string& type, uint32_t max_steps) {
+    mqa::msg::ExplorationRequest r;
+    r.episode_id("ep");
+    r.question_id(question_id);
+    r.program_type(type);
+    r.arg_a("key");
+    r.max_steps(max_steps);
+    request_pub_.Publish(r);
+  }
+  // The final (DONE or FAILED) status of a question.
+  std::optional<mqa::msg::ExplorationStatus> Final(const std::string& question_id) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    std::optional<mqa::msg::ExplorationStatus> found;
+    cv_.wait_for(lock, std::chrono::seconds(60), [&] {
+      for (const auto& s : statuses_) {
+        if (s.question_id() == question_id && (s.state() == mqa::msg::EXPLORATION_DONE ||
+                                               s.state() == mqa::msg::EXPLORATION_FAILED)) {
+          found = s;
+          return true;
+        }
+      }
+      return false;
+    });
+    return found;
+  }
+  int pushes() const { return pushes_; }
+
+ private:
+  const bool driver_alive_;
+  dds::Participant participant_;
+  dds::Publisher<mqa::msg::ExplorationRequestPubSubType> request_pub_;
+  dds::Publisher<mqa::msg::SceneGraphPubSubType> graph_pub_;
+  dds::Publisher<mqa::msg::ActionResultPubSubType> result_pub_;
+  dds::Publisher<mqa::msg::ComponentHealthPubSubType> health_pub_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<mqa::msg::ExplorationStatus> statuses_;
+  std::atomic<int> pushes_{0};
+  std::atomic<bool> stop_{false};
+  std::thread heartbeat_;
+  dds::Subscriber<mqa::msg::ExplorationStatusPubSubType> status_sub_;
+  dds::Subscriber<mqa::msg::PushActionPubSubType> push_sub_;
+};
+
+PlannerNodeOptions Options() {
+  PlannerNodeOptions o;
+  o.node.component_name = "planner";
+  o.graph_timeout_s = 20;
+  o.result_timeout_s = 20;
+  o.health_timeout_s = 1.0;
+  return o;
+}
+
+TEST(PlannerNodeTest, PushesTheOccluderAndEndsDoneWhenTheTargetShows) {
+  setenv("MQA_DOMAIN_ID", "171", 1);
+  Harness harness(/*driver_alive=*/true);
+  PlannerNode node(Options());
+  harness.Start(&node);
+  harness.Request("q-zero", "EXIST", 0);
+  auto zero = harness.Final("q-zero");
+  ASSERT_TRUE(zero.has_value());
+  EXPECT_EQ(zero->state(), mqa::msg::EXPLORATION_DONE) << zero->reason();
+  EXPECT_EQ(zero->pushes_used(), 0u);
+  EXPECT_EQ(harness.pushes(), 0);
+
+  harness.Request("q-exist", "EXIST", 3);
+  auto done = harness.Final("q-exist");
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(done->state(), mqa::msg::EXPLORATION_DONE) << done->reason();
+  EXPECT_EQ(done->pushes_used(), 1u);
+  EXPECT_EQ(done->step(), 1u);
+  EXPECT_EQ(harness.pushes(), 1);
+  EXPECT_NE(done->reason().find("seen"), std::string::npos) << done->reason();
+
+  harness.Request("q-bad", "EXISTS", 3);
+  auto bad = harness.Final("q-bad");
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(bad->state(), mqa::msg::EXPLORATION_FAILED);
+  EXPECT_NE(bad->reason().find("bad program"), std::string::npos) << bad->reason();
+}
+
+TEST(PlannerNodeTest, ASilentDriverEndsTheExplorationFailedNamingIt) {
+  setenv("MQA_DOMAIN_ID", "172", 1);
+  Harness harness(/*driver_alive=*/false);
+  PlannerNode node(Options());
+  harness.Start(&node);
+  harness.Request("q-nodriver", "EXIST", 3);
+  auto failed = harness.Final("q-nodriver");
+  ASSERT_TRUE(failed.has_value());
+  EXPECT_EQ(failed->state(), mqa::msg::EXPLORATION_FAILED);
+  // Before the push ("is not running") or while it waits for the result ("disappeared"),
+  // depending on whether the start-up grace of health_timeout_s had passed.
+  EXPECT_NE(failed->reason().find("ur_driver"), std::string::npos) << failed->reason();
+  EXPECT_LE(harness.pushes(), 1);
+}
+
+TEST(PlannerNodeTest, UnknownPlannerIsRefusedAtLoad) {
+  ConfigReader config = ConfigReader::Parse("planner:\n  default: gru\n", "test.yaml");
+  EXPECT_THROW(PlannerNodeOptions::Load(config, ComponentArgs{}), std::exception);
+}
+
+}  // namespace
+}  // namespace mqa::planner
