@@ -62,3 +62,15 @@ function(mqa_simbody_sources)
   set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     PROPERTIES COMPILE_OPTIONS "-std=c++17")
 endfunction()
+
+# --- libtorch (Debian libtorch-dev 1.13, CPU only) ------------------------------
+# The learned models (perception's segmenter, the planner's sequence learner).
+# torch/torch.h costs ~20 s and ~1.3 GB per translation unit: link `mqa::torch`
+# only from the few source files that hold a model, never from a header that
+# other libraries include. Every binary sets its thread count explicitly
+# (torch::set_num_threads) before running a model.
+find_package(Torch REQUIRED)
+add_library(mqa_torch INTERFACE)
+target_link_libraries(mqa_torch INTERFACE ${TORCH_LIBRARIES})
+target_include_directories(mqa_torch SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})
+add_library(mqa::torch ALIAS mqa_torch)
