@@ -2,6 +2,7 @@
 dds:
   health_period_s: 1.0
 perception:
-  backend: ground-truth       # ground-truth: from the sim's truth topic | learned: the trained model
-  model: models/perception.pt # learned: the weights (relative paths are under deploy/); not shipped yet
+  backend: ground-truth       # learned: the trained RGB-D segmenter (model below) | ground-truth: from the sim's truth topic
+  model: models/perception.pt # learned: the weights (relative paths are under deploy/)
+  threads: 1                  # learned: torch threads (1..64)
   max_pending_frames: 4       # observations / truths waiting for their partner (1..64)

@@ -23,6 +23,7 @@
 #include "components/cli/bench_graph_command.h"
 #include "components/cli/episode_command.h"
 #include "components/cli/eval_command.h"
+#include "components/cli/perception_commands.h"
 #include "components/cli/graph_command.h"
 #include "components/cli/parse_command.h"
 #include "components/cli/topic_command.h"
@@ -63,6 +64,10 @@ void Usage() {
       "  eval qa --data DIR ...            closed-loop QA evaluation (in one process)\n"
       "  eval graph --data DIR ...         scene-graph relations and alignment vs truth\n"
       "  eval all --easy D --hard D --out docs/results   every QA table (docs/results.md)\n"
+      "  train perception --data DIR --seed S --out MODEL   train the RGB-D segmenter\n"
+      "  eval perception --data DIR --model MODEL   the segmenter against the truth\n"
+      "  perceive --rgb FILE --depth FILE --out DIR   detections of one image pair\n"
+      "  bench perception [--model MODEL]  segmenter speed (1 and 2 threads)\n"
       "  watch --out DIR                   a picture per step while the system runs\n");
 }
 
@@ -81,6 +86,14 @@ int Dispatch(const std::vector<std::string>& args) {
   if (cmd == "topic") return mqa::cli::RunTopicCommand(rest);
   if (cmd == "ask") return mqa::cli::RunAskCommand(rest);
   if (cmd == "parse") return mqa::cli::RunParseCommand(rest);
+  if (cmd == "train" && sub == "perception") {
+    return mqa::cli::RunTrainPerceptionCommand(rest_after(2));
+  }
+  if (cmd == "eval" && sub == "perception") return mqa::cli::RunEvalPerceptionCommand(rest_after(2));
+  if (cmd == "perceive") return mqa::cli::RunPerceiveCommand(rest);
+  if (cmd == "bench" && sub == "perception") {
+    return mqa::cli::RunBenchPerceptionCommand(rest_after(2));
+  }
   if (cmd == "eval") return mqa::cli::RunEvalCommand(rest);
   if (cmd == "watch") return mqa::cli::RunWatchCommand(rest);
   if (cmd == "graph") return mqa::cli::RunGraphCommand(rest);

@@ -15,3 +15,7 @@ mqa_cc_test(NAME graph_eval_test SRCS test/graph_eval_test.cc DEPS mqa_graph_eva
 mqa_cc_library(NAME mqa_results_report SRCS results_report.cc HDRS results_report.h
   DEPS mqa_qa_eval PRIVATE_DEPS mqa::opencv nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME results_report_test SRCS test/results_report_test.cc DEPS mqa_results_report)
+# `mqa eval perception`: a detector against the exact truth of a dataset's frames.
+mqa_cc_library(NAME mqa_perception_eval SRCS perception_eval.cc HDRS perception_eval.h
+  PRIVATE_DEPS mqa_learned_detector mqa_segmenter mqa_frame_dataset mqa_instance_matching
+  mqa_detection_picture mqa_dataset_format mqa::opencv nlohmann_json::nlohmann_json)

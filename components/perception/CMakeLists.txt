@@ -1,5 +1,7 @@
 # Perception: core (detector interface and backends, pure C++), the DDS node and its main.
 add_subdirectory(core)
+add_subdirectory(learned)
+add_subdirectory(backends)
 mqa_cc_library(NAME mqa_perception_node SRCS perception_node.cc HDRS perception_node.h
   DEPS mqa_detector mqa_frame_joiner mqa_node mqa_work_queue mqa_component_main mqa_idl
   PRIVATE_DEPS mqa_detector_backends mqa_dds_conversions mqa_mask_rle mqa_deploy_path)

@@ -8,7 +8,7 @@
 #include "components/common/config/deploy_path.h"
 #include "components/common/dds/conversions.h"
 #include "components/common/scene_graph/mask_rle.h"
-#include "components/perception/core/backend_registry.h"
+#include "components/perception/backends/backend_registry.h"
 
 namespace mqa::perception {
 
@@ -23,6 +23,7 @@ PerceptionNodeOptions PerceptionNodeOptions::Load(ConfigReader& config, const Co
   o.model_path = model.empty() || model.front() == '/' ? model : DeployPath(model);
   o.max_pending_frames =
       static_cast<int>(p.GetInt("max_pending_frames", o.max_pending_frames, 1, 64));
+  o.threads = static_cast<int>(p.GetInt("threads", o.threads, 1, 64));
   p.Finish();
   return o;
 }
@@ -127,7 +128,7 @@ mqa::msg::Detections ToWire(const graph::FrameDetections& c, std::string_view ba
 PerceptionNode::PerceptionNode(PerceptionNodeOptions options)
     : Node(options.node),
       options_(std::move(options)),
-      detector_(MakeDetector(options_.backend, {options_.model_path})),
+      detector_(MakeDetector(options_.backend, {options_.model_path, options_.threads})),
       detections_pub_(participant(), dds::topics::kDetections),
       joiner_(static_cast<size_t>(options_.max_pending_frames), detector_->needs_truth()) {
   // Subscriptions last: their transient-local history may arrive at once.

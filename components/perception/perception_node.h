@@ -41,8 +41,9 @@ struct PerceptionNodeOptions {
   std::string backend = "ground-truth";  // a name of DetectorBackendNames()
   std::string model_path;                // learned backends: the weights file
   int max_pending_frames = 4;            // per input, waiting for its partner
+  int threads = 1;                       // learned backends: torch threads
 
-  // deploy/perception.yaml: `dds:` and `perception:` (backend, model,
+  // deploy/perception.yaml: `dds:` and `perception:` (backend, model, threads,
   // max_pending_frames). A relative `model` is under deploy/ (DeployPath).
   static PerceptionNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
 };

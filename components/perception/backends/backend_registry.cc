@@ -1,19 +1,18 @@
-#include "components/perception/core/backend_registry.h"
+#include "components/perception/backends/backend_registry.h"
 
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <utility>
 
 #include "components/perception/core/ground_truth_detector.h"
+#include "components/perception/learned/learned_detector.h"
 
 namespace mqa::perception {
 
 namespace {
 
-// The learned backend: checks its model file, then refuses because no loader is
-// built yet (issue 10, part 2). Both errors name the file.
+// The learned backend: the model file must exist and load; both errors name it.
 std::unique_ptr<Detector> MakeLearned(const DetectorOptions& options) {
   if (options.model_path.empty()) {
     throw std::runtime_error(
@@ -22,16 +21,15 @@ std::unique_ptr<Detector> MakeLearned(const DetectorOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(options.model_path, ec)) {
     throw std::runtime_error("perception.model: model file '" + options.model_path +
-                             "' not found (the learned backend needs trained weights; "
-                             "use backend: ground-truth until a model is shipped)");
+                             "' not found (train one with `mqa train perception`, or use "
+                             "backend: ground-truth)");
   }
-  if (!std::ifstream(options.model_path, std::ios::binary).good()) {
-    throw std::runtime_error("perception.model: cannot read model file '" + options.model_path +
-                             "'");
+  try {
+    SetModelThreads(options.threads);
+    return std::make_unique<LearnedDetector>(options.model_path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("perception.model: ") + e.what());
   }
-  throw std::runtime_error("perception.model: cannot load '" + options.model_path +
-                           "': this build has no learned-model loader yet "
-                           "(use backend: ground-truth)");
 }
 
 struct Registry {

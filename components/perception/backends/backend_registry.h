@@ -2,10 +2,9 @@
 // Detector backends by name, as chosen by `perception.backend` in
 // deploy/perception.yaml:
 //   ground-truth  GroundTruthDetector (needs the sim's truth topic)
-//   learned       the trained RGB-D instance segmenter; needs `perception.model`.
-//                 No model loader is built in this release: MakeDetector
-//                 refuses it at start-up with an error naming the model file
-//                 (missing, or present but not loadable by this build).
+//   learned       the trained RGB-D instance segmenter (learned/learned_detector.h);
+//                 needs `perception.model`: MakeDetector refuses a missing or
+//                 unloadable model at start-up with an error naming the file.
 // A new backend adds a row to the table in backend_registry.cc (or registers
 // itself with RegisterDetectorBackend) and implements Detector (detector.h).
 
@@ -22,6 +21,7 @@ inline constexpr std::string_view kLearnedBackend = "learned";
 
 struct DetectorOptions {
   std::string model_path;  // learned backends: the weights file (absolute or as given)
+  int threads = 1;         // learned backends: torch intra-op threads (set explicitly)
 };
 
 using DetectorFactory = std::function<std::unique_ptr<Detector>(const DetectorOptions&)>;

@@ -1,6 +1,7 @@
-// Backends by name: ground-truth builds, learned refuses naming its model file,
+// Backends by name: ground-truth builds, learned refuses a missing or corrupt model
+// naming the file,
 // unknown names list the known ones, a new backend can be registered.
-#include "components/perception/core/backend_registry.h"
+#include "components/perception/backends/backend_registry.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -45,11 +46,11 @@ TEST(BackendRegistryTest, LearnedWithMissingModelNamesTheFile) {
   EXPECT_THAT(ErrorOf("learned", {""}), HasSubstr("needs a model file"));
 }
 
-TEST(BackendRegistryTest, LearnedWithAFileStillRefusesNamingIt) {
+TEST(BackendRegistryTest, LearnedWithACorruptModelRefusesNamingIt) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "mqa_backend_registry_test.pt").string();
   std::ofstream(path) << "not a model";
-  EXPECT_THAT(ErrorOf("learned", {path}), HasSubstr("cannot load '" + path + "'"));
+  EXPECT_THAT(ErrorOf("learned", {path}), HasSubstr("cannot load model file '" + path + "'"));
   std::remove(path.c_str());
 }
 

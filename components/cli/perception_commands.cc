@@ -1,0 +1,329 @@
+#include "components/cli/perception_commands.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "components/common/config/deploy_path.h"
+#include "components/eval/perception_eval.h"
+#include "components/perception/core/detection_picture.h"
+#include "components/perception/core/instance_grouping.h"
+#include "components/perception/learned/frame_dataset.h"
+#include "components/perception/learned/learned_detector.h"
+#include "components/perception/learned/perception_trainer.h"
+#include "components/perception/learned/segmenter.h"
+
+namespace mqa::cli {
+
+namespace {
+
+using nlohmann::json;
+
+// CLI11 parse with our exit codes: 0 for --help, 2 for a usage error.
+int Parse(CLI::App& app, const std::vector<std::string>& args, bool& done) {
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    done = true;
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  done = false;
+  return 0;
+}
+
+std::vector<std::string> SplitDirs(const std::vector<std::string>& values) {
+  std::vector<std::string> dirs;
+  for (const std::string& v : values) {
+    size_t start = 0;
+    while (start <= v.size()) {
+      const size_t comma = v.find(',', start);
+      const std::string part = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (!part.empty()) dirs.push_back(part);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return dirs;
+}
+
+std::string DefaultModel() { return mqa::DeployPath("models/perception.pt"); }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
+  CLI::App app{"train the RGB-D instance segmenter on dataset frames", "mqa train perception"};
+  std::vector<std::string> data;
+  perception::PerceptionTrainOptions o;
+  int max_frames = 0;
+  bool no_resume = false;
+  app.add_option("--data", data, "dataset directories (comma-separated or repeated)")->required();
+  app.add_option("--seed", o.seed, "seed of the split, initialisation, order and augmentation")
+      ->required();
+  app.add_option("--out", o.out, "model file to write")->required();
+  app.add_option("--epochs", o.epochs, "epochs")->check(CLI::Range(1, 10000));
+  app.add_option("--minutes", o.max_minutes, "stop after the epoch that passes this budget (0: none)")
+      ->check(CLI::Range(0.0, 100000.0));
+  app.add_option("--threads", o.threads, "torch threads (results vary with it)")->check(CLI::Range(1, 64));
+  app.add_option("--batch", o.batch, "frames per batch")->check(CLI::Range(1, 256));
+  app.add_option("--lr", o.lr, "AdamW learning rate")->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--channels", o.base_channels, "base width of the network")->check(CLI::Range(2, 128));
+  app.add_option("--val-fraction", o.val_fraction, "share of scenes for validation")
+      ->check(CLI::Range(0.0, 0.9));
+  app.add_option("--max-frames", max_frames, "at most this many frames (0: all)")
+      ->check(CLI::Range(0, 10000000));
+  app.add_flag("--no-resume", no_resume, "ignore an existing checkpoint");
+  bool done = false;
+  const int rc = Parse(app, args, done);
+  if (done) return rc;
+  o.resume = !no_resume;
+  try {
+    const std::vector<std::string> dirs = SplitDirs(data);
+    std::cerr << "train perception: loading frames of " << dirs.size() << " dataset(s)\n";
+    perception::FrameDatasetOptions fo;
+    fo.max_frames = max_frames;
+    const std::vector<perception::LabelledFrame> frames = perception::LoadLabelledFrames(dirs, fo);
+    const perception::PerceptionTrainReport r = perception::TrainPerception(frames, o, std::cerr);
+    if (r.history.empty()) {
+      std::cerr << "train perception: nothing trained\n";
+      return 1;
+    }
+    const perception::EpochRecord& best = r.history.at(static_cast<size_t>(
+        std::max(0, r.best_epoch - (r.history.front().epoch))));
+    std::printf("model %s (best epoch %d: val recall %.3f precision %.3f); curve %s.curve.png\n",
+                o.out.c_str(), r.best_epoch + 1, best.val_recall, best.val_precision,
+                o.out.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "mqa train perception: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int RunEvalPerceptionCommand(const std::vector<std::string>& args) {
+  CLI::App app{"the learned detector against the truth of dataset frames", "mqa eval perception"};
+  std::vector<std::string> data;
+  eval::PerceptionEvalOptions o;
+  o.model = DefaultModel();
+  std::string json_path;
+  bool quiet = false;
+  app.add_option("--data", data, "test dataset directories (repeat or comma-separate)")->required();
+  app.add_option("--model", o.model, "model file (default deploy/models/perception.pt)");
+  app.add_option("--threads", o.threads, "torch threads")->check(CLI::Range(1, 64));
+  app.add_option("--limit", o.limit, "at most this many frames per dataset (0: all)")
+      ->check(CLI::Range(0, 10000000));
+  app.add_option("--out", o.out_dir, "write the confusion and overlay pictures here");
+  app.add_option("--overlays", o.overlays, "overlay pictures of the first N frames (with --out)")
+      ->check(CLI::Range(0, 100000));
+  app.add_option("--json", json_path, "write the figures as JSON to this file");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  bool done = false;
+  const int rc = Parse(app, args, done);
+  if (done) return rc;
+  o.progress = !quiet;
+  if (o.overlays == 0 && !o.out_dir.empty()) o.overlays = 12;
+  try {
+    std::vector<eval::PerceptionEvalReport> reports;
+    for (const std::string& dir : SplitDirs(data)) {
+      reports.push_back(eval::EvaluatePerception(dir, o));
+      std::printf("%s", eval::FormatPerceptionReport(reports.back()).c_str());
+    }
+    if (!json_path.empty()) {
+      std::ofstream(json_path) << eval::PerceptionReportJson(reports);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "mqa eval perception: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int RunPerceiveCommand(const std::vector<std::string>& args) {
+  CLI::App app{"detections of one RGB-D image pair (no DDS)", "mqa perceive"};
+  std::string rgb_path, depth_path, out_dir, model = DefaultModel();
+  double depth_scale = 0.001;
+  int threads = 1;
+  app.add_option("--rgb", rgb_path, "colour image (any format OpenCV reads)")->required();
+  app.add_option("--depth", depth_path,
+                 "depth image: 16-bit (millimetres, see --depth-scale; 0 = no return) or 32-bit "
+                 "float (metres)")
+      ->required();
+  app.add_option("--depth-scale", depth_scale, "metres per unit of a 16-bit depth image");
+  app.add_option("--model", model, "model file (default deploy/models/perception.pt)");
+  app.add_option("--threads", threads, "torch threads")->check(CLI::Range(1, 64));
+  app.add_option("--out", out_dir, "output directory (detections.json, overlay.png)")->required();
+  bool done = false;
+  const int rc = Parse(app, args, done);
+  if (done) return rc;
+  try {
+    perception::SetModelThreads(threads);
+    perception::LearnedDetector detector(model);
+    const cv::Mat bgr = cv::imread(rgb_path, cv::IMREAD_COLOR);
+    if (bgr.empty()) throw std::runtime_error("--rgb: cannot read '" + rgb_path + "'");
+    const cv::Mat depth_raw = cv::imread(depth_path, cv::IMREAD_UNCHANGED);
+    if (depth_raw.empty()) throw std::runtime_error("--depth: cannot read '" + depth_path + "'");
+    if (depth_raw.channels() != 1 || (depth_raw.depth() != CV_16U && depth_raw.depth() != CV_32F)) {
+      throw std::runtime_error("--depth: '" + depth_path +
+                               "' is not a one-channel 16-bit or 32-bit float image");
+    }
+    if (depth_raw.size() != bgr.size()) {
+      throw std::runtime_error("--depth: its size differs from the colour image's");
+    }
+    cv::Mat rgb, depth;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    if (depth_raw.depth() == CV_16U) depth_raw.convertTo(depth, CV_32F, depth_scale);
+    else depth = depth_raw;
+    perception::RgbdFrame frame;
+    frame.episode_id = "perceive";
+    frame.color_width = rgb.cols;
+    frame.color_height = rgb.rows;
+    frame.rgb.assign(rgb.datastart, rgb.dataend);
+    frame.depth.width = depth.cols;
+    frame.depth.height = depth.rows;
+    frame.depth.data.resize(depth.total());
+    for (size_t i = 0; i < frame.depth.data.size(); ++i) {
+      const float z = depth.ptr<float>()[i];
+      frame.depth.data[i] = z > 0 ? z : std::nanf("");
+    }
+    const graph::FrameDetections d = detector.Detect(frame);
+    std::filesystem::create_directories(out_dir);
+    json dets = json::array();
+    for (const graph::Detection& det : d.detections) {
+      // Masks as run-length pairs over the row-major image: [start, length, ...].
+      json runs = json::array();
+      const size_t n = det.mask.data.size();
+      for (size_t i = 0; i < n;) {
+        if (!det.mask.data[i]) {
+          ++i;
+          continue;
+        }
+        size_t j = i;
+        while (j < n && det.mask.data[j]) ++j;
+        runs.push_back(i);
+        runs.push_back(j - i);
+        i = j;
+      }
+      dets.push_back({{"id", det.id},
+                      {"category", det.category},
+                      {"score", det.score},
+                      {"bbox", {det.bbox.x, det.bbox.y, det.bbox.w, det.bbox.h}},
+                      {"visible_fraction", det.visible_fraction},
+                      {"p_W", {det.p_W.x, det.p_W.y, det.p_W.z}},
+                      {"mask_area", det.mask.Area()},
+                      {"mask_runs", runs}});
+    }
+    const json out = {{"width", d.width}, {"height", d.height}, {"model", model},
+                      {"mask_encoding", "row-major runs [start, length] of mask pixels"},
+                      {"detections", dets}};
+    std::ofstream(out_dir + "/detections.json") << out.dump(2) << "\n";
+    cv::imwrite(out_dir + "/overlay.png", perception::DrawDetections(rgb, d.detections));
+    std::printf("%zu detections: %s/detections.json, %s/overlay.png\n", d.detections.size(),
+                out_dir.c_str(), out_dir.c_str());
+    for (const graph::Detection& det : d.detections) {
+      std::printf("  %2d %-12s score %.2f visible %.2f box %.0f,%.0f %.0fx%.0f\n", det.id,
+                  det.category.c_str(), det.score, det.visible_fraction, det.bbox.x, det.bbox.y,
+                  det.bbox.w, det.bbox.h);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "mqa perceive: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
+  CLI::App app{"learned detector speed per frame (median) at 1 and 2 threads",
+               "mqa bench perception"};
+  std::string model = DefaultModel(), data;
+  int frames = 30;
+  bool quick = false;
+  app.add_option("--model", model, "model file (default deploy/models/perception.pt)");
+  app.add_option("--data", data, "take frames from this dataset (default: a synthetic frame)");
+  app.add_option("--frames", frames, "timed frames per thread count")->check(CLI::Range(1, 100000));
+  app.add_flag("--quick", quick, "5 frames");
+  bool done = false;
+  const int rc = Parse(app, args, done);
+  if (done) return rc;
+  if (quick) frames = 5;
+  try {
+    perception::LearnedDetector detector(model);
+    const perception::SegmenterInfo info = detector.model_info();
+    std::vector<perception::RgbdFrame> inputs;
+    if (!data.empty()) {
+      perception::FrameDatasetOptions fo;
+      fo.max_frames = 10;
+      for (const auto& f : perception::LoadLabelledFrames({data}, fo)) {
+        perception::RgbdFrame frame;
+        frame.color_width = f.rgb.cols;
+        frame.color_height = f.rgb.rows;
+        frame.rgb.assign(f.rgb.datastart, f.rgb.dataend);
+        frame.depth.width = f.depth.cols;
+        frame.depth.height = f.depth.rows;
+        frame.depth.data.assign(reinterpret_cast<const float*>(f.depth.datastart),
+                                reinterpret_cast<const float*>(f.depth.dataend));
+        inputs.push_back(std::move(frame));
+      }
+    }
+    if (inputs.empty()) {
+      perception::RgbdFrame frame;
+      frame.color_width = info.width;
+      frame.color_height = info.height;
+      frame.rgb.assign(static_cast<size_t>(info.width) * info.height * 3, 128);
+      frame.depth.width = info.width;
+      frame.depth.height = info.height;
+      frame.depth.data.assign(static_cast<size_t>(info.width) * info.height, 0.8f);
+      inputs.push_back(std::move(frame));
+    }
+    std::printf("bench perception: model %s (%lld parameters, %dx%d), %d frames per setting\n",
+                model.c_str(), static_cast<long long>(info.parameters), info.width, info.height,
+                frames);
+    json out = json::array();
+    for (int threads : {1, 2}) {
+      perception::SetModelThreads(threads);
+      auto seg = perception::Segmenter::Load(model);
+      perception::SegmenterMaps maps;
+      std::vector<double> net_ms, group_ms, detect_ms;
+      for (int k = 0; k < 3; ++k) detector.Detect(inputs[k % inputs.size()]);  // warm-up
+      for (int k = 0; k < frames; ++k) {
+        const perception::RgbdFrame& f = inputs[k % inputs.size()];
+        const auto t0 = std::chrono::steady_clock::now();
+        seg->Run(f.rgb.data(), f.depth.data.data(), maps);
+        const auto t1 = std::chrono::steady_clock::now();
+        perception::GroupInstances(maps);
+        const auto t2 = std::chrono::steady_clock::now();
+        detector.Detect(f);
+        const auto t3 = std::chrono::steady_clock::now();
+        net_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        group_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+        detect_ms.push_back(std::chrono::duration<double, std::milli>(t3 - t2).count());
+      }
+      std::printf("  threads %d: network %.1f ms  grouping %.2f ms  Detect() %.1f ms (medians)\n",
+                  threads, Median(net_ms), Median(group_ms), Median(detect_ms));
+      out.push_back({{"threads", threads},
+                     {"network_ms_median", Median(net_ms)},
+                     {"grouping_ms_median", Median(group_ms)},
+                     {"detect_ms_median", Median(detect_ms)}});
+    }
+    std::printf("%s\n", out.dump().c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "mqa bench perception: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace mqa::cli

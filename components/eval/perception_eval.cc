@@ -1,0 +1,242 @@
+#include "components/eval/perception_eval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "components/perception/core/detection_picture.h"
+#include "components/perception/core/instance_matching.h"
+#include "components/perception/learned/frame_dataset.h"
+#include "components/perception/learned/learned_detector.h"
+#include "components/perception/learned/segmenter.h"
+#include "simulation/dataset/dataset_format.h"
+
+namespace mqa::eval {
+
+namespace {
+
+using nlohmann::json;
+constexpr double kSeen = 0.5;
+
+double Ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
+
+perception::RgbdFrame ToFrame(const perception::LabelledFrame& f) {
+  perception::RgbdFrame frame;
+  frame.episode_id = f.episode_id;
+  frame.step = f.step;
+  frame.color_width = f.rgb.cols;
+  frame.color_height = f.rgb.rows;
+  frame.rgb.assign(f.rgb.datastart, f.rgb.dataend);
+  frame.depth.width = f.depth.cols;
+  frame.depth.height = f.depth.rows;
+  frame.depth.data.resize(f.depth.total());
+  const float* d = f.depth.ptr<float>();
+  for (size_t i = 0; i < frame.depth.data.size(); ++i) {
+    frame.depth.data[i] = d[i] > 0 ? d[i] : std::nanf("");
+  }
+  return frame;
+}
+
+void WriteConfusion(const PerceptionEvalReport& r, const std::string& path) {
+  const int n = static_cast<int>(r.categories.size());
+  const int cell = 28, left = 110, top = 110;
+  cv::Mat img(top + n * cell + 10, left + n * cell + 10, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int t = 0; t < n; ++t) {
+    int row = 0;
+    for (int p = 0; p < n; ++p) row += r.confusion[t][p];
+    for (int p = 0; p < n; ++p) {
+      const double share = Ratio(r.confusion[t][p], row);
+      const int shade = static_cast<int>(255 * (1 - share));
+      const cv::Rect box(left + p * cell, top + t * cell, cell - 1, cell - 1);
+      cv::rectangle(img, box, cv::Scalar(255, shade, shade), cv::FILLED);
+      if (r.confusion[t][p] > 0) {
+        cv::putText(img, std::to_string(r.confusion[t][p]), {box.x + 2, box.y + 17},
+                    cv::FONT_HERSHEY_SIMPLEX, 0.33, share > 0.5 ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0), 1,
+                    cv::LINE_AA);
+      }
+    }
+    cv::putText(img, r.categories[t], {4, top + t * cell + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  for (int p = 0; p < n; ++p) {
+    cv::Mat label(cell, 100, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::putText(label, r.categories[p], {2, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
+    cv::Mat rotated;
+    cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
+    rotated.copyTo(img(cv::Rect(left + p * cell, 5, cell, 100)));
+  }
+  cv::putText(img, "truth (rows) x predicted (columns), matched pairs", {4, top - 4},
+              cv::FONT_HERSHEY_SIMPLEX, 0.3, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+  if (!cv::imwrite(path, img)) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
+PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
+                                        const PerceptionEvalOptions& o) {
+  PerceptionEvalReport r;
+  r.data_dir = data_dir;
+  r.model = o.model;
+  r.difficulty =
+      std::string(dataset::DifficultyName(dataset::ReadManifest(data_dir).config.difficulty));
+  perception::SetModelThreads(o.threads);
+  perception::LearnedDetector detector(o.model);
+  perception::FrameDatasetOptions fo;
+  fo.max_frames = o.limit;
+  const std::vector<perception::LabelledFrame> frames =
+      perception::LoadLabelledFrames({data_dir}, fo);
+  r.categories = detector.model_info().categories;
+  std::map<std::string, int> index_of;
+  for (size_t k = 0; k < r.categories.size(); ++k) index_of[r.categories[k]] = static_cast<int>(k);
+  // Truth categories the model does not know get rows of their own.
+  for (const auto& f : frames) {
+    for (const auto& ob : f.objects) {
+      if (index_of.emplace(ob.category, static_cast<int>(r.categories.size())).second) {
+        r.categories.push_back(ob.category);
+      }
+    }
+  }
+  r.confusion.assign(r.categories.size(), std::vector<int>(r.categories.size(), 0));
+  if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+
+  std::vector<double> times_ms;
+  for (size_t fi = 0; fi < frames.size(); ++fi) {
+    const perception::LabelledFrame& f = frames[fi];
+    const perception::RgbdFrame frame = ToFrame(f);
+    const auto t0 = std::chrono::steady_clock::now();
+    const graph::FrameDetections d = detector.Detect(frame);
+    times_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    std::vector<const graph::Mask*> masks;
+    for (const graph::Detection& det : d.detections) masks.push_back(&det.mask);
+    std::vector<int> truth_ids;
+    for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
+    const perception::InstanceMatch m = perception::MatchInstances(
+        masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
+    ++r.frames;
+    r.detections += static_cast<int>(masks.size());
+    for (size_t t = 0; t < truth_ids.size(); ++t) {
+      if (m.truth_area[t] == 0) continue;
+      const auto& ob = f.objects[t];
+      const bool seen = ob.visible_fraction >= kSeen;
+      CategoryFigures& c = r.per_category[ob.category];
+      ++r.truth_all;
+      ++c.objects;
+      if (seen) {
+        ++r.truth_seen;
+        ++c.seen;
+      }
+      const int di = m.detection_of_truth[t];
+      if (di < 0) continue;
+      const graph::Detection& det = d.detections[di];
+      ++r.matched_all;
+      ++c.matched;
+      const bool correct = det.category == ob.category;
+      r.category_correct += correct;
+      c.correct += correct;
+      r.visible_abs_sum += std::fabs(det.visible_fraction - ob.visible_fraction);
+      const auto pi = index_of.find(det.category);
+      if (pi != index_of.end()) ++r.confusion[index_of.at(ob.category)][pi->second];
+      if (seen) {
+        ++r.matched_seen;
+        ++c.seen_matched;
+        r.iou_sum_seen += m.iou_of_detection[di];
+        c.iou_sum += m.iou_of_detection[di];
+      }
+    }
+    for (size_t di = 0; di < masks.size(); ++di) {
+      const int t = m.truth_of_detection[di];
+      if (t >= 0 && f.objects[t].visible_fraction < kSeen) ++r.detections_low_vis;
+    }
+    if (!o.out_dir.empty() && static_cast<int>(fi) < o.overlays) {
+      char name[128];
+      std::snprintf(name, sizeof(name), "/overlay_%03zu_%s_step%d.png", fi, f.episode_id.c_str(),
+                    f.step);
+      cv::imwrite(o.out_dir + name, perception::DrawDetections(f.rgb, d.detections));
+    }
+    if (o.progress && (fi + 1) % 50 == 0) {
+      std::fprintf(stderr, "\reval perception: %zu/%zu frames", fi + 1, frames.size());
+    }
+  }
+  if (o.progress) std::fprintf(stderr, "\n");
+  r.recall_all = Ratio(r.matched_all, r.truth_all);
+  r.recall_seen = Ratio(r.matched_seen, r.truth_seen);
+  r.precision_all = Ratio(r.matched_all, r.detections);
+  r.precision_seen = Ratio(r.matched_seen, r.detections - r.detections_low_vis);
+  r.category_accuracy = Ratio(r.category_correct, r.matched_all);
+  r.mask_miou = Ratio(r.iou_sum_seen, r.matched_seen);
+  r.visible_mae = Ratio(r.visible_abs_sum, r.matched_all);
+  if (!times_ms.empty()) {
+    std::nth_element(times_ms.begin(), times_ms.begin() + times_ms.size() / 2, times_ms.end());
+    r.net_ms_median = times_ms[times_ms.size() / 2];
+  }
+  if (!o.out_dir.empty()) WriteConfusion(r, o.out_dir + "/confusion_" + r.difficulty + ".png");
+  return r;
+}
+
+std::string FormatPerceptionReport(const PerceptionEvalReport& r) {
+  std::ostringstream s;
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "perception (%s, %d frames, model %s)\n"
+                "  seen objects (visible >= 0.5): recall %.3f  precision %.3f  mask mIoU %.3f\n"
+                "  all objects:                   recall %.3f  precision %.3f\n"
+                "  category accuracy %.3f   visible-fraction MAE %.3f   detector %.1f ms/frame "
+                "(median)\n",
+                r.difficulty.c_str(), r.frames, r.model.c_str(), r.recall_seen, r.precision_seen,
+                r.mask_miou, r.recall_all, r.precision_all, r.category_accuracy, r.visible_mae,
+                r.net_ms_median);
+  s << buf;
+  s << "  category      objects  seen  recall_seen  cat_acc  mIoU\n";
+  for (const auto& [name, c] : r.per_category) {
+    std::snprintf(buf, sizeof(buf), "  %-12s %8d %5d  %11.3f  %7.3f  %.3f\n", name.c_str(),
+                  c.objects, c.seen, Ratio(c.seen_matched, c.seen), Ratio(c.correct, c.matched),
+                  Ratio(c.iou_sum, c.seen_matched));
+    s << buf;
+  }
+  return s.str();
+}
+
+std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& reports) {
+  json out = json::array();
+  for (const PerceptionEvalReport& r : reports) {
+    json per = json::object();
+    for (const auto& [name, c] : r.per_category) {
+      per[name] = {{"objects", c.objects},
+                   {"seen", c.seen},
+                   {"recall_seen", Ratio(c.seen_matched, c.seen)},
+                   {"category_accuracy", Ratio(c.correct, c.matched)},
+                   {"mask_miou", Ratio(c.iou_sum, c.seen_matched)}};
+    }
+    out.push_back({{"data", r.data_dir},
+                   {"difficulty", r.difficulty},
+                   {"model", r.model},
+                   {"frames", r.frames},
+                   {"truth_all", r.truth_all},
+                   {"truth_seen", r.truth_seen},
+                   {"detections", r.detections},
+                   {"recall_all", r.recall_all},
+                   {"recall_seen", r.recall_seen},
+                   {"precision_all", r.precision_all},
+                   {"precision_seen", r.precision_seen},
+                   {"category_accuracy", r.category_accuracy},
+                   {"mask_miou", r.mask_miou},
+                   {"visible_mae", r.visible_mae},
+                   {"per_category", per},
+                   {"categories", r.categories},
+                   {"confusion", r.confusion}});
+  }
+  return out.dump(2) + "\n";
+}
+
+}  // namespace mqa::eval

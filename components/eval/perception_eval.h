@@ -1,0 +1,64 @@
+#pragma once
+// `mqa eval perception`: a detector measured against the exact ground truth of a
+// dataset's frames (simulation/dataset/FORMAT.md; frame 0 of a scene once, every
+// frame after a push). Reads the truth: evaluation only.
+//
+// Per frame, detections are matched one-to-one to truth objects with visible
+// pixels at mask IoU >= 0.5 (perception/core/instance_matching.h). Pooled over
+// the frames:
+//   recall_all      matched truth objects / truth objects with >= 1 visible pixel
+//   recall_seen     the same over objects with truth visible fraction >= 0.5
+//   precision_all   matched detections / detections
+//   precision_seen  detections matched to a seen object / detections not matched
+//                   to a less-visible one (a detection of a mostly hidden object is
+//                   neither right nor wrong for the "seen" figures)
+//   category_accuracy  matched detections with the truth's category / matched
+//   mask_miou       mean IoU of the matched pairs (seen objects)
+//   visible_mae     mean |estimated - truth visible fraction| of the matched pairs
+// and per category (truth category): objects, seen, recall_seen, category accuracy,
+// mIoU; a confusion matrix over matched pairs (truth x predicted category).
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mqa::eval {
+
+struct PerceptionEvalOptions {
+  std::string model;          // the learned backend's model file
+  int threads = 1;
+  int limit = 0;              // at most this many frames (0: all)
+  int overlays = 0;           // write overlay pictures of the first N frames
+  std::string out_dir;        // pictures (confusion, overlays); "" = none
+  bool progress = true;
+};
+
+struct CategoryFigures {
+  int objects = 0, seen = 0, seen_matched = 0, matched = 0, correct = 0;
+  double iou_sum = 0;
+};
+
+struct PerceptionEvalReport {
+  std::string data_dir, difficulty, model;
+  int frames = 0;
+  int truth_all = 0, truth_seen = 0, matched_all = 0, matched_seen = 0;
+  int detections = 0, detections_low_vis = 0;
+  int category_correct = 0;
+  double iou_sum_seen = 0, visible_abs_sum = 0;
+  double recall_all = 0, recall_seen = 0, precision_all = 0, precision_seen = 0;
+  double category_accuracy = 0, mask_miou = 0, visible_mae = 0;
+  std::map<std::string, CategoryFigures> per_category;
+  std::vector<std::string> categories;  // the confusion's order
+  std::vector<std::vector<int>> confusion;  // [truth][predicted], matched pairs
+  double net_ms_median = 0;  // per frame, detector time (informative, not canonical)
+};
+
+// Throws std::invalid_argument for an incomplete dataset, std::runtime_error for a
+// model that cannot be loaded (naming the file).
+PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
+                                        const PerceptionEvalOptions& options);
+
+std::string FormatPerceptionReport(const PerceptionEvalReport& r);
+std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& reports);
+
+}  // namespace mqa::eval

@@ -1,0 +1,164 @@
+#include "components/perception/core/instance_grouping.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace mqa::perception {
+
+namespace {
+
+void RequireSize(const char* name, size_t got, size_t want) {
+  if (got != want) {
+    throw std::invalid_argument(std::string("segmenter maps: ") + name + " has " +
+                                std::to_string(got) + " values, expected " + std::to_string(want));
+  }
+}
+
+}  // namespace
+
+std::vector<CentrePeak> FindCentres(const std::vector<float>& centre, int width, int height,
+                                    const GroupingOptions& options) {
+  std::vector<CentrePeak> peaks;
+  const int r = options.nms_radius;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const float c = centre[static_cast<size_t>(v) * width + u];
+      if (c < options.centre_threshold) continue;
+      // A peak is the maximum of its window; ties go to the first pixel in raster order.
+      bool is_max = true;
+      for (int dv = -r; dv <= r && is_max; ++dv) {
+        const int vv = v + dv;
+        if (vv < 0 || vv >= height) continue;
+        for (int du = -r; du <= r; ++du) {
+          const int uu = u + du;
+          if (uu < 0 || uu >= width || (du == 0 && dv == 0)) continue;
+          const float o = centre[static_cast<size_t>(vv) * width + uu];
+          const bool earlier = dv < 0 || (dv == 0 && du < 0);
+          if (o > c || (o == c && earlier)) {
+            is_max = false;
+            break;
+          }
+        }
+      }
+      if (is_max) peaks.push_back({u, v, c});
+    }
+  }
+  std::stable_sort(peaks.begin(), peaks.end(),
+                   [](const CentrePeak& a, const CentrePeak& b) { return a.value > b.value; });
+  if (static_cast<int>(peaks.size()) > options.max_instances) peaks.resize(options.max_instances);
+  return peaks;
+}
+
+std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
+                                            const GroupingOptions& options) {
+  if (maps.width <= 0 || maps.height <= 0) {
+    throw std::invalid_argument("segmenter maps: empty size");
+  }
+  if (maps.stride < 1 || maps.width % maps.stride != 0 || maps.height % maps.stride != 0) {
+    throw std::invalid_argument("segmenter maps: stride " + std::to_string(maps.stride) +
+                                " does not divide the size");
+  }
+  const int w = maps.width, h = maps.height, s = maps.stride;
+  const int hw = maps.head_width(), hh = maps.head_height();
+  const size_t n = static_cast<size_t>(w) * h, hn = static_cast<size_t>(hw) * hh;
+  RequireSize("semantic", maps.semantic.size(), n);
+  RequireSize("semantic_score", maps.semantic_score.size(), n);
+  RequireSize("centre", maps.centre.size(), hn);
+  RequireSize("offset_u", maps.offset_u.size(), hn);
+  RequireSize("offset_v", maps.offset_v.size(), hn);
+  RequireSize("visible", maps.visible.size(), hn);
+
+  // 1. Centres, in full-resolution pixels (the centre of their head cell).
+  const std::vector<CentrePeak> peaks = FindCentres(maps.centre, hw, hh, options);
+  if (peaks.empty()) return {};
+  std::vector<float> cu(peaks.size()), cv(peaks.size());
+  for (size_t k = 0; k < peaks.size(); ++k) {
+    cu[k] = (static_cast<float>(peaks[k].u) + 0.5f) * s - 0.5f;
+    cv[k] = (static_cast<float>(peaks[k].v) + 0.5f) * s - 0.5f;
+  }
+
+  // 2. Each foreground pixel votes for the centre nearest to where its offset points.
+  const float max_d2 = options.max_vote_distance_px * options.max_vote_distance_px;
+  std::vector<int> owner(n, -1);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      if (maps.semantic[i] == 0) continue;
+      const size_t j = static_cast<size_t>(v / s) * hw + u / s;
+      const float pu = static_cast<float>(u) + maps.offset_u[j];
+      const float pv = static_cast<float>(v) + maps.offset_v[j];
+      float best = max_d2;
+      int best_k = -1;
+      for (size_t k = 0; k < peaks.size(); ++k) {
+        const float du = pu - cu[k], dv = pv - cv[k];
+        const float d2 = du * du + dv * dv;
+        if (d2 < best) {
+          best = d2;
+          best_k = static_cast<int>(k);
+        }
+      }
+      owner[i] = best_k;
+    }
+  }
+
+  // 3. Per centre: class votes, then the instance.
+  int max_class = 0;
+  for (uint8_t c : maps.semantic) max_class = std::max<int>(max_class, c);
+  const size_t classes = static_cast<size_t>(max_class) + 1;
+  std::vector<int> votes(peaks.size() * classes, 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (owner[i] >= 0) ++votes[static_cast<size_t>(owner[i]) * classes + maps.semantic[i]];
+  }
+  std::vector<GroupedInstance> out;
+  for (size_t k = 0; k < peaks.size(); ++k) {
+    int area = 0, best_class = 0, best_votes = 0;
+    for (size_t c = 1; c < classes; ++c) {
+      const int nv = votes[k * classes + c];
+      area += nv;
+      if (nv > best_votes) {
+        best_votes = nv;
+        best_class = static_cast<int>(c);
+      }
+    }
+    if (area < options.min_area_px || best_class == 0) continue;
+    GroupedInstance g;
+    g.category_index = best_class - 1;
+    g.centre_u = cu[k];
+    g.centre_v = cv[k];
+    g.mask.width = w;
+    g.mask.height = h;
+    g.mask.data.assign(n, 0);
+    int umin = w, vmin = h, umax = -1, vmax = -1;
+    double score_sum = 0, visible_sum = 0;
+    int score_count = 0;
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t i = static_cast<size_t>(v) * w + u;
+        if (owner[i] != static_cast<int>(k)) continue;
+        g.mask.data[i] = 1;
+        umin = std::min(umin, u);
+        umax = std::max(umax, u);
+        vmin = std::min(vmin, v);
+        vmax = std::max(vmax, v);
+        visible_sum += maps.visible[static_cast<size_t>(v / s) * hw + u / s];
+        if (maps.semantic[i] == best_class) {
+          score_sum += maps.semantic_score[i];
+          ++score_count;
+        }
+      }
+    }
+    g.bbox = {static_cast<double>(umin), static_cast<double>(vmin),
+              static_cast<double>(umax - umin + 1), static_cast<double>(vmax - vmin + 1)};
+    g.score = peaks[k].value > 1.0f ? 1.0 : peaks[k].value;
+    g.score *= score_count > 0 ? score_sum / score_count : 0.0;
+    g.visible_fraction = std::clamp(visible_sum / area, 0.0, 1.0);
+    out.push_back(std::move(g));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const GroupedInstance& a, const GroupedInstance& b) {
+    return a.score > b.score;
+  });
+  return out;
+}
+
+}  // namespace mqa::perception

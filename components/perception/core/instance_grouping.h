@@ -1,0 +1,76 @@
+#pragma once
+// Bottom-up instance grouping (Panoptic-DeepLab style) of a segmenter's output
+// maps into instances. Pure C++: the network (components/perception/learned)
+// fills a SegmenterMaps, this turns it into masks, categories and scores.
+//
+// Maps (all row-major):
+//   semantic  (width x height, full resolution): class per pixel, 0 = background,
+//             k >= 1 = category k - 1 of the model's category list;
+//   semantic_score: probability of that class;
+//   centre    (head_width x head_height): instance-centre heatmap (peak ~1 at a centre);
+//   offset_u, offset_v (head resolution): for each pixel, the vector to its instance
+//             centre, in full-resolution pixels;
+//   visible   (head resolution): estimated visible fraction of the pixel's object.
+// The head resolution divides the full one by `stride` (1, 2 or 4).
+//
+// Grouping:
+//   1. centres = local maxima of `centre` over a (2 nms_radius + 1)^2 window that are
+//      >= centre_threshold, strongest first, at most max_instances;
+//   2. every foreground pixel votes for the centre nearest to (pixel + its offset);
+//      a pixel farther than max_vote_distance_px from every centre is dropped;
+//   3. per centre: the mask of its pixels; category = the majority semantic class
+//      of the mask; score = centre peak x mean semantic_score over the mask pixels
+//      of that class; visible fraction = mean of `visible` over the mask, clamped to
+//      [0, 1]; instances below min_area_px are dropped.
+// Instances come out in descending score order with ids 1, 2, ...
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "components/common/scene_graph/detection.h"
+
+namespace mqa::perception {
+
+struct SegmenterMaps {
+  int width = 0, height = 0;  // full resolution
+  int stride = 2;             // head resolution = full / stride
+  std::vector<uint8_t> semantic;
+  std::vector<float> semantic_score;
+  std::vector<float> centre;
+  std::vector<float> offset_u, offset_v;
+  std::vector<float> visible;
+  int head_width() const { return width / stride; }
+  int head_height() const { return height / stride; }
+};
+
+struct GroupingOptions {
+  float centre_threshold = 0.1f;
+  int nms_radius = 3;  // head pixels
+  int max_instances = 64;
+  float max_vote_distance_px = 40.0f;
+  int min_area_px = 10;
+};
+
+struct GroupedInstance {
+  int category_index = 0;  // into the model's category list (semantic class - 1)
+  double score = 0;
+  double visible_fraction = 0;
+  graph::BoxPx bbox;
+  graph::Mask mask;
+  double centre_u = 0, centre_v = 0;  // full-resolution pixels
+};
+
+// Throws std::invalid_argument naming the map whose size does not fit.
+std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
+                                            const GroupingOptions& options = {});
+
+// Centres as step 1 finds them: (u, v) in head pixels and the peak value.
+struct CentrePeak {
+  int u = 0, v = 0;
+  float value = 0;
+};
+std::vector<CentrePeak> FindCentres(const std::vector<float>& centre, int width, int height,
+                                    const GroupingOptions& options);
+
+}  // namespace mqa::perception

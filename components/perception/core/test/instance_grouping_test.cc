@@ -1,0 +1,128 @@
+// Grouping of centre / offset / semantic maps into instances, on synthetic maps.
+#include "components/perception/core/instance_grouping.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mqa::perception {
+namespace {
+
+// Two touching squares of different classes, side by side, with ideal maps:
+// offsets point at each square's centre, a heatmap peak at each centre.
+SegmenterMaps TwoSquares(int cls_a, int cls_b) {
+  SegmenterMaps m;
+  m.width = 32;
+  m.height = 16;
+  m.stride = 2;
+  const size_t n = 32 * 16, hn = 16 * 8;
+  m.semantic.assign(n, 0);
+  m.semantic_score.assign(n, 0.9f);
+  m.centre.assign(hn, 0.0f);
+  m.offset_u.assign(hn, 0.0f);
+  m.offset_v.assign(hn, 0.0f);
+  m.visible.assign(hn, 0.0f);
+  // Square A: u 4..11, v 4..11 (centre 7.5, 7.5); square B: u 12..19 (centre 15.5, 7.5).
+  for (int v = 4; v < 12; ++v) {
+    for (int u = 4; u < 20; ++u) m.semantic[v * 32 + u] = u < 12 ? cls_a : cls_b;
+  }
+  for (int hv = 0; hv < 8; ++hv) {
+    for (int hu = 0; hu < 16; ++hu) {
+      const int u = hu * 2, v = hv * 2;
+      const bool in_a = u >= 4 && u < 12, in_b = u >= 12 && u < 20;
+      if (v < 4 || v >= 12 || !(in_a || in_b)) continue;
+      const double cu = in_a ? 7.5 : 15.5, cv = 7.5;
+      m.offset_u[hv * 16 + hu] = static_cast<float>(cu - u);
+      m.offset_v[hv * 16 + hu] = static_cast<float>(cv - v);
+      m.visible[hv * 16 + hu] = in_a ? 0.8f : 0.3f;
+    }
+  }
+  // Peaks at head cells (3, 3) and (7, 3): full-res centres 7.5 and 15.5... (cell centre
+  // (hu + 0.5) * 2 - 0.5 = 6.5 and 14.5, within a pixel).
+  m.centre[3 * 16 + 3] = 0.95f;
+  m.centre[3 * 16 + 2] = 0.5f;  // a shoulder, not a peak
+  m.centre[3 * 16 + 7] = 0.9f;
+  return m;
+}
+
+TEST(InstanceGrouping, SplitsTouchingObjectsByTheirCentres) {
+  const std::vector<GroupedInstance> out = GroupInstances(TwoSquares(1, 2));
+  ASSERT_EQ(out.size(), 2u);
+  // Strongest first: A (peak 0.95) then B.
+  EXPECT_EQ(out[0].category_index, 0);
+  EXPECT_EQ(out[1].category_index, 1);
+  EXPECT_EQ(out[0].mask.Area(), 64);
+  EXPECT_EQ(out[1].mask.Area(), 64);
+  EXPECT_EQ(out[0].bbox, (graph::BoxPx{4, 4, 8, 8}));
+  EXPECT_EQ(out[1].bbox, (graph::BoxPx{12, 4, 8, 8}));
+  EXPECT_NEAR(out[0].visible_fraction, 0.8, 1e-6);
+  EXPECT_NEAR(out[1].visible_fraction, 0.3, 1e-6);
+  EXPECT_NEAR(out[0].score, 0.95 * 0.9, 1e-6);
+}
+
+TEST(InstanceGrouping, SameClassTouchingObjectsStaySeparate) {
+  const std::vector<GroupedInstance> out = GroupInstances(TwoSquares(3, 3));
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].mask.Area() + out[1].mask.Area(), 128);
+  EXPECT_FALSE(out[0].mask.At(12, 5));
+  EXPECT_TRUE(out[1].mask.At(12, 5));
+}
+
+TEST(InstanceGrouping, CategoryIsTheMajorityOfTheMask) {
+  SegmenterMaps m = TwoSquares(1, 2);
+  // 10 of A's 64 pixels say class 4: A stays class 1.
+  for (int u = 4; u < 12; ++u) m.semantic[4 * 32 + u] = 4;
+  m.semantic[5 * 32 + 4] = 4;
+  m.semantic[5 * 32 + 5] = 4;
+  const std::vector<GroupedInstance> out = GroupInstances(m);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].category_index, 0);
+  EXPECT_EQ(out[0].mask.Area(), 64);  // the odd pixels still belong to it
+}
+
+TEST(InstanceGrouping, WeakPeaksAndTinyInstancesAreDropped) {
+  SegmenterMaps m = TwoSquares(1, 2);
+  m.centre[3 * 16 + 7] = 0.05f;  // below the threshold: B's pixels go to A if near enough
+  GroupingOptions o;
+  o.max_vote_distance_px = 4.0f;  // B's pixels point 8 px from A's centre: dropped
+  std::vector<GroupedInstance> out = GroupInstances(m, o);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].mask.Area(), 64);
+  o.min_area_px = 65;
+  EXPECT_TRUE(GroupInstances(m, o).empty());
+}
+
+TEST(InstanceGrouping, NoPeaksNoInstances) {
+  SegmenterMaps m = TwoSquares(1, 2);
+  std::fill(m.centre.begin(), m.centre.end(), 0.0f);
+  EXPECT_TRUE(GroupInstances(m).empty());
+}
+
+TEST(InstanceGrouping, FindCentresKeepsOnePeakPerPlateau) {
+  std::vector<float> c(5 * 5, 0.0f);
+  c[2 * 5 + 2] = 0.7f;
+  c[2 * 5 + 3] = 0.7f;  // a tie next to it: the first in raster order wins
+  GroupingOptions o;
+  o.nms_radius = 1;
+  const std::vector<CentrePeak> p = FindCentres(c, 5, 5, o);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].u, 2);
+  EXPECT_EQ(p[0].v, 2);
+}
+
+TEST(InstanceGrouping, BadMapSizesNameTheMap) {
+  SegmenterMaps m = TwoSquares(1, 2);
+  m.offset_v.pop_back();
+  try {
+    GroupInstances(m);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("offset_v"), std::string::npos) << e.what();
+  }
+  m = TwoSquares(1, 2);
+  m.stride = 3;
+  EXPECT_THROW(GroupInstances(m), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mqa::perception

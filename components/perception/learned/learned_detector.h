@@ -1,0 +1,44 @@
+#pragma once
+// Backend `learned`: the trained RGB-D segmenter (segmenter.h) with bottom-up
+// grouping (core/instance_grouping.h). Per instance: category from the model's
+// list, score, bbox and mask of its pixels, the estimated visible fraction, and
+// p_W = the mask's centroid back-projected with the median valid depth of the
+// mask. It never reads the simulator's truth.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "components/perception/core/detector.h"
+#include "components/perception/core/instance_grouping.h"
+#include "components/perception/learned/segmenter.h"
+#include "simulation/render/camera_model.h"
+
+namespace mqa::perception {
+
+inline constexpr std::string_view kLearnedBackendName = "learned";
+
+class LearnedDetector final : public Detector {
+ public:
+  // Throws std::runtime_error naming the model file when it cannot be loaded.
+  explicit LearnedDetector(const std::string& model_path, GroupingOptions grouping = {},
+                           sim::CameraModel camera = sim::CameraModel::DefaultTopDown());
+
+  std::string_view backend() const override { return kLearnedBackendName; }
+  ImageSize input_size() const override;
+  const SegmenterInfo& model_info() const { return segmenter_->info(); }
+  // The maps of the last frame (for pictures and debugging).
+  const SegmenterMaps& last_maps() const { return maps_; }
+
+ protected:
+  graph::FrameDetections DoDetect(const RgbdFrame& frame, const SimTruth* truth) override;
+
+ private:
+  std::unique_ptr<Segmenter> segmenter_;
+  GroupingOptions grouping_;
+  sim::CameraModel camera_;
+  SegmenterMaps maps_;
+  std::vector<float> depths_;  // scratch for the median depth
+};
+
+}  // namespace mqa::perception

@@ -1,0 +1,72 @@
+#pragma once
+// Training of the RGB-D segmenter (`mqa train perception`). No torch type here;
+// the implementation is the only torch translation unit of training.
+//
+// Data: labelled frames (frame_dataset.h), split by scene into train and
+// validation (SplitByScene with the seed). Targets per frame, after a seeded
+// augmentation (rotation by a multiple of 90 degrees, mirror, brightness/contrast,
+// depth noise) of the image, depth and id image together:
+//   semantic class per pixel (category index + 1, 0 = background);
+//   centre heatmap at 1/2 resolution: a Gaussian (sigma 2 head pixels) at the
+//     centroid of each instance's visible pixels (instances of >= 8 px);
+//   offsets from each instance pixel to its centroid; visible fraction per pixel.
+// Loss = hardest-30 % pixel cross-entropy + 200 x centre MSE + offset L1 (on
+// instance pixels, in units of 8 px) + visible-fraction L1 (instance pixels).
+// AdamW (lr 2e-3, weight decay 1e-4), polynomial decay (power 0.9) over
+// epochs x batches. The validation after each epoch reports its loss and the
+// instance recall / precision at mask IoU >= 0.5 (recall over objects with truth
+// visible fraction >= 0.5) with the default grouping.
+//
+// Checkpoints: OUT.ckpt/ (model, optimiser, state.json) after every epoch; a run
+// with the same options and data resumes from it (epochs are the unit: the data
+// order and augmentation of epoch e depend only on (seed, e)). The best model by
+// validation (recall + precision) is written to OUT, a curve to OUT.curve.png and
+// the per-epoch history to OUT.history.json.
+// Reproducibility: the same seed, data and thread count give the same weights;
+// a different thread count may change the float summation order.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "components/perception/learned/frame_dataset.h"
+
+namespace mqa::perception {
+
+struct PerceptionTrainOptions {
+  std::string out;  // the model file
+  uint64_t seed = 1;
+  int epochs = 20;
+  double max_minutes = 0;  // 0 = no limit; else stop after the epoch that passes it
+  int threads = 1;
+  int batch = 8;
+  double lr = 2e-3;
+  double val_fraction = 0.08;
+  int base_channels = 16;
+  bool resume = true;
+  bool augment = true;
+  int log_every_batches = 20;
+};
+
+struct EpochRecord {
+  int epoch = 0;
+  double train_loss = 0, val_loss = 0;
+  double val_recall = 0, val_precision = 0;
+  double seconds = 0;  // wall time of the run so far (not canonical)
+};
+
+struct PerceptionTrainReport {
+  std::vector<EpochRecord> history;
+  int train_frames = 0, val_frames = 0;
+  int64_t parameters = 0;
+  int best_epoch = -1;
+  bool resumed = false;
+  std::vector<std::string> categories;
+};
+
+// Throws std::invalid_argument for bad options or no training frames.
+PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
+                                      const PerceptionTrainOptions& options, std::ostream& log);
+
+}  // namespace mqa::perception

@@ -1,0 +1,175 @@
+#include "components/perception/learned/segmenter.h"
+
+#include <ATen/Parallel.h>
+#include <torch/torch.h>
+
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "components/perception/learned/segmenter_input.h"
+#include "components/perception/learned/segmenter_io.h"
+#include "components/perception/learned/segmenter_net.h"
+
+namespace mqa::perception {
+
+namespace {
+
+namespace F = torch::nn::functional;
+using nlohmann::json;
+
+std::string MetaJson(const SegmenterInfo& info) {
+  json j;
+  j["format"] = "mqa-segmenter";
+  j["version"] = kSegmenterModelVersion;
+  j["categories"] = info.categories;
+  j["width"] = info.width;
+  j["height"] = info.height;
+  j["stride"] = info.stride;
+  j["base_channels"] = info.base_channels;
+  j["input"] = "rgb-height-v1";
+  return j.dump();
+}
+
+}  // namespace
+
+void SetModelThreads(int threads) {
+  if (threads < 1) throw std::invalid_argument("threads: must be >= 1");
+  torch::set_num_threads(threads);
+  // The inter-op pool can be sized only once per process.
+  static std::once_flag once;
+  std::call_once(once, [] {
+    try {
+      at::set_num_interop_threads(1);
+    } catch (const c10::Error&) {
+      // already started by an earlier model: leave it
+    }
+  });
+}
+
+void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,
+                        const std::string& path) {
+  torch::serialize::OutputArchive archive;
+  model->save(archive);
+  archive.write("meta", c10::IValue(MetaJson(info)));
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* info_out) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error("model file '" + path + "' not found");
+  }
+  torch::serialize::InputArchive archive;
+  SegmenterInfo info;
+  try {
+    archive.load_from(path);
+    c10::IValue meta;
+    if (!archive.try_read("meta", meta) || !meta.isString()) {
+      throw std::runtime_error("no segmenter metadata");
+    }
+    const json j = json::parse(meta.toStringRef());
+    if (j.at("format").get<std::string>() != "mqa-segmenter") {
+      throw std::runtime_error("not a segmenter model (format '" +
+                               j.at("format").get<std::string>() + "')");
+    }
+    if (j.at("version").get<int>() != kSegmenterModelVersion) {
+      throw std::runtime_error("segmenter model version " +
+                               std::to_string(j.at("version").get<int>()) +
+                               " (this build reads " + std::to_string(kSegmenterModelVersion) + ")");
+    }
+    info.categories = j.at("categories").get<std::vector<std::string>>();
+    info.width = j.at("width").get<int>();
+    info.height = j.at("height").get<int>();
+    info.stride = j.at("stride").get<int>();
+    info.base_channels = j.at("base_channels").get<int>();
+    if (info.categories.empty() || info.categories.size() > 250 || info.width <= 0 ||
+        info.height <= 0 || info.base_channels <= 0 || info.stride != 2) {
+      throw std::runtime_error("invalid segmenter metadata");
+    }
+    net::SegmenterNet model(static_cast<int>(info.categories.size()), info.base_channels);
+    model->load(archive);
+    info.parameters = 0;
+    for (const torch::Tensor& p : model->parameters()) info.parameters += p.numel();
+    if (info_out != nullptr) *info_out = info;
+    return model;
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("cannot load model file '" + path + "': " + e.what_without_backtrace());
+  } catch (const json::exception& e) {
+    throw std::runtime_error("cannot load model file '" + path + "': metadata: " + e.what());
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    if (what.rfind("cannot load model file", 0) == 0) throw;
+    throw std::runtime_error("cannot load model file '" + path + "': " + what);
+  }
+}
+
+struct Segmenter::Impl {
+  net::SegmenterNet model{nullptr};
+  SegmenterInfo info;
+  std::vector<float> input;  // reused between frames
+};
+
+Segmenter::Segmenter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Segmenter::~Segmenter() = default;
+
+std::unique_ptr<Segmenter> Segmenter::Load(const std::string& path) {
+  auto impl = std::make_unique<Impl>();
+  impl->model = LoadSegmenterModel(path, &impl->info);
+  impl->model->eval();
+  return std::unique_ptr<Segmenter>(new Segmenter(std::move(impl)));
+}
+
+const SegmenterInfo& Segmenter::info() const { return impl_->info; }
+
+void Segmenter::Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps) {
+  RunSegmenterNet(impl_->model, impl_->info, rgb, depth, impl_->input, maps);
+}
+
+void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
+                     const float* depth, std::vector<float>& input, SegmenterMaps& maps) {
+  const int w = info.width, h = info.height, s = info.stride;
+  const size_t n = static_cast<size_t>(w) * h;
+  input.resize(kSegmenterInputChannels * n);
+  FillSegmenterInput(rgb, depth, w, h, input.data());
+
+  c10::InferenceMode guard;
+  const torch::Tensor x =
+      torch::from_blob(input.data(), {1, kSegmenterInputChannels, h, w}, torch::kFloat32);
+  const net::SegmenterOut out = model->forward(x);
+  // Semantic: upsampled to the input size, then the most likely class and its probability.
+  const torch::Tensor logits = F::interpolate(
+      out.semantic, F::InterpolateFuncOptions()
+                        .size(std::vector<int64_t>{h, w})
+                        .mode(torch::kBilinear)
+                        .align_corners(false));
+  const auto [prob, cls] = torch::softmax(logits, 1).max(1);
+  const torch::Tensor cls8 = cls.to(torch::kUInt8).contiguous();
+  const torch::Tensor probc = prob.contiguous();
+
+  maps.width = w;
+  maps.height = h;
+  maps.stride = s;
+  const size_t hn = static_cast<size_t>(w / s) * (h / s);
+  maps.semantic.resize(n);
+  maps.semantic_score.resize(n);
+  maps.centre.resize(hn);
+  maps.offset_u.resize(hn);
+  maps.offset_v.resize(hn);
+  maps.visible.resize(hn);
+  std::memcpy(maps.semantic.data(), cls8.data_ptr<uint8_t>(), n);
+  std::memcpy(maps.semantic_score.data(), probc.data_ptr<float>(), n * sizeof(float));
+  const torch::Tensor centre = out.centre.contiguous();
+  const torch::Tensor offset = (out.offset * net::kOffsetScale).contiguous();
+  const torch::Tensor visible = out.visible.contiguous();
+  std::memcpy(maps.centre.data(), centre.data_ptr<float>(), hn * sizeof(float));
+  std::memcpy(maps.offset_u.data(), offset.data_ptr<float>(), hn * sizeof(float));
+  std::memcpy(maps.offset_v.data(), offset.data_ptr<float>() + hn, hn * sizeof(float));
+  std::memcpy(maps.visible.data(), visible.data_ptr<float>(), hn * sizeof(float));
+}
+
+}  // namespace mqa::perception

@@ -1,0 +1,50 @@
+#pragma once
+// The trained RGB-D segmenter at inference time: loads a model file written by
+// `mqa train perception` and turns one frame into SegmenterMaps
+// (core/instance_grouping.h). No torch type appears here (pimpl), so including
+// this header costs nothing; link mqa_segmenter.
+//
+// Model file: a torch serialize archive holding the network's parameters and
+// buffers and a "meta" string (JSON: format "mqa-segmenter", version, categories,
+// width, height, stride, base_channels, input encoding).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/perception/core/instance_grouping.h"
+
+namespace mqa::perception {
+
+struct SegmenterInfo {
+  std::vector<std::string> categories;  // semantic class k >= 1 is categories[k - 1]
+  int width = 224, height = 224;        // the only input size
+  int stride = 2;                       // head resolution = input / stride
+  int base_channels = 16;
+  int64_t parameters = 0;
+};
+
+// Sets torch's intra-op thread count (and one inter-op thread). Call before the
+// first model runs; every binary running a model calls it explicitly.
+void SetModelThreads(int threads);
+
+class Segmenter {
+ public:
+  // Throws std::runtime_error naming `path` when it is missing, unreadable, not a
+  // segmenter model or of an unknown version.
+  static std::unique_ptr<Segmenter> Load(const std::string& path);
+  ~Segmenter();
+
+  const SegmenterInfo& info() const;
+  // rgb: width * height * 3 bytes; depth: width * height metres (NaN / <= 0: none).
+  // Fills every map of `maps` (resized as needed, so repeated calls do not allocate).
+  void Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps);
+
+ private:
+  struct Impl;
+  explicit Segmenter(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mqa::perception

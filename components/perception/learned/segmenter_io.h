@@ -1,0 +1,25 @@
+#pragma once
+// INTERNAL to components/perception/learned (includes torch): reading and
+// writing segmenter model files.
+
+#include <string>
+#include <vector>
+
+#include "components/perception/learned/segmenter.h"
+#include "components/perception/learned/segmenter_net.h"
+
+namespace mqa::perception {
+
+inline constexpr int kSegmenterModelVersion = 1;
+
+void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,
+                        const std::string& path);
+// Throws std::runtime_error naming the file.
+net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* info);
+
+// One frame through `model` (in eval mode, no gradient) into `maps`; `input` is
+// scratch space reused between calls.
+void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
+                     const float* depth, std::vector<float>& input, SegmenterMaps& maps);
+
+}  // namespace mqa::perception

@@ -1,0 +1,73 @@
+#include "components/perception/learned/segmenter_net.h"
+
+namespace mqa::perception::net {
+
+namespace F = torch::nn::functional;
+
+ConvBnReluImpl::ConvBnReluImpl(int in, int out, int stride, int dilation) {
+  conv = register_module("conv", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3)
+                                                       .stride(stride)
+                                                       .padding(dilation)
+                                                       .dilation(dilation)
+                                                       .bias(false)));
+  bn = register_module("bn", torch::nn::BatchNorm2d(out));
+}
+
+torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) {
+  return torch::relu(bn->forward(conv->forward(x)));
+}
+
+SegmenterNetImpl::SegmenterNetImpl(int classes, int c) {
+  e1a = register_module("e1a", ConvBnRelu(4, c, 2));
+  e1b = register_module("e1b", ConvBnRelu(c, c));
+  e2a = register_module("e2a", ConvBnRelu(c, 2 * c, 2));
+  e2b = register_module("e2b", ConvBnRelu(2 * c, 2 * c));
+  e3a = register_module("e3a", ConvBnRelu(2 * c, 4 * c, 2));
+  e3b = register_module("e3b", ConvBnRelu(4 * c, 4 * c));
+  e4a = register_module("e4a", ConvBnRelu(4 * c, 8 * c, 2));
+  e4b = register_module("e4b", ConvBnRelu(8 * c, 8 * c, 1, 2));
+  e4c = register_module("e4c", ConvBnRelu(8 * c, 8 * c, 1, 4));
+  d3 = register_module("d3", ConvBnRelu(8 * c + 4 * c, 4 * c));
+  d2 = register_module("d2", ConvBnRelu(4 * c + 2 * c, 3 * c));
+  d1 = register_module("d1", ConvBnRelu(3 * c + c, 2 * c));
+  head_sem = register_module("head_sem", ConvBnRelu(2 * c, 2 * c));
+  head_inst = register_module("head_inst", ConvBnRelu(2 * c, 2 * c));
+  sem_out = register_module("sem_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, classes + 1, 1)));
+  centre_out = register_module("centre_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
+  offset_out = register_module("offset_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 2, 1)));
+  visible_out = register_module("visible_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
+}
+
+namespace {
+
+torch::Tensor UpTo(const torch::Tensor& x, const torch::Tensor& like) {
+  return F::interpolate(x, F::InterpolateFuncOptions()
+                               .size(std::vector<int64_t>{like.size(2), like.size(3)})
+                               .mode(torch::kBilinear)
+                               .align_corners(false));
+}
+
+}  // namespace
+
+SegmenterOut SegmenterNetImpl::forward(const torch::Tensor& x) {
+  // Encoder.
+  const torch::Tensor s1 = e1b->forward(e1a->forward(x));
+  const torch::Tensor s2 = e2b->forward(e2a->forward(s1));
+  const torch::Tensor s3 = e3b->forward(e3a->forward(s2));
+  const torch::Tensor s4 = e4c->forward(e4b->forward(e4a->forward(s3)));
+  // Decoder back to 1/2 with skips.
+  torch::Tensor y = d3->forward(torch::cat({UpTo(s4, s3), s3}, 1));
+  y = d2->forward(torch::cat({UpTo(y, s2), s2}, 1));
+  y = d1->forward(torch::cat({UpTo(y, s1), s1}, 1));
+  // Heads.
+  const torch::Tensor hs = head_sem->forward(y);
+  const torch::Tensor hi = head_inst->forward(y);
+  SegmenterOut out;
+  out.semantic = sem_out->forward(hs);
+  out.centre = centre_out->forward(hi);
+  out.offset = offset_out->forward(hi);
+  out.visible = torch::sigmoid(visible_out->forward(hi));
+  return out;
+}
+
+}  // namespace mqa::perception::net

@@ -1,0 +1,48 @@
+#pragma once
+// INTERNAL to components/perception/learned: the segmenter network in libtorch.
+// Include it only from this folder's .cc files (torch/torch.h is expensive).
+//
+// A small encoder-decoder over the 4-channel RGB-D input (segmenter_input.h):
+// encoder to 1/16 (the last stage dilated), a U-Net decoder back to 1/2, and four
+// heads at 1/2 resolution: semantic logits (classes + background; upsampled x2
+// for the loss and inference), an instance-centre heatmap, centre offsets (in
+// full-resolution pixels / kOffsetScale) and the visible fraction (sigmoid).
+
+#include <torch/torch.h>
+
+namespace mqa::perception::net {
+
+inline constexpr float kOffsetScale = 8.0f;
+
+struct ConvBnReluImpl : torch::nn::Module {
+  ConvBnReluImpl(int in, int out, int stride = 1, int dilation = 1);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Conv2d conv{nullptr};
+  torch::nn::BatchNorm2d bn{nullptr};
+};
+TORCH_MODULE(ConvBnRelu);
+
+struct SegmenterOut {
+  torch::Tensor semantic;  // N x (classes + 1) x H/2 x W/2, logits
+  torch::Tensor centre;    // N x 1 x H/2 x W/2
+  torch::Tensor offset;    // N x 2 x H/2 x W/2, (du, dv) / kOffsetScale
+  torch::Tensor visible;   // N x 1 x H/2 x W/2, in (0, 1)
+};
+
+struct SegmenterNetImpl : torch::nn::Module {
+  // classes: object categories (background is extra); c: base width.
+  SegmenterNetImpl(int classes, int c);
+  SegmenterOut forward(const torch::Tensor& x);
+
+  ConvBnRelu e1a{nullptr}, e1b{nullptr};  // 1/2
+  ConvBnRelu e2a{nullptr}, e2b{nullptr};  // 1/4
+  ConvBnRelu e3a{nullptr}, e3b{nullptr};  // 1/8
+  ConvBnRelu e4a{nullptr}, e4b{nullptr}, e4c{nullptr};  // 1/16
+  ConvBnRelu d3{nullptr}, d2{nullptr}, d1{nullptr};
+  ConvBnRelu head_sem{nullptr}, head_inst{nullptr};
+  torch::nn::Conv2d sem_out{nullptr}, centre_out{nullptr}, offset_out{nullptr},
+      visible_out{nullptr};
+};
+TORCH_MODULE(SegmenterNet);
+
+}  // namespace mqa::perception::net

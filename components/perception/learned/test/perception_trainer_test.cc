@@ -1,0 +1,231 @@
+// Training of the segmenter on synthetic RGB-D frames (seconds): the loss falls,
+// the tiny model finds the objects of its own data far better than chance, the
+// same seed and thread count give the same weights, a killed run resumes, and
+// bad input or a bad model file gives clear errors. Also the learned detector on
+// the trained model (shape and content of its detections) and its input checks.
+#include "components/perception/learned/perception_trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "components/common/random/random.h"
+#include "components/perception/learned/learned_detector.h"
+#include "components/perception/learned/segmenter.h"
+
+namespace mqa::perception {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 64 x 64 frames with 2-3 objects: red squares ("block") and blue disks ("puck"),
+// 3-4 cm above a grey floor 0.8 m away.
+std::vector<LabelledFrame> SyntheticFrames(int count, uint64_t seed) {
+  std::vector<LabelledFrame> frames;
+  Rng rng(seed);
+  for (int k = 0; k < count; ++k) {
+    LabelledFrame f;
+    f.dataset = "synthetic";
+    f.episode_id = "e" + std::to_string(k);
+    f.scene_index = k;
+    f.rgb = cv::Mat(64, 64, CV_8UC3, cv::Scalar(120, 120, 120));
+    f.depth = cv::Mat(64, 64, CV_32FC1, cv::Scalar(0.8));
+    f.ids = cv::Mat(64, 64, CV_16UC1, cv::Scalar(0));
+    const int n = static_cast<int>(rng.UniformInt(2, 3));
+    for (int i = 0; i < n; ++i) {
+      const int id = i + 1;
+      const int cu = static_cast<int>(rng.UniformInt(12, 52)), cv_ = static_cast<int>(rng.UniformInt(12, 52));
+      const bool square = rng.Bernoulli(0.5);
+      const float z = static_cast<float>(0.8 - rng.Uniform(0.03, 0.04));
+      if (square) {
+        const cv::Rect r(cu - 6, cv_ - 6, 12, 12);
+        f.rgb(r).setTo(cv::Scalar(210, 40, 40));
+        f.depth(r).setTo(z);
+        f.ids(r).setTo(id);
+      } else {
+        cv::circle(f.rgb, {cu, cv_}, 7, cv::Scalar(40, 60, 210), cv::FILLED);
+        cv::circle(f.depth, {cu, cv_}, 7, cv::Scalar(z), cv::FILLED);
+        cv::circle(f.ids, {cu, cv_}, 7, cv::Scalar(id), cv::FILLED);
+      }
+      f.objects.push_back({id, square ? "block" : "puck", 1.0});
+    }
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+PerceptionTrainOptions TinyOptions(const std::string& out) {
+  PerceptionTrainOptions o;
+  o.out = out;
+  o.seed = 3;
+  o.epochs = 2;
+  o.threads = 1;
+  o.batch = 4;
+  o.base_channels = 4;
+  o.val_fraction = 0.25;
+  o.resume = false;
+  o.log_every_batches = 0;
+  return o;
+}
+
+std::string TempPath(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "perception_trainer_test";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string Bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(PerceptionTrainer, LossFallsAndTheModelFindsItsObjects) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(24, 1);
+  PerceptionTrainOptions o = TinyOptions(TempPath("learns.pt"));
+  o.epochs = 12;
+  o.base_channels = 6;
+  std::ostringstream log;
+  const PerceptionTrainReport r = TrainPerception(frames, o, log);
+  ASSERT_EQ(r.history.size(), 12u);
+  EXPECT_EQ(r.categories, (std::vector<std::string>{"block", "puck"}));
+  EXPECT_LT(r.history.back().train_loss, 0.5 * r.history.front().train_loss) << log.str();
+
+  // The best model, as the detector uses it, on its own training frames: most
+  // objects found with the right category (chance: no instances at all).
+  LearnedDetector detector(o.out);
+  EXPECT_EQ(detector.input_size(), (ImageSize{64, 64}));
+  int objects = 0, found = 0;
+  for (const LabelledFrame& f : frames) {
+    RgbdFrame frame;
+    frame.episode_id = f.episode_id;
+    frame.step = 2;
+    frame.color_width = frame.color_height = 64;
+    frame.rgb.assign(f.rgb.datastart, f.rgb.dataend);
+    frame.depth.width = frame.depth.height = 64;
+    frame.depth.data.assign(reinterpret_cast<const float*>(f.depth.datastart),
+                            reinterpret_cast<const float*>(f.depth.dataend));
+    const graph::FrameDetections d = detector.Detect(frame);
+    EXPECT_EQ(d.episode_id, f.episode_id);
+    EXPECT_EQ(d.step, 2);
+    for (const ObjectLabel& ob : f.objects) {
+      ++objects;
+      for (const graph::Detection& det : d.detections) {
+        // Same category, and the object's pixel at its centre is in the mask.
+        int inter = 0, area = 0;
+        for (int v = 0; v < 64; ++v)
+          for (int u = 0; u < 64; ++u) {
+            const bool t = f.ids.at<uint16_t>(v, u) == ob.id;
+            area += t;
+            inter += t && det.mask.At(u, v);
+          }
+        if (det.category == ob.category && inter > area / 2) {
+          ++found;
+          break;
+        }
+      }
+    }
+  }
+  EXPECT_GT(found, objects * 6 / 10) << found << " of " << objects << "\n" << log.str();
+}
+
+TEST(PerceptionTrainer, SameSeedSameThreadsSameWeights) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 2);
+  const PerceptionTrainOptions a = TinyOptions(TempPath("det_a.pt"));
+  PerceptionTrainOptions b = a;
+  b.out = TempPath("det_b.pt");
+  std::ostringstream log;
+  TrainPerception(frames, a, log);
+  TrainPerception(frames, b, log);
+  EXPECT_EQ(Bytes(a.out + ".ckpt/model.pt").size(), Bytes(b.out + ".ckpt/model.pt").size());
+  // Compare the weights through the loader (archive bytes embed the file name).
+  SegmenterMaps ma, mb;
+  auto sa = Segmenter::Load(a.out + ".ckpt/model.pt");
+  auto sb = Segmenter::Load(b.out + ".ckpt/model.pt");
+  const LabelledFrame& f = frames[0];
+  sa->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), ma);
+  sb->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mb);
+  EXPECT_EQ(ma.centre, mb.centre);
+  EXPECT_EQ(ma.offset_u, mb.offset_u);
+  EXPECT_EQ(ma.semantic, mb.semantic);
+  // Another seed gives other weights.
+  PerceptionTrainOptions c = a;
+  c.out = TempPath("det_c.pt");
+  c.seed = 4;
+  TrainPerception(frames, c, log);
+  SegmenterMaps mc;
+  Segmenter::Load(c.out + ".ckpt/model.pt")->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mc);
+  EXPECT_NE(ma.centre, mc.centre);
+}
+
+TEST(PerceptionTrainer, AStoppedRunResumesFromItsCheckpoint) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 5);
+  PerceptionTrainOptions o = TinyOptions(TempPath("resume.pt"));
+  o.resume = true;
+  o.epochs = 1;
+  std::ostringstream log;
+  fs::remove_all(o.out + ".ckpt");
+  TrainPerception(frames, o, log);
+  // The same options with more epochs would not match the fingerprint; a rerun of
+  // the finished run resumes after its last epoch and trains nothing more.
+  const PerceptionTrainReport again = TrainPerception(frames, o, log);
+  EXPECT_TRUE(again.resumed);
+  EXPECT_EQ(again.history.size(), 1u);
+  EXPECT_NE(log.str().find("resuming from"), std::string::npos);
+}
+
+TEST(PerceptionTrainer, BadInputGivesClearErrors) {
+  std::ostringstream log;
+  PerceptionTrainOptions o = TinyOptions(TempPath("bad.pt"));
+  EXPECT_THROW(TrainPerception({}, o, log), std::invalid_argument);
+  std::vector<LabelledFrame> frames = SyntheticFrames(4, 6);
+  o.epochs = 0;
+  EXPECT_THROW(TrainPerception(frames, o, log), std::invalid_argument);
+  o = TinyOptions("");
+  EXPECT_THROW(TrainPerception(frames, o, log), std::invalid_argument);
+  frames[1].rgb = cv::Mat(48, 48, CV_8UC3);
+  EXPECT_THROW(TrainPerception(frames, TinyOptions(TempPath("bad.pt")), log),
+               std::invalid_argument);
+}
+
+TEST(Segmenter, MissingOrCorruptModelNamesTheFile) {
+  try {
+    Segmenter::Load("/nonexistent/model.pt");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/model.pt"), std::string::npos);
+  }
+  const std::string corrupt = TempPath("corrupt.pt");
+  std::ofstream(corrupt) << "not a model at all";
+  try {
+    Segmenter::Load(corrupt);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot load model file '" + corrupt + "'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(LearnedDetector, RefusesFramesOfAnotherSize) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 7);
+  PerceptionTrainOptions o = TinyOptions(TempPath("size.pt"));
+  o.epochs = 1;
+  std::ostringstream log;
+  TrainPerception(frames, o, log);
+  LearnedDetector detector(o.out);
+  RgbdFrame frame;
+  frame.color_width = frame.color_height = 224;
+  frame.rgb.assign(224 * 224 * 3, 0);
+  frame.depth.width = frame.depth.height = 224;
+  frame.depth.data.assign(224 * 224, 0.8f);
+  EXPECT_THROW(detector.Detect(frame), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mqa::perception
