@@ -36,3 +36,6 @@ mqa_cc_test(NAME qa_system_test SRCS qa_system_test.cc DEPS mqa_dds LABELS "dds;
   TIMEOUT 900 SERIAL)
 add_dependencies(qa_system_test mqa-sim-node mqa-ur-driver-node mqa-perception-node
   mqa-graph-store-node mqa-planner-node mqa-qa-node)
+
+# DDS Security: certificates made at test time (deploy/security/make_certs.sh, openssl).
+mqa_cc_test(NAME security_test SRCS security_test.cc DEPS mqa_dds LABELS dds)

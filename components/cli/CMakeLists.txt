@@ -26,7 +26,7 @@ mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
   DEPS mqa_question_parser mqa_cli_args mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
 
 mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
-  PRIVATE_DEPS mqa_qa_eval mqa_results_report mqa_graph_eval)
+  PRIVATE_DEPS mqa_qa_eval mqa_results_report mqa_graph_eval mqa_eval_planner_command)
 mqa_cc_library(NAME mqa_watch_command SRCS watch_command.cc HDRS watch_command.h
   PRIVATE_DEPS mqa_dds mqa_scene_graph_wire mqa_graph_picture mqa_signals mqa::opencv)
 mqa_cc_binary(NAME mqa SRCS main.cc
@@ -41,6 +41,16 @@ foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUS
   target_link_libraries(mqa PRIVATE $<TARGET_NAME_IF_EXISTS:mqa_${name}_command>)
   target_compile_definitions(mqa PRIVATE $<$<TARGET_EXISTS:mqa_${name}_command>:${define}>)
 endforeach()
+
+# `mqa train|eval|bench planner`: the learned planner (components/planner/learned).
+mqa_cc_library(NAME mqa_train_planner_command SRCS train_planner_command.cc
+  HDRS train_planner_command.h PRIVATE_DEPS mqa_planner_trainer)
+mqa_cc_library(NAME mqa_eval_planner_command SRCS eval_planner_command.cc
+  HDRS eval_planner_command.h PRIVATE_DEPS mqa_planner_eval)
+mqa_cc_library(NAME mqa_bench_planner_command SRCS bench_planner_command.cc
+  HDRS bench_planner_command.h
+  PRIVATE_DEPS mqa_planner_model mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
+target_link_libraries(mqa PRIVATE mqa_train_planner_command mqa_bench_planner_command)
 
 mqa_cc_test(NAME cli_args_test SRCS test/cli_args_test.cc DEPS mqa_cli_args)
 mqa_cc_test(NAME graph_command_test SRCS test/graph_command_test.cc

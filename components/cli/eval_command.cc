@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "components/cli/eval_planner_command.h"
 #include "components/eval/graph_eval.h"
 #include "components/eval/qa_eval.h"
 #include "components/eval/results_report.h"
@@ -12,6 +13,8 @@
 namespace mqa::cli {
 
 int RunEvalCommand(const std::vector<std::string>& args) {
+  if (!args.empty() && args[0] == "planner")  // the learned planner (eval_planner_command.h)
+    return RunEvalPlannerCommand(std::vector<std::string>(args.begin() + 1, args.end()));
   CLI::App app{"mqa eval: evaluation of the system's cores in one process", "mqa eval"};
   app.require_subcommand(1);
   CLI::App* qa = app.add_subcommand("qa", "closed-loop question answering over a dataset split");

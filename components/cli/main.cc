@@ -21,12 +21,14 @@
 #include "components/cli/ask_command.h"
 #include "components/cli/bench_dds_command.h"
 #include "components/cli/bench_graph_command.h"
+#include "components/cli/bench_planner_command.h"
 #include "components/cli/episode_command.h"
 #include "components/cli/eval_command.h"
 #include "components/cli/perception_commands.h"
 #include "components/cli/graph_command.h"
 #include "components/cli/parse_command.h"
 #include "components/cli/topic_command.h"
+#include "components/cli/train_planner_command.h"
 #include "components/cli/watch_command.h"
 #ifdef MQA_HAVE_LAUNCH
 #include "components/launch/launch_command.h"
@@ -68,6 +70,9 @@ void Usage() {
       "  eval perception --data DIR --model MODEL   the segmenter against the truth\n"
       "  perceive --rgb FILE --depth FILE --out DIR   detections of one image pair\n"
       "  bench perception [--model MODEL]  segmenter speed (1 and 2 threads)\n"
+      "  train planner --data DIR --encoder E --seed S --out MODEL   train the planner\n"
+      "  eval planner --data DIR --model MODEL | --ablation ...   Table III errors\n"
+      "  bench planner [--model MODEL]     learned planning step time (1 and 2 threads)\n"
       "  watch --out DIR                   a picture per step while the system runs\n");
 }
 
@@ -86,6 +91,8 @@ int Dispatch(const std::vector<std::string>& args) {
   if (cmd == "topic") return mqa::cli::RunTopicCommand(rest);
   if (cmd == "ask") return mqa::cli::RunAskCommand(rest);
   if (cmd == "parse") return mqa::cli::RunParseCommand(rest);
+  if (cmd == "train" && sub == "planner") return mqa::cli::RunTrainPlannerCommand(rest_after(2));
+  if (cmd == "bench" && sub == "planner") return mqa::cli::RunBenchPlannerCommand(rest_after(2));
   if (cmd == "train" && sub == "perception") {
     return mqa::cli::RunTrainPerceptionCommand(rest_after(2));
   }

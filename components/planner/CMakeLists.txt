@@ -1,4 +1,5 @@
 # The planner: core (pure C++: push geometry, the `graph` planner), node (DDS), main.
+add_subdirectory(learned)
 mqa_cc_library(NAME mqa_push_geometry SRCS core/push_geometry.cc HDRS core/push_geometry.h
   DEPS mqa_scene_graph)
 mqa_cc_library(NAME mqa_graph_planner SRCS core/graph_planner.cc HDRS core/graph_planner.h

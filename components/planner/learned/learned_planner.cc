@@ -1,0 +1,80 @@
+#include "components/planner/learned/learned_planner.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mqa::planner::learned {
+namespace {
+
+template <size_t N>
+std::array<double, N> LogSoftmax(const std::array<float, N>& a, size_t n = N) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) m = std::max(m, double(a[i]));
+  double s = 0;
+  for (size_t i = 0; i < n; ++i) s += std::exp(a[i] - m);
+  std::array<double, N> out{};
+  for (size_t i = 0; i < n; ++i) out[i] = a[i] - m - std::log(s);
+  return out;
+}
+
+}  // namespace
+
+PlannerAction BestPush(const StepPrediction& p,
+                       const std::set<std::tuple<int, int, int>>& refused) {
+  const auto lx = LogSoftmax(p.x), ly = LogSoftmax(p.y);
+  const auto lo = LogSoftmax(p.direction, kDirections);
+  PlannerAction best;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int x = 0; x < kGridCells; ++x)
+    for (int y = 0; y < kGridCells; ++y)
+      for (int d = 0; d < kDirections; ++d) {
+        const double s = lx[x] + ly[y] + lo[d];
+        if (s > best_score && !refused.count({x, y, d})) {
+          best_score = s;
+          best = {x, y, d, false};
+        }
+      }
+  return best;
+}
+
+LearnedPlanner::LearnedPlanner(const std::string& model_path)
+    : path_(model_path), model_(PlannerModel::Load(model_path)) {}
+
+void LearnedPlanner::Begin(const std::string& question_text) {
+  session_ = std::make_unique<PlannerSession>(model_, question_text);
+  have_prediction_ = false;
+  refused_.clear();
+}
+
+LearnedPlan LearnedPlanner::Plan(const cv::Mat& rgb, const cv::Mat& depth_m) {
+  if (!session_) throw std::logic_error("LearnedPlanner: Plan before Begin");
+  if (!have_prediction_) {
+    prediction_ = session_->Step(FrameFeatures(rgb, depth_m, model_.config().image_size));
+    have_prediction_ = true;
+    refused_.clear();
+  }
+  LearnedPlan plan;
+  if (prediction_.Stop()) {
+    plan.stop = true;
+    plan.reason = model_.config().encoder + " model predicts stop";
+    return plan;
+  }
+  plan.push = BestPush(prediction_, refused_);
+  plan.reason = model_.config().encoder + " model: push (" + std::to_string(plan.push.grid_x) +
+                ", " + std::to_string(plan.push.grid_y) + ") dir " +
+                std::to_string(plan.push.direction);
+  return plan;
+}
+
+void LearnedPlanner::Accepted(const PlannerAction& push) {
+  if (!session_ || !have_prediction_) throw std::logic_error("LearnedPlanner: nothing planned");
+  session_->Commit(push);
+  have_prediction_ = false;
+}
+
+void LearnedPlanner::Refused(const PlannerAction& push) {
+  refused_.insert({push.grid_x, push.grid_y, push.direction});
+}
+
+}  // namespace mqa::planner::learned

@@ -1,0 +1,53 @@
+#pragma once
+// The learned planner as the planner node uses it, without DDS or torch headers: one
+// exploration = Begin(question text), then per settled frame Plan(rgb, depth) -> push or stop;
+// Accepted(push) after the driver accepted it (the next step's last action), Refused(push)
+// after it refused it (Plan on the same frame then proposes the best push not refused yet).
+// Its inputs are the frame, the question text and its own previous actions: never the truth.
+
+#include <memory>
+#include <set>
+#include <string>
+#include <tuple>
+
+#include <opencv2/core.hpp>
+
+#include "components/planner/learned/planner_model.h"
+
+namespace mqa::planner::learned {
+
+struct LearnedPlan {
+  bool stop = false;
+  PlannerAction push;  // when !stop
+  std::string reason;
+};
+
+class LearnedPlanner {
+ public:
+  // Throws std::runtime_error naming the file (PlannerModel::Load).
+  explicit LearnedPlanner(const std::string& model_path);
+
+  const PlannerModel& model() const { return model_; }
+  const std::string& model_path() const { return path_; }
+
+  void Begin(const std::string& question_text);
+  // rgb: CV_8UC3 RGB; depth: CV_32FC1 metres. Calling it again before Accepted() re-plans the
+  // same frame (after a refusal) without running the model again.
+  LearnedPlan Plan(const cv::Mat& rgb, const cv::Mat& depth_m);
+  void Accepted(const PlannerAction& push);
+  void Refused(const PlannerAction& push);
+
+ private:
+  std::string path_;
+  PlannerModel model_;
+  std::unique_ptr<PlannerSession> session_;
+  bool have_prediction_ = false;
+  StepPrediction prediction_;
+  std::set<std::tuple<int, int, int>> refused_;  // on the current frame
+};
+
+// The best push of a step's logits (sum of the x, y and direction log-probabilities over the
+// eight directions) that is not in `refused`.
+PlannerAction BestPush(const StepPrediction& p, const std::set<std::tuple<int, int, int>>& refused);
+
+}  // namespace mqa::planner::learned

@@ -1,0 +1,142 @@
+#include "components/planner/learned/episode_reader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "components/planner/learned/imitation_metrics.h"
+#include "components/planner/learned/test/synthetic_episodes.h"
+#include "components/planner/learned/vocabulary.h"
+#include "simulation/dataset/dataset_command.h"
+
+namespace mqa::planner::learned {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string Tmp(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/planner_episodes_test/" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+template <typename E, typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+TEST(EpisodeReaderTest, ReadsTheToyTestDatasetOfTheGenerator) {
+  const std::string dir = Tmp("toy") + "/data";
+  ASSERT_EQ(cli::RunDatasetCommand({"generate", "--split", "train", "--difficulty", "easy",
+                                    "--scenes", "4", "--questions-per-scene", "2", "--seed", "3",
+                                    "--out", dir, "--backend", "toy-test", "--no-progress"}),
+            0);
+  const auto eps = ReadPlannerEpisodes(dir);
+  ASSERT_EQ(eps.size(), 8u);
+  std::set<std::string> scenes;
+  for (const auto& e : eps) {
+    scenes.insert(e.scene_key);
+    EXPECT_FALSE(e.question_text.empty());
+    ASSERT_FALSE(e.actions.empty());
+    EXPECT_TRUE(e.actions.back().stop);
+    for (size_t k = 0; k + 1 < e.actions.size(); ++k) EXPECT_FALSE(e.actions[k].stop);
+    EXPECT_EQ(e.rgb_paths.size(), e.actions.size());
+    const auto f = LoadFrameFeatures(e.rgb_paths[0], e.depth_paths[0], 56);
+    ASSERT_EQ(f.size(), 4u * 56 * 56);
+    for (float v : f) {
+      EXPECT_GE(v, -0.5f);
+      EXPECT_LE(v, 5.0f);
+    }
+  }
+  EXPECT_EQ(scenes.size(), 4u);
+  EXPECT_EQ(eps[0].id, "s000000_q0");  // sorted
+}
+
+TEST(EpisodeReaderTest, FeaturesAreChannelMajorRgbThenHeight) {
+  const std::string dir = Tmp("synthetic");
+  testing::WriteSyntheticDataset(dir, 1, 5);
+  const auto eps = ReadPlannerEpisodes(dir);
+  ASSERT_EQ(eps.size(), 1u);
+  const auto& a = eps[0].actions[0];
+  const auto f = LoadFrameFeatures(eps[0].rgb_paths[0], eps[0].depth_paths[0], 28);
+  // The square is centred on the pushed cell: one cell is one feature pixel at size 28.
+  const size_t plane = 28 * 28, at = static_cast<size_t>(a.grid_y) * 28 + a.grid_x;
+  EXPECT_NEAR(f[0 * plane + at], 250 / 255.0 - 0.5, 1e-3);  // R (written as BGR 40,200,250)
+  EXPECT_NEAR(f[2 * plane + at], 40 / 255.0 - 0.5, 1e-3);   // B
+  EXPECT_NEAR(f[3 * plane + at], 0.5, 1e-3);                // 0.1 m above the floor x 5
+  EXPECT_NEAR(f[3 * plane + 0], 0.0, 1e-6);                 // the floor
+}
+
+TEST(EpisodeReaderTest, BadInputGivesClearErrors) {
+  const std::string empty = Tmp("empty");
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { ReadPlannerEpisodes(empty); }),
+              HasSubstr("holds no episode"));
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { ReadPlannerEpisodes(empty + "/nope"); }),
+              HasSubstr("is not a directory"));
+  EXPECT_THAT(
+      ErrorOf<std::invalid_argument>([&] { ReadPlannerEpisodes(std::vector<std::string>{}); }),
+      HasSubstr("--data"));
+  const std::string bad = Tmp("corrupt");
+  fs::create_directories(bad + "/episodes/s000000_q0");
+  std::ofstream(bad + "/episodes/s000000_q0/episode.json") << "{ not json";
+  EXPECT_THAT(ErrorOf<std::runtime_error>([&] { ReadPlannerEpisodes(bad); }),
+              HasSubstr("s000000_q0/episode.json"));
+  EXPECT_THAT(ErrorOf<std::runtime_error>(
+                  [&] { LoadFrameFeatures(bad + "/rgb_0.png", bad + "/depth_0.png", 56); }),
+              HasSubstr("rgb_0.png"));
+}
+
+TEST(EpisodeReaderTest, SplitCommaList) {
+  EXPECT_EQ(SplitCommaList("a,b,,c"), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(SplitCommaList("a"), (std::vector<std::string>{"a"}));
+  EXPECT_TRUE(SplitCommaList("").empty());
+}
+
+TEST(VocabularyTest, TokenizesBuildsAndEncodes) {
+  EXPECT_EQ(Tokenize("Is there a Pen under the notebook?"),
+            (std::vector<std::string>{"is", "there", "a", "pen", "under", "the", "notebook", "?"}));
+  const Vocabulary v = Vocabulary::Build({"How many pens?", "Is there a key?"});
+  EXPECT_EQ(v.words()[0], "<pad>");
+  EXPECT_EQ(v.words()[1], "<unk>");
+  EXPECT_EQ(v.size(), 2 + 8);  // ? a how is key many pens there
+  EXPECT_EQ(v.Id("zebra"), Vocabulary::kUnknown);
+  EXPECT_NE(v.Id("key"), Vocabulary::kUnknown);
+  EXPECT_EQ(v.Encode("How many zebras?").size(), 4u);
+  EXPECT_EQ(v.Encode(""), std::vector<int>{Vocabulary::kUnknown});
+  EXPECT_EQ(Vocabulary::FromWords(v.words()).words(), v.words());
+  EXPECT_THROW(Vocabulary::FromWords({"a", "b"}), std::invalid_argument);
+  EXPECT_THROW(Vocabulary::FromWords({"<pad>", "<unk>", "b", "a"}), std::invalid_argument);
+}
+
+TEST(ImitationMetricsTest, PaperDefinitions) {
+  EXPECT_DOUBLE_EQ(DistanceError(0, 0, 3, 4), 40.0 / 224.0);
+  EXPECT_DOUBLE_EQ(DistanceError(5, 5, 5, 5), 0.0);
+  EXPECT_DOUBLE_EQ(AngleError(0, 4), 1.0);
+  EXPECT_DOUBLE_EQ(AngleError(1, 7), 0.5);
+  EXPECT_DOUBLE_EQ(AngleError(7, 0), 0.25);
+  EXPECT_DOUBLE_EQ(AngleError(3, 3), 0.0);
+  ImitationMetrics m;
+  PlannerAction push{10, 10, 2, false}, stop{0, 0, 0, true};
+  m.Add(push, 10, 13, 6, true);   // predicted a stop where the oracle pushes
+  m.Add(stop, 1, 1, 1, true);     // right stop; no distance or angle
+  m.Add(push, 10, 10, 2, false);  // exact
+  EXPECT_EQ(m.steps, 3);
+  EXPECT_EQ(m.push_steps, 2);
+  EXPECT_DOUBLE_EQ(m.dis_e(), (24.0 / 224.0) / 2);
+  EXPECT_DOUBLE_EQ(m.a_e(), 0.5);
+  EXPECT_DOUBLE_EQ(m.stop_accuracy(), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(m.direction_accuracy(), 0.5);
+  EXPECT_DOUBLE_EQ(m.cell_accuracy(), 0.5);
+}
+
+}  // namespace
+}  // namespace mqa::planner::learned

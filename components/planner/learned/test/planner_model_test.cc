@@ -1,0 +1,357 @@
+#include "components/planner/learned/planner_model.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "components/common/random/random.h"
+#include "components/planner/learned/learned_planner.h"
+#include "components/planner/learned/planner_eval.h"
+#include "components/planner/learned/planner_trainer.h"
+#include "components/planner/learned/test/synthetic_episodes.h"
+
+namespace mqa::planner::learned {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string Tmp(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/planner_model_test/" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+template <typename E, typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+PlannerModelConfig Small(const std::string& encoder) {
+  PlannerModelConfig c;
+  c.encoder = encoder;
+  c.image_size = 16;
+  c.image_dim = 32;
+  c.word_dim = 8;
+  c.question_dim = 16;
+  c.action_dim = 4;
+  c.hidden = 32;
+  c.transformer_layers = 2;
+  c.transformer_heads = 4;
+  c.max_steps = 8;
+  c.vocabulary = Vocabulary::Build({"Is there a key in the bin?", "How many pens?"});
+  return c;
+}
+
+PlannerSample RandomSample(const PlannerModelConfig& c, int steps, uint64_t seed) {
+  Rng rng(seed);
+  PlannerSample s;
+  s.tokens = c.vocabulary.Encode("How many pens are in the bin?");
+  for (int t = 0; t < steps; ++t) {
+    std::vector<float> f(kImageChannels * c.image_size * c.image_size);
+    for (float& v : f) v = static_cast<float>(rng.Uniform(-0.5, 0.5));
+    s.frames.push_back(f);
+    PlannerAction a;
+    a.stop = t + 1 == steps;
+    if (!a.stop) {
+      a.grid_x = static_cast<int>(rng.UniformInt(0, 27));
+      a.grid_y = static_cast<int>(rng.UniformInt(0, 27));
+      a.direction = static_cast<int>(rng.UniformInt(0, 7));
+    }
+    s.actions.push_back(a);
+  }
+  return s;
+}
+
+void ExpectSame(const StepPrediction& a, const StepPrediction& b, double tol = 1e-5) {
+  for (int i = 0; i < kGridCells; ++i) {
+    EXPECT_NEAR(a.x[i], b.x[i], tol);
+    EXPECT_NEAR(a.y[i], b.y[i], tol);
+  }
+  for (int i = 0; i < kDirectionClasses; ++i) EXPECT_NEAR(a.direction[i], b.direction[i], tol);
+}
+
+class EveryEncoder : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryEncoder, ShapesBatchesAndTheOnlineSessionAgree) {
+  SetTorchThreads(1);
+  const PlannerModelConfig c = Small(GetParam());
+  PlannerModel model(c, 1);
+  EXPECT_GT(model.ParameterCount(), 1000);
+  const PlannerSample a = RandomSample(c, 3, 1), b = RandomSample(c, 1, 2);
+  const auto batch = model.PredictBatch({&a, &b});
+  ASSERT_EQ(batch.size(), 2u);
+  ASSERT_EQ(batch[0].size(), 3u);  // one prediction per step, padded steps dropped
+  ASSERT_EQ(batch[1].size(), 1u);
+  for (const auto& p : batch[0])
+    for (float v : p.direction) EXPECT_TRUE(std::isfinite(v));
+  // Alone or in a padded batch: the same logits.
+  const auto alone = model.Predict(a);
+  for (int t = 0; t < 3; ++t) ExpectSame(alone[t], batch[0][t]);
+  ExpectSame(model.Predict(b)[0], batch[1][0]);
+  // The online session (one frame at a time, the taken actions committed) gives the
+  // teacher-forced logits.
+  PlannerSession session(model, "How many pens are in the bin?");
+  for (int t = 0; t < 3; ++t) {
+    ExpectSame(session.Step(a.frames[t]), alone[t]);
+    session.Commit(a.actions[t]);
+  }
+  EXPECT_EQ(session.steps(), 3);
+  PlannerSession s2(model, "How many pens are in the bin?");
+  s2.Step(a.frames[0]);
+  EXPECT_THROW(s2.Step(a.frames[1]), std::logic_error);  // no Commit in between
+}
+
+TEST_P(EveryEncoder, SaveAndLoadRoundTrip) {
+  SetTorchThreads(1);
+  const std::string dir = Tmp("roundtrip_" + GetParam());
+  PlannerModel model(Small(GetParam()), 7);
+  model.Save(dir + "/m.pt");
+  const PlannerModel back = PlannerModel::Load(dir + "/m.pt");
+  EXPECT_EQ(back.config().encoder, GetParam());
+  EXPECT_EQ(back.config().hidden, 32);
+  EXPECT_EQ(back.config().vocabulary.words(), model.config().vocabulary.words());
+  const PlannerSample s = RandomSample(model.config(), 4, 3);
+  const auto p = model.Predict(s), q = back.Predict(s);
+  for (int t = 0; t < 4; ++t) ExpectSame(p[t], q[t], 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Encoders, EveryEncoder,
+                         ::testing::Values("gru", "lstm", "rnn", "transformer"));
+
+TEST(PlannerModelTest, LossIsWeightedQuarterQuarterHalf) {
+  EXPECT_DOUBLE_EQ(kLossWeightX, 0.25);
+  EXPECT_DOUBLE_EQ(kLossWeightY, 0.25);
+  EXPECT_DOUBLE_EQ(kLossWeightDirection, 0.5);
+  EXPECT_DOUBLE_EQ(CombinedLoss(1, 2, 3), 0.25 + 0.5 + 1.5);
+  SetTorchThreads(1);
+  PlannerModel model(Small("gru"), 2);
+  const PlannerSample a = RandomSample(model.config(), 4, 5),
+                      b = RandomSample(model.config(), 2, 6);
+  const LossParts l = model.Loss({&a, &b});
+  EXPECT_NEAR(l.total, CombinedLoss(l.x, l.y, l.direction), 1e-6);
+  // Untrained: near the uniform cross entropies ln 28 and ln 9.
+  EXPECT_NEAR(l.x, std::log(28.0), 0.5);
+  EXPECT_NEAR(l.direction, std::log(9.0), 0.5);
+  // A sample that only stops has no cell to learn: loss_x = loss_y = 0.
+  const PlannerSample stop = RandomSample(model.config(), 1, 7);
+  const LossParts ls = model.Loss({&stop});
+  EXPECT_EQ(ls.x, 0.0);
+  EXPECT_EQ(ls.y, 0.0);
+  EXPECT_NEAR(ls.total, 0.5 * ls.direction, 1e-9);
+}
+
+TEST(PlannerModelTest, CausalTransformerCannotSeeTheFuture) {
+  SetTorchThreads(1);
+  PlannerModel model(Small("transformer"), 3);
+  const PlannerSample a = RandomSample(model.config(), 4, 11);
+  PlannerSample b = a;
+  // Change step 2's frame and the action after step 1 (step 2's last-action input), and step
+  // 3 entirely: steps 0 and 1 must not move; step 2 must.
+  for (float& v : b.frames[2]) v = -v;
+  b.frames[3] = RandomSample(model.config(), 1, 99).frames[0];
+  b.actions[1].grid_x = (a.actions[1].grid_x + 5) % 28;
+  b.actions[1].direction = (a.actions[1].direction + 3) % 8;
+  const auto pa = model.Predict(a), pb = model.Predict(b);
+  ExpectSame(pa[0], pb[0], 1e-6);
+  ExpectSame(pa[1], pb[1], 1e-6);
+  double diff = 0;
+  for (int i = 0; i < kDirectionClasses; ++i)
+    diff += std::abs(pa[2].direction[i] - pb[2].direction[i]);
+  EXPECT_GT(diff, 1e-4);
+}
+
+TEST(PlannerModelTest, FlipsMirrorTheActions) {
+  PlannerModelConfig c = Small("gru");
+  PlannerSample s = RandomSample(c, 3, 4);
+  s.actions[0] = {3, 5, 0, false};
+  s.actions[1] = {10, 20, 1, false};
+  const PlannerSample h = FlipSample(s, true, false, c.image_size);
+  EXPECT_EQ(h.actions[0].grid_x, 24);
+  EXPECT_EQ(h.actions[0].grid_y, 5);
+  EXPECT_EQ(h.actions[0].direction, 4);  // +u -> -u
+  EXPECT_EQ(h.actions[1].direction, 3);  // down-right -> down-left
+  const PlannerSample v = FlipSample(s, false, true, c.image_size);
+  EXPECT_EQ(v.actions[1].grid_y, 7);
+  EXPECT_EQ(v.actions[1].direction, 7);  // down-right -> up-right
+  EXPECT_TRUE(v.actions[2].stop);
+  EXPECT_EQ(h.frames[0][0], s.frames[0][c.image_size - 1]);  // row 0 mirrored
+  const PlannerSample back = FlipSample(FlipSample(s, true, true, 16), true, true, 16);
+  EXPECT_EQ(back.frames, s.frames);
+  for (int t = 0; t < 3; ++t) {
+    EXPECT_EQ(back.actions[t].grid_x, s.actions[t].grid_x);
+    EXPECT_EQ(back.actions[t].direction, s.actions[t].direction);
+  }
+}
+
+TEST(PlannerModelTest, SplitBySceneIsDeterministicAndKeepsScenesTogether) {
+  std::vector<PlannerEpisode> eps;
+  for (int s = 0; s < 20; ++s)
+    for (int q = 0; q < 3; ++q) {
+      PlannerEpisode e;
+      e.scene_key = "d#" + std::to_string(s);
+      eps.push_back(e);
+    }
+  const SceneSplit a = SplitByScene(eps, 0.1, 5), b = SplitByScene(eps, 0.1, 5),
+                   c = SplitByScene(eps, 0.1, 6);
+  EXPECT_EQ(a.val, b.val);
+  EXPECT_NE(a.val, c.val);
+  EXPECT_EQ(a.val_scenes, 2);
+  EXPECT_EQ(a.val.size(), 6u);
+  EXPECT_EQ(a.train.size(), 54u);
+  for (int i : a.val)
+    for (int j : a.train) EXPECT_NE(eps[i].scene_key, eps[j].scene_key);
+  EXPECT_THROW(SplitByScene(eps, 0.95, 1), std::invalid_argument);
+}
+
+TrainPlannerOptions TinyTraining(const std::string& data, const std::string& out, int epochs) {
+  TrainPlannerOptions o;
+  o.data_dirs = {data};
+  o.encoder = "gru";
+  o.seed = 4;
+  o.out = out;
+  o.epochs = epochs;
+  o.threads = 1;
+  o.batch_size = 4;
+  o.learning_rate = 3e-3;
+  o.val_fraction = 0.2;
+  o.patience = 1000;
+  o.model = Small("gru");
+  return o;
+}
+
+TEST(PlannerTrainerTest, TinyOverfitRunLossFalls) {
+  const std::string dir = Tmp("overfit");
+  testing::WriteSyntheticDataset(dir + "/data", 20, 1);
+  TrainPlannerOptions o = TinyTraining(dir + "/data", dir + "/m.pt", 40);
+  o.val_fraction = 0.0;
+  o.augment = false;
+  const TrainPlannerReport r = TrainPlanner(o);
+  ASSERT_EQ(r.history.size(), 40u);
+  EXPECT_EQ(r.stop_reason, "epochs");
+  EXPECT_EQ(r.train_episodes, 20);
+  EXPECT_LT(r.history.back().train_loss, 0.5 * r.history.front().train_loss);
+  EXPECT_TRUE(fs::exists(dir + "/m.pt"));
+  EXPECT_TRUE(fs::exists(dir + "/m.pt.ckpt"));
+  EXPECT_TRUE(fs::exists(dir + "/m.curve.png"));
+  // It learned the rule of the toy: direction from the question, stop on the empty frame.
+  const PlannerModel m = PlannerModel::Load(dir + "/m.pt");
+  const auto eps = ReadPlannerEpisodes(dir + "/data");
+  const auto samples = MakeSamples(eps, m.config().vocabulary, m.config().image_size);
+  const ImitationMetrics im = EvaluateImitation(m, samples);
+  EXPECT_GT(im.stop_accuracy(), 0.9);
+  EXPECT_GT(im.direction_accuracy(), 0.9);
+}
+
+TEST(PlannerTrainerTest, SameSeedSameModelAndAKilledRunResumesTheSameSequence) {
+  const std::string dir = Tmp("determinism");
+  testing::WriteSyntheticDataset(dir + "/data", 10, 2);
+  const TrainPlannerReport a = TrainPlanner(TinyTraining(dir + "/data", dir + "/a.pt", 4));
+  const TrainPlannerReport b = TrainPlanner(TinyTraining(dir + "/data", dir + "/b.pt", 4));
+  ASSERT_EQ(a.history.size(), 4u);
+  ASSERT_EQ(b.history.size(), 4u);
+  for (int e = 0; e < 4; ++e) {
+    EXPECT_EQ(a.history[e].train_loss, b.history[e].train_loss) << e;
+    EXPECT_EQ(a.history[e].val_loss, b.history[e].val_loss) << e;
+  }
+  // Two epochs, "killed", then the same command with 4 epochs resumes from MODEL.ckpt.
+  TrainPlanner(TinyTraining(dir + "/data", dir + "/c.pt", 2));
+  const TrainPlannerReport c = TrainPlanner(TinyTraining(dir + "/data", dir + "/c.pt", 4));
+  EXPECT_TRUE(c.resumed);
+  ASSERT_EQ(c.history.size(), 4u);
+  for (int e = 0; e < 4; ++e) EXPECT_EQ(a.history[e].train_loss, c.history[e].train_loss) << e;
+  // The same command once more does nothing: the checkpoint says finished.
+  EXPECT_TRUE(TrainPlanner(TinyTraining(dir + "/data", dir + "/c.pt", 4)).already_finished);
+  // Another seed is another model.
+  TrainPlannerOptions other = TinyTraining(dir + "/data", dir + "/d.pt", 1);
+  other.seed = 5;
+  EXPECT_NE(TrainPlanner(other).history[0].train_loss, a.history[0].train_loss);
+  // A checkpoint of another configuration is refused, not silently reused.
+  TrainPlannerOptions clash = TinyTraining(dir + "/data", dir + "/a.pt", 5);
+  clash.encoder = "lstm";
+  clash.model.encoder = "lstm";
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { TrainPlanner(clash); }),
+              HasSubstr("another training configuration"));
+}
+
+TEST(PlannerTrainerTest, BadInputGivesClearErrors) {
+  const std::string dir = Tmp("bad");
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([] { PlannerModel(Small("gpt"), 1); }),
+              HasSubstr("encoder: unknown 'gpt'"));
+  TrainPlannerOptions o = TinyTraining(dir, dir + "/m.pt", 1);
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { TrainPlanner(o); }),
+              HasSubstr("holds no episode"));
+  o.encoder = "bert";
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { TrainPlanner(o); }), HasSubstr("encoder"));
+  EXPECT_THAT(ErrorOf<std::runtime_error>([&] { PlannerModel::Load(dir + "/missing.pt"); }),
+              HasSubstr(dir + "/missing.pt': no such file"));
+  std::ofstream(dir + "/corrupt.pt") << "this is not a torch archive";
+  EXPECT_THAT(ErrorOf<std::runtime_error>([&] { PlannerModel::Load(dir + "/corrupt.pt"); }),
+              HasSubstr(dir + "/corrupt.pt"));
+  // A truncated real model file.
+  PlannerModel(Small("gru"), 1).Save(dir + "/whole.pt");
+  {
+    std::ifstream in(dir + "/whole.pt", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir + "/truncated.pt", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  EXPECT_THAT(ErrorOf<std::runtime_error>([&] { PlannerModel::Load(dir + "/truncated.pt"); }),
+              HasSubstr(dir + "/truncated.pt"));
+  // A checkpoint is not a model file.
+  PlannerModel(Small("gru"), 1).SaveCheckpoint(dir + "/x.ckpt", "{}");
+  EXPECT_THAT(ErrorOf<std::runtime_error>([&] { PlannerModel::Load(dir + "/x.ckpt"); }),
+              HasSubstr("not a mqa-planner-model file"));
+  PlannerModel m(Small("gru"), 1);
+  PlannerSample s = RandomSample(m.config(), 2, 1);
+  s.frames[0].resize(10);
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { m.Predict(s); }), HasSubstr("frame has 10"));
+}
+
+TEST(LearnedPlannerTest, PlansFromFramesAndNeverRepeatsARefusedPush) {
+  SetTorchThreads(1);
+  const std::string dir = Tmp("learned_planner");
+  PlannerModel(Small("gru"), 3).Save(dir + "/m.pt");
+  LearnedPlanner planner(dir + "/m.pt");
+  planner.Begin("Is there a key in the bin?");
+  const cv::Mat rgb(224, 224, CV_8UC3, cv::Scalar(60, 90, 120));
+  const cv::Mat depth(224, 224, CV_32FC1, cv::Scalar(0.95f));
+  LearnedPlan first = planner.Plan(rgb, depth);
+  // Untrained weights may stop; the push order is what matters here, so test BestPush on the
+  // same logits too.
+  if (!first.stop) {
+    planner.Refused(first.push);
+    const LearnedPlan second = planner.Plan(rgb, depth);
+    ASSERT_FALSE(second.stop);
+    EXPECT_FALSE(second.push.grid_x == first.push.grid_x &&
+                 second.push.grid_y == first.push.grid_y &&
+                 second.push.direction == first.push.direction);
+    planner.Accepted(second.push);
+    planner.Plan(rgb, depth);  // the next step runs
+  }
+  StepPrediction p;
+  p.x[5] = 3;
+  p.y[7] = 3;
+  p.direction[2] = 3;
+  p.direction[6] = 2.5;
+  const PlannerAction a = BestPush(p, {});
+  EXPECT_EQ(a.grid_x, 5);
+  EXPECT_EQ(a.grid_y, 7);
+  EXPECT_EQ(a.direction, 2);
+  const PlannerAction b = BestPush(p, {{5, 7, 2}});
+  EXPECT_EQ(b.grid_x, 5);
+  EXPECT_EQ(b.grid_y, 7);
+  EXPECT_EQ(b.direction, 6);
+  EXPECT_THAT(ErrorOf<std::runtime_error>([&] { LearnedPlanner(dir + "/none.pt"); }),
+              HasSubstr(dir + "/none.pt"));
+}
+
+}  // namespace
+}  // namespace mqa::planner::learned
