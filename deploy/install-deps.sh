@@ -16,8 +16,9 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libtinyxml2-dev
   # command lines, the graph store (SQLite), assignment (dlib), learned models (libtorch, CPU)
   libcli11-dev libsqlite3-dev libdlib-dev libtorch-dev
-  # tests and benchmarks (network namespaces need iproute2)
-  libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps
+  # tests and benchmarks (network namespaces need iproute2; the loss test iptables; the
+  # DDS Security test makes its certificates with openssl)
+  libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps iptables openssl
 )
 
 missing=()

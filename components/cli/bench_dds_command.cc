@@ -10,6 +10,7 @@
 #include <cstring>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -39,8 +40,9 @@ int64_t RealtimeNs() {
 struct Scenario {
   std::string name;
   size_t bytes;
-  double rate_hz;  // 0: flat out
-  dds::Transport transport;
+  double rate_hz;                           // 0: flat out
+  std::optional<dds::Transport> transport;  // empty: MQA_DDS_TRANSPORT, else shm+udp
+  dds::QosProfile profile = dds::QosProfile::kSensorData;
 };
 
 struct Result {
@@ -57,49 +59,103 @@ double Percentile(std::vector<double> v, double q) {
   return v[i];
 }
 
-dds::ParticipantOptions BenchParticipant(const std::string& name, dds::Transport transport,
-                                         int domain) {
+dds::ParticipantOptions BenchParticipant(const std::string& name, const Scenario& s, int domain) {
   dds::ParticipantOptions o;
   o.name = name;
-  o.transport = transport;
+  o.transport = s.transport;
   o.domain_id = domain;
   return o;
 }
 
-// The receiving process: records one-way latency of every sample until the end
-// marker or a timeout, then writes the count and latencies (us) to `fd`.
-[[noreturn]] void RunReceiver(const Scenario& s, int domain, int fd, double timeout_s) {
+// What a receiver saw: one-way latencies (us) and, from the end marker, how
+// many samples the sender wrote (0 when no end marker arrived).
+struct Received {
   std::vector<double> latencies_us;
-  latencies_us.reserve(100000);
+  uint64_t sent_by_peer = 0;
+};
+
+// Receives until the end marker or `timeout_s`. The end marker carries the
+// sender's count in send_ns.
+Received Receive(const Scenario& s, int domain, double timeout_s) {
+  Received r;
+  r.latencies_us.reserve(100000);
   std::mutex m;
   bool done = false;
-  {
-    dds::Participant participant(BenchParticipant("bench-rx", s.transport, domain));
-    dds::Subscriber<mqa::msg::BenchSamplePubSubType> sub(
-        participant, kBenchTopic, dds::QosProfile::kSensorData,
-        [&](const mqa::msg::BenchSample& sample, const dds::ReceiveInfo&) {
-          const int64_t now = RealtimeNs();
-          std::lock_guard<std::mutex> lock(m);
-          if (sample.seq() == kEndMarker) {
-            done = true;
-          } else if (!done) {
-            latencies_us.push_back(static_cast<double>(now - sample.send_ns()) / 1000.0);
-          }
-        });
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    for (;;) {
-      {
+  dds::Participant participant(BenchParticipant("bench-rx", s, domain));
+  dds::Subscriber<mqa::msg::BenchSamplePubSubType> sub(
+      participant, kBenchTopic, s.profile,
+      [&](const mqa::msg::BenchSample& sample, const dds::ReceiveInfo&) {
+        const int64_t now = RealtimeNs();
         std::lock_guard<std::mutex> lock(m);
-        if (done) break;
-      }
-      if (std::chrono::steady_clock::now() > deadline) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (sample.seq() == kEndMarker) {
+          done = true;
+          r.sent_by_peer = static_cast<uint64_t>(sample.send_ns());
+        } else if (!done) {
+          r.latencies_us.push_back(static_cast<double>(now - sample.send_ns()) / 1000.0);
+        }
+      });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      if (done) break;
     }
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  const uint64_t n = latencies_us.size();
+  std::lock_guard<std::mutex> lock(m);
+  return r;
+}
+
+// Sends `samples` samples of `s` once a reader matched (within wait_s); returns
+// how many were written, or -1 when no reader matched.
+int64_t Send(const Scenario& s, size_t samples, int domain, double wait_s) {
+  dds::Participant participant(BenchParticipant("bench-tx", s, domain));
+  dds::Publisher<mqa::msg::BenchSamplePubSubType> pub(participant, kBenchTopic, s.profile);
+  if (!pub.WaitForSubscribers(1, wait_s)) return -1;
+  // Give the reader's side of discovery a moment to complete too.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  int64_t sent = 0;
+  mqa::msg::BenchSample sample;
+  sample.payload().assign(s.bytes, 0x5a);
+  const auto period = s.rate_hz > 0 ? std::chrono::duration<double>(1.0 / s.rate_hz)
+                                    : std::chrono::duration<double>(0);
+  auto next = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < samples; ++i) {
+    if (s.rate_hz > 0) {
+      std::this_thread::sleep_until(next);
+      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    }
+    sample.seq(i);
+    sample.send_ns(RealtimeNs());
+    if (pub.Publish(sample)) ++sent;
+  }
+  // Let the last samples land (reliable: until acknowledged), then tell the
+  // receiver to stop; the marker carries the count.
+  if (s.profile != dds::QosProfile::kSensorData) {
+    pub.writer().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30.0));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  mqa::msg::BenchSample end;
+  end.seq(kEndMarker);
+  end.send_ns(sent);
+  for (int i = 0; i < 20; ++i) {
+    pub.Publish(end);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (s.profile != dds::QosProfile::kSensorData) {
+    pub.writer().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10.0));
+  }
+  return sent;
+}
+
+// The receiving process of the in-process benchmark: writes the count and
+// latencies (us) to `fd`.
+[[noreturn]] void RunReceiver(const Scenario& s, int domain, int fd, double timeout_s) {
+  const Received r = Receive(s, domain, timeout_s);
+  const uint64_t n = r.latencies_us.size();
   (void)!write(fd, &n, sizeof(n));
-  (void)!write(fd, latencies_us.data(), n * sizeof(double));
+  (void)!write(fd, r.latencies_us.data(), n * sizeof(double));
   close(fd);
   _exit(0);
 }
@@ -142,38 +198,11 @@ Result RunScenario(const Scenario& s, size_t samples, int domain) {
     close(fds[0]);
     throw std::runtime_error("cannot start the receiver process");
   }
-  {
-    dds::Participant participant(BenchParticipant("bench-tx", s.transport, domain));
-    dds::Publisher<mqa::msg::BenchSamplePubSubType> pub(participant, kBenchTopic,
-                                                        dds::QosProfile::kSensorData);
-    if (pub.WaitForSubscribers(1, 15.0)) {
-      // Give the reader's side of discovery a moment to complete too.
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      mqa::msg::BenchSample sample;
-      sample.payload().assign(s.bytes, 0x5a);
-      const auto period = s.rate_hz > 0 ? std::chrono::duration<double>(1.0 / s.rate_hz)
-                                        : std::chrono::duration<double>(0);
-      auto next = std::chrono::steady_clock::now();
-      for (size_t i = 0; i < samples; ++i) {
-        if (s.rate_hz > 0) {
-          std::this_thread::sleep_until(next);
-          next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
-        }
-        sample.seq(i);
-        sample.send_ns(RealtimeNs());
-        if (pub.Publish(sample)) ++result.sent;
-      }
-      // Let the last samples land, then tell the receiver to stop.
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));
-      mqa::msg::BenchSample end;
-      end.seq(kEndMarker);
-      for (int i = 0; i < 20; ++i) {
-        pub.Publish(end);
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-    } else {
-      std::fprintf(stderr, "bench dds: %s: receiver did not match\n", s.name.c_str());
-    }
+  const int64_t sent = Send(s, samples, domain, 15.0);
+  if (sent < 0) {
+    std::fprintf(stderr, "bench dds: %s: receiver did not match\n", s.name.c_str());
+  } else {
+    result.sent = static_cast<size_t>(sent);
   }
   uint64_t n = 0;
   std::vector<double> lat;
@@ -204,16 +233,88 @@ double MemcpyMedianUs(size_t bytes) {
   return Percentile(t, 0.5);
 }
 
+// One half of a two-host benchmark (--tx-only on one host, --rx-only on the
+// other, same --domain-id, --size, --profile and --profiles). One-way latency
+// across hosts is only as good as the hosts' clock agreement (it uses the
+// realtime clock); network namespaces on one host share it.
+int RunHalf(const CliArgs& args, int domain) {
+  Scenario s;
+  const std::string size = args.Get("--size", "rgbd");
+  if (size == "rgbd") {
+    s.bytes = kRgbdBytes;
+  } else if (size == "16B") {
+    s.bytes = 16;
+  } else {
+    s.bytes = static_cast<size_t>(args.GetInt("--size", 16, 1, 64 << 20));
+  }
+  s.rate_hz = args.GetDouble("--rate", 30.0, 0.0, 1e6);
+  s.profile = dds::ParseProfile(args.Get("--profile", "sensor_data"));
+  if (args.Has("--transport")) s.transport = dds::ParseTransport(args.Get("--transport", ""));
+  s.name = size + "/" + std::string(dds::ProfileName(s.profile));
+  const size_t samples = static_cast<size_t>(args.GetInt("--samples", 100, 1, 1000000));
+  if (args.Has("--tx-only")) {
+    const double wait_s = args.GetDouble("--wait", 60.0, 0.1, 1e6);
+    const int64_t sent = Send(s, samples, domain, wait_s);
+    if (sent < 0) {
+      std::fprintf(stderr, "bench dds --tx-only: no reader matched within %.1f s\n", wait_s);
+      return 1;
+    }
+    if (args.Has("--json")) {
+      std::printf("{\"scenario\": \"%s\", \"sent\": %lld}\n", s.name.c_str(),
+                  static_cast<long long>(sent));
+    } else {
+      std::printf("%s: sent %lld\n", s.name.c_str(), static_cast<long long>(sent));
+    }
+    return 0;
+  }
+  const Received r = Receive(s, domain, args.GetDouble("--timeout", 120.0, 0.1, 1e6));
+  const double delivered =
+      r.sent_by_peer > 0 ? static_cast<double>(r.latencies_us.size()) / r.sent_by_peer : 0.0;
+  if (args.Has("--json")) {
+    nlohmann::ordered_json j;
+    j["scenario"] = s.name;
+    j["bytes"] = s.bytes;
+    j["sent"] = r.sent_by_peer;
+    j["received"] = r.latencies_us.size();
+    j["delivered"] = delivered;
+    j["end_marker"] = r.sent_by_peer > 0;
+    j["p50_us"] = Percentile(r.latencies_us, 0.50);
+    j["p90_us"] = Percentile(r.latencies_us, 0.90);
+    j["p99_us"] = Percentile(r.latencies_us, 0.99);
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s: received %zu of %llu%s (%.1f %%), p50 %.1f us, p90 %.1f us, p99 %.1f us\n",
+                s.name.c_str(), r.latencies_us.size(),
+                static_cast<unsigned long long>(r.sent_by_peer),
+                r.sent_by_peer > 0 ? "" : " (no end marker: count unknown)", 100.0 * delivered,
+                Percentile(r.latencies_us, 0.50), Percentile(r.latencies_us, 0.90),
+                Percentile(r.latencies_us, 0.99));
+  }
+  return r.latencies_us.empty() ? 1 : 0;
+}
+
 }  // namespace
 
 int RunBenchDdsCommand(const std::vector<std::string>& raw) {
-  const CliArgs args(raw, {"--samples", "--domain-id", "--rx-transport", "--rx-timeout"},
-                     {"--quick", "--json", "--rx"});
+  const CliArgs args(raw,
+                     {"--samples", "--domain-id", "--rx-transport", "--rx-timeout", "--profiles",
+                      "--profile", "--size", "--rate", "--transport", "--wait", "--timeout"},
+                     {"--quick", "--json", "--rx", "--tx-only", "--rx-only"});
   const int domain = static_cast<int>(args.GetInt("--domain-id", 90, 0, 232));
+  // --profiles FILE: every participant of the run (and the receiver process)
+  // loads it, as with MQA_DDS_PROFILES.
+  if (args.Has("--profiles")) setenv("MQA_DDS_PROFILES", args.Get("--profiles", "").c_str(), 1);
   if (args.Has("--rx")) {
     // Receiver half (started by the sender half below); results go to stdout.
-    Scenario s{"rx", 0, 0, dds::ParseTransport(args.Get("--rx-transport", "shm"))};
+    Scenario s{"rx", 0, 0, dds::ParseTransport(args.Get("--rx-transport", "shm")),
+               dds::QosProfile::kSensorData};
     RunReceiver(s, domain, STDOUT_FILENO, args.GetDouble("--rx-timeout", 30.0, 1.0, 1e6));
+  }
+  if (args.Has("--tx-only") || args.Has("--rx-only")) {
+    if (args.Has("--tx-only") && args.Has("--rx-only")) {
+      throw std::invalid_argument("bench dds: --tx-only and --rx-only exclude each other");
+    }
+    return RunHalf(args, domain);
   }
   const bool quick = args.Has("--quick");
   const size_t samples =
@@ -225,7 +326,7 @@ int RunBenchDdsCommand(const std::vector<std::string>& raw) {
     for (auto [sname, bytes] : {std::pair{"16B", size_t{16}}, std::pair{"rgbd", kRgbdBytes}}) {
       for (double rate : {30.0, 0.0}) {
         scenarios.push_back({std::string(sname) + "/" + (rate > 0 ? "30Hz" : "flat") + "/" + tname,
-                             bytes, rate, transport});
+                             bytes, rate, transport, dds::QosProfile::kSensorData});
       }
     }
   }

@@ -245,6 +245,11 @@ LaunchFile ParseLaunchText(const std::string& text, const std::string& source) {
                    file.shutdown_grace_s = GetNonNegativeDouble(ctx, value, path);
                  } else if (key == "restart_backoff_s") {
                    file.restart_backoff_s = GetNonNegativeDouble(ctx, value, path);
+                 } else if (key == "dds_security_dir") {
+                   file.dds_security_dir = GetString(ctx, value, path);
+                   if (file.dds_security_dir.empty()) {
+                     ctx.Fail(value, path, "expected a directory, got an empty string");
+                   }
                  } else if (key == "components") {
                    has_components = true;
                    if (!value.IsSequence() || value.size() == 0) {
@@ -265,7 +270,7 @@ LaunchFile ParseLaunchText(const std::string& text, const std::string& source) {
                  } else {
                    ctx.Fail(key_node, path,
                             "unknown key (expected domain_id, components, shutdown_grace_s, "
-                            "restart_backoff_s)");
+                            "restart_backoff_s, dds_security_dir)");
                  }
                });
   if (!has_components) ctx.Fail(1, "components", "missing");
@@ -286,6 +291,9 @@ std::string FormatLaunchFile(const LaunchFile& file) {
   out << "domain_id: " << file.domain_id << " (MQA_DOMAIN_ID)\n";
   out << "shutdown_grace_s: " << file.shutdown_grace_s << "\n";
   out << "restart_backoff_s: " << file.restart_backoff_s << "\n";
+  if (!file.dds_security_dir.empty()) {
+    out << "dds_security_dir: " << file.dds_security_dir << " (MQA_DDS_SECURITY_DIR)\n";
+  }
   out << "components: " << file.components.size() << "\n";
   for (const ComponentSpec& c : file.components) {
     out << "  - " << c.name << ": " << c.executable;

@@ -4,6 +4,9 @@
 //   domain_id: 42              # exported to every child as MQA_DOMAIN_ID (0..232)
 //   shutdown_grace_s: 5.0      # optional: SIGTERM, then SIGKILL after this long
 //   restart_backoff_s: 0.5     # optional: first restart delay, doubled per restart (cap 5 s)
+//   dds_security_dir: DIR      # optional: DDS Security for every child (exported as
+//                              # MQA_DDS_SECURITY_DIR, made absolute; relative to the
+//                              # directory mqa is started from; deploy/security/make_certs.sh)
 //   components:
 //     - name: sim                      # [A-Za-z0-9_.-]+, unique; prefixes its log lines
 //       executable: mqa-sim-node       # bare name: next to the mqa binary, then PATH
@@ -47,6 +50,7 @@ struct LaunchFile {
   int domain_id = 0;
   double shutdown_grace_s = 5.0;
   double restart_backoff_s = 0.5;
+  std::string dds_security_dir;  // "" : children inherit MQA_DDS_SECURITY_DIR, if any
   std::vector<ComponentSpec> components;
 };
 

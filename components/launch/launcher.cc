@@ -200,6 +200,7 @@ struct Launcher::Impl {
       const char* eq = std::strchr(entry, '=');
       const std::string key(entry, eq ? static_cast<std::size_t>(eq - entry) : std::strlen(entry));
       if (key == "MQA_DOMAIN_ID") return true;
+      if (key == "MQA_DDS_SECURITY_DIR" && !file.dds_security_dir.empty()) return true;
       return std::any_of(spec.env.begin(), spec.env.end(),
                          [&](const auto& kv) { return kv.first == key; });
     };
@@ -207,6 +208,9 @@ struct Launcher::Impl {
       if (!overridden(*entry)) env.emplace_back(*entry);
     }
     env.push_back("MQA_DOMAIN_ID=" + std::to_string(file.domain_id));
+    if (!file.dds_security_dir.empty()) {
+      env.push_back("MQA_DDS_SECURITY_DIR=" + file.dds_security_dir);
+    }
     for (const auto& [key, value] : spec.env) env.push_back(key + "=" + value);
     return env;
   }

@@ -1,8 +1,13 @@
 #include "components/common/dds/participant.h"
 
+#include <arpa/inet.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <memory>
@@ -21,6 +26,45 @@ Transport ParseTransport(std::string_view text) {
                               "'");
 }
 
+int DefaultUdpMaxMessageSize() { return kMaxUdpMaxMessageSize; }
+
+std::pair<std::string, int> ResolveDiscoveryServer(const std::string& address) {
+  const size_t colon = address.rfind(':');
+  if (colon == std::string::npos || colon == 0) {
+    throw std::invalid_argument("discovery_server: expected HOST:PORT, got '" + address + "'");
+  }
+  const std::string host = address.substr(0, colon);
+  const std::string port_text = address.substr(colon + 1);
+  int port = 0;
+  size_t used = 0;
+  try {
+    port = std::stoi(port_text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != port_text.size() || port <= 0 || port > 65535) {
+    throw std::invalid_argument(
+        "discovery_server: expected HOST:PORT with a port in 1..65535, "
+        "got '" +
+        address + "'");
+  }
+  if (rtps::IPLocator::isIPv4(host)) return {host, port};
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* found = nullptr;
+  const int rc = getaddrinfo(host.c_str(), nullptr, &hints, &found);
+  if (rc != 0 || found == nullptr) {
+    throw std::invalid_argument("discovery_server: cannot resolve host '" + host + "' of '" +
+                                address + "' to an IPv4 address: " + gai_strerror(rc));
+  }
+  char text[INET_ADDRSTRLEN] = {};
+  const auto* in = reinterpret_cast<const sockaddr_in*>(found->ai_addr);
+  inet_ntop(AF_INET, &in->sin_addr, text, sizeof(text));
+  freeaddrinfo(found);
+  return {text, port};
+}
+
 namespace {
 
 std::string EnvOr(const char* name, const std::string& fallback) {
@@ -32,20 +76,7 @@ std::string EnvOr(const char* name, const std::string& fallback) {
 constexpr const char* kServerZeroGuidPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
 
 void AddDiscoveryServer(const std::string& address, fdds::DomainParticipantQos& qos) {
-  const size_t colon = address.rfind(':');
-  if (colon == std::string::npos) {
-    throw std::invalid_argument("discovery_server: expected IP:PORT, got '" + address + "'");
-  }
-  const std::string ip = address.substr(0, colon);
-  int port = 0;
-  try {
-    port = std::stoi(address.substr(colon + 1));
-  } catch (const std::exception&) {
-    port = 0;
-  }
-  if (port <= 0 || port > 65535 || !rtps::IPLocator::isIPv4(ip)) {
-    throw std::invalid_argument("discovery_server: expected IPv4:PORT, got '" + address + "'");
-  }
+  const auto [ip, port] = ResolveDiscoveryServer(address);
   rtps::RemoteServerAttributes server;
   server.ReadguidPrefix(kServerZeroGuidPrefix);
   rtps::Locator_t locator;
@@ -55,6 +86,23 @@ void AddDiscoveryServer(const std::string& address, fdds::DomainParticipantQos& 
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
   discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
   discovery.m_DiscoveryServers.push_back(server);
+}
+
+int ParseUdpMaxMessageSize(const std::string& text, const std::string& origin) {
+  int value = 0;
+  size_t used = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || value < kMinUdpMaxMessageSize ||
+      value > kMaxUdpMaxMessageSize) {
+    throw std::invalid_argument(origin + ": expected bytes in [" +
+                                std::to_string(kMinUdpMaxMessageSize) + ", " +
+                                std::to_string(kMaxUdpMaxMessageSize) + "], got '" + text + "'");
+  }
+  return value;
 }
 
 }  // namespace
@@ -72,6 +120,28 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   const std::string server = EnvOr("MQA_DISCOVERY_SERVER", options_.discovery_server);
   const std::string xml =
       options_.profiles_xml.empty() ? EnvOr("MQA_DDS_PROFILES", "") : options_.profiles_xml;
+  udp_max_message_size_ =
+      options_.udp_max_message_size != 0
+          ? ParseUdpMaxMessageSize(std::to_string(options_.udp_max_message_size),
+                                   "dds.udp_max_message_size")
+          : ParseUdpMaxMessageSize(
+                EnvOr("MQA_DDS_UDP_MAX_MESSAGE_SIZE", std::to_string(DefaultUdpMaxMessageSize())),
+                "MQA_DDS_UDP_MAX_MESSAGE_SIZE");
+  // Security: the options' files, else the environment's directory. Every file
+  // is checked here so a missing one is named (Fast DDS only says "cannot create").
+  std::vector<std::pair<std::string, std::string>> security_properties;
+  {
+    const bool from_options = !options_.security.empty();
+    const SecurityOptions security =
+        from_options ? options_.security : SecurityOptions::FromEnvironment();
+    if (!security.empty()) {
+      const std::string origin = from_options ? std::string("participant '") + options_.name + "'"
+                                              : "MQA_DDS_SECURITY_DIR=" + security.dir;
+      security_properties =
+          SecurityProperties(ResolveSecurityFiles(security, options_.name, origin));
+      secured_ = true;
+    }
+  }
 
   // XML profiles must be loaded before any default QoS is read, or they are
   // silently ignored.
@@ -111,17 +181,25 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->sendBufferSize = 4 * 1024 * 1024;
     udp->receiveBufferSize = 4 * 1024 * 1024;
-    udp->maxMessageSize = 65500;
+    udp->maxMessageSize = static_cast<uint32_t>(udp_max_message_size_);
     qos.transport().user_transports.push_back(udp);
   }
   if (!server.empty()) AddDiscoveryServer(server, qos);
+  for (const auto& [name, value] : security_properties) {
+    qos.properties().properties().emplace_back(name, value);
+  }
 
   // The participant and one publisher and subscriber for all our endpoints.
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
                                              options_.listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("dds: cannot create participant '" + options_.name + "' on domain " +
-                             std::to_string(domain_id_));
+    throw std::runtime_error(
+        "dds: cannot create participant '" + options_.name + "' on domain " +
+        std::to_string(domain_id_) +
+        (secured_ ? " with DDS Security (Fast DDS logged why above: a certificate not signed by "
+                    "the identity CA, a governance or permissions file not signed by the "
+                    "permissions CA, or no grant for the certificate's subject)"
+                  : ""));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -21,8 +21,10 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "components/common/dds/qos_profiles.h"
+#include "components/common/dds/security.h"
 
 namespace mqa::dds {
 
@@ -37,8 +39,20 @@ struct ParticipantOptions {
   std::string profiles_xml;
   // Empty: env MQA_DDS_TRANSPORT ("shm+udp" | "udp" | "shm"), else shm+udp.
   std::optional<Transport> transport;
-  // "IP:PORT" of a discovery server; "" takes env MQA_DISCOVERY_SERVER, else multicast.
+  // "HOST:PORT" of a discovery server (an IPv4 address or a host name, resolved
+  // to IPv4 when the participant is made); "" takes env MQA_DISCOVERY_SERVER,
+  // else multicast.
   std::string discovery_server;
+  // DDS Security (security.h); empty takes env MQA_DDS_SECURITY_DIR (and
+  // MQA_DDS_SECURITY_IDENTITY), and none at all runs unsecured.
+  SecurityOptions security;
+  // Largest UDP datagram (bytes, 1200..65500); 0 takes env
+  // MQA_DDS_UDP_MAX_MESSAGE_SIZE, else DefaultUdpMaxMessageSize(). Fast DDS cuts
+  // every sample into fragments of the smallest transport's size (SHM included),
+  // and a reliable reader repairs a sample fragment by fragment: below the path
+  // MTU one lost packet costs one fragment, above it a lost IP fragment loses
+  // the whole datagram each time it is resent.
+  int udp_max_message_size = 0;
   // How long peers keep us after we vanish without a goodbye (s).
   double lease_duration_s = 5.0;
   // Optional discovery listener (not owned; must outlive the Participant), e.g.
@@ -56,6 +70,16 @@ struct ParticipantOptions {
 // Parses "shm+udp", "udp", "shm"; throws std::invalid_argument naming the value.
 Transport ParseTransport(std::string_view text);
 
+inline constexpr int kMinUdpMaxMessageSize = 1200;
+inline constexpr int kMaxUdpMaxMessageSize = 65500;
+// The default when neither the option nor the environment sets it (participant.cc).
+int DefaultUdpMaxMessageSize();
+
+// "HOST:PORT" -> {IPv4 address, port}: an IPv4 literal as it is, a host name
+// resolved (getaddrinfo, IPv4). Throws std::invalid_argument naming
+// `discovery_server` and the address (bad form, bad port, unknown host).
+std::pair<std::string, int> ResolveDiscoveryServer(const std::string& address);
+
 class Participant {
  public:
   // Throws std::runtime_error when the participant cannot be created or the XML
@@ -69,6 +93,8 @@ class Participant {
   int domain_id() const { return domain_id_; }
   const std::string& name() const { return options_.name; }
   bool has_xml_profiles() const { return xml_loaded_; }
+  bool secured() const { return secured_; }
+  int udp_max_message_size() const { return udp_max_message_size_; }
 
   eprosima::fastdds::dds::DomainParticipant& get() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
@@ -86,6 +112,8 @@ class Participant {
   ParticipantOptions options_;
   int domain_id_ = 0;
   bool xml_loaded_ = false;
+  bool secured_ = false;
+  int udp_max_message_size_ = kMaxUdpMaxMessageSize;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

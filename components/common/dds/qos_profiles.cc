@@ -75,6 +75,14 @@ fdds::DataWriterQos BuiltinWriterQos(QosProfile profile) {
   // Our types have strings and sequences (not plain), so data-sharing cannot apply;
   // turning it off explicitly avoids the AUTO probing.
   qos.data_sharing().off();
+  if (profile != QosProfile::kSensorData) {
+    // Reliable writers announce unacknowledged samples every kHeartbeatPeriodS
+    // (Fast DDS's default is 3 s): on a lossy link a reader that lost a fragment
+    // of a frame, or the heartbeat that follows it, asks again within this, not
+    // 3 s later. Periodic heartbeats go out only while a sample is unacknowledged.
+    qos.reliable_writer_qos().times.heartbeatPeriod =
+        eprosima::fastrtps::Duration_t(kHeartbeatPeriodS);
+  }
   if (profile == QosProfile::kSensorData) {
     qos.endpoint().history_memory_policy =
         eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;

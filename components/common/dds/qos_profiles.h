@@ -5,6 +5,9 @@
 //   kCommand      reliable, keep last 10, volatile       (questions, answers, actions)
 //   kLatestState  reliable, keep last 1, transient local (scene graph, camera info, status)
 //
+// Reliable writers send heartbeats every kHeartbeatPeriodS, so a lost fragment
+// is repaired within ~0.1 s on a lossy link.
+//
 // Every writer and reader also gets an automatic liveliness lease, so a peer
 // that dies without saying goodbye is noticed after kLivelinessLeaseS.
 //
@@ -22,6 +25,8 @@
 namespace mqa::dds {
 
 inline constexpr double kLivelinessLeaseS = 3.0;
+// Heartbeat period of the reliable (command, latest_state) writers.
+inline constexpr double kHeartbeatPeriodS = 0.1;
 
 // "sensor_data", "command", "latest_state".
 std::string_view ProfileName(QosProfile profile);

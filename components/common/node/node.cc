@@ -15,6 +15,35 @@ NodeOptions NodeOptions::Load(ConfigReader& dds_section, const std::string& comp
   }
   o.dds.discovery_server = dds_section.GetString("discovery_server", "");
   o.dds.profiles_xml = dds_section.GetString("profiles_xml", "");
+  if (dds_section.Has("udp_max_message_size")) {
+    o.dds.udp_max_message_size = static_cast<int>(dds_section.GetInt(
+        "udp_max_message_size", {}, dds::kMinUdpMaxMessageSize, dds::kMaxUdpMaxMessageSize));
+  }
+  if (dds_section.Has("security")) {
+    // dds.security: dir (+ identity) and/or the six files; every file named is
+    // checked here so the error names this file's line and key.
+    ConfigReader sec = dds_section.Child("security");
+    dds::SecurityOptions& s = o.dds.security;
+    s.dir = sec.GetString("dir", "");
+    s.identity = sec.GetString("identity", "");
+    const std::pair<const char*, std::string*> files[] = {
+        {"identity_ca", &s.identity_ca}, {"certificate", &s.certificate},
+        {"private_key", &s.private_key}, {"permissions_ca", &s.permissions_ca},
+        {"governance", &s.governance},   {"permissions", &s.permissions}};
+    for (const auto& [key, value] : files) {
+      *value = sec.GetString(key, "");
+      if (value->empty()) continue;
+      const std::string why = dds::WhyUnreadable(*value);
+      if (!why.empty()) sec.Fail(key, "cannot read '" + *value + "': " + why);
+    }
+    sec.Finish();
+    if (s.empty()) sec.Fail("", "empty: set dir, or the six files");
+    try {
+      dds::ResolveSecurityFiles(s, component_name, sec.source());
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(e.what());
+    }
+  }
   o.dds.lease_duration_s = dds_section.GetDouble("lease_duration_s", 5.0, 0.5, 600.0);
   o.health_period_s = dds_section.GetDouble("health_period_s", 1.0, 0.05, 60.0);
   dds_section.Finish();

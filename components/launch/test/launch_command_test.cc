@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -263,6 +264,41 @@ TEST(LaunchCommandTest, DryRunPrintsThePlanAndStartsNothing) {
   EXPECT_THAT(out, HasSubstr("  - a: sh '-c' 'rm "));
   EXPECT_THAT(out, HasSubstr("  b: NOT FOUND"));
   EXPECT_EQ(access(marker.c_str(), F_OK), 0) << "a dry run started a component";
+}
+
+// dds_security_dir reaches every child as an absolute MQA_DDS_SECURITY_DIR (overriding an
+// inherited one); a directory that lacks a component's files stops the launch naming the file.
+TEST(LaunchCommandTest, SecurityDirIsPassedToEveryChildAndChecked) {
+  TempDir dir;
+  const std::string certs = dir.Write("probe", "");  // the directory is the TempDir itself
+  const std::string certs_dir = certs.substr(0, certs.rfind('/'));
+  for (const char* f : {"identity_ca.cert.pem", "permissions_ca.cert.pem", "governance.p7s",
+                        "permissions.p7s", "default.cert.pem", "default.key.pem"}) {
+    dir.Write(f, "x\n");
+  }
+  const std::string path = dir.Write("secure.yaml", "dds_security_dir: " + certs_dir + "/./" +
+                                                        "\ncomponents:\n"
+                                                        "  - {name: a, executable: sh, args: [-c, "
+                                                        "'echo dir=$MQA_DDS_SECURITY_DIR']}\n"
+                                                        "  - {name: b, executable: sh, args: [-c, "
+                                                        "'echo dir=$MQA_DDS_SECURITY_DIR']}\n");
+  setenv("MQA_DDS_SECURITY_DIR", "/inherited/elsewhere", 1);
+  {
+    LaunchProcess launch({path});
+    EXPECT_EQ(launch.Wait(), 0) << launch.output();
+    EXPECT_THAT(launch.output(), HasSubstr("[a] dir=" + certs_dir + "/\n"));
+    EXPECT_THAT(launch.output(), HasSubstr("[b] dir=" + certs_dir + "/\n"));
+  }
+  unsetenv("MQA_DDS_SECURITY_DIR");
+  std::remove((certs_dir + "/governance.p7s").c_str());
+  LaunchProcess missing({path});
+  EXPECT_EQ(missing.Wait(), 2) << missing.output();
+  EXPECT_THAT(missing.output(), HasSubstr(path +
+                                          ": dds_security_dir: dds.security.governance: "
+                                          "cannot read '" +
+                                          certs_dir + "/governance.p7s'"));
+  EXPECT_THAT(missing.output(), Not(HasSubstr("[a]")));
+  EXPECT_EQ(RunLaunchCommand({path, "--dds-security-dir"}), 2);
 }
 
 TEST(LaunchCommandTest, DemoLaunchFileIsValid) {
