@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "                            [--max-steps 5] [--backend sim|toy-test] [--templates FILE]\n"
     "                            [--no-progress]\n"
     "       mqa dataset stats DIR [--train TRAIN_DIR] [--json]\n"
-    "       mqa dataset show DIR EPISODE [--out strip.png]\n"
+    "       mqa dataset show DIR EPISODE [--out strip.png]   (default DIR/show/EPISODE.png)\n"
     "       mqa dataset bench [--backend sim|toy-test] [--difficulty easy|hard] [--scenes N]\n"
     "                         [--questions-per-scene K] [--workers W] [--out DIR]\n"
     "backends: sim (default; Simbody world, OSMesa camera, UR5 pushes), toy-test (2.5-D test\n"
@@ -131,9 +131,16 @@ int Stats(const std::vector<std::string>& args) {
 int Show(const std::vector<std::string>& args) {
   const Args a = ParseArgs(args, 1, {"--out"}, {});
   if (a.positional.size() != 2) throw std::invalid_argument("show needs DIR and EPISODE");
-  const std::string out = Str(a, "--out", a.positional[1] + ".png");
+  // Without --out the strip goes under the dataset (DIR/show/, not canonical), never into the
+  // working directory; the path written is printed either way.
+  std::string out = Str(a, "--out", "");
+  if (out.empty()) {
+    const std::string dir = a.positional[0] + "/show";
+    std::filesystem::create_directories(dir);
+    out = dir + "/" + a.positional[1] + ".png";
+  }
   dataset::ShowEpisode(a.positional[0], a.positional[1], out);
-  std::printf("%s\n", out.c_str());
+  std::printf("wrote %s\n", out.c_str());
   return 0;
 }
 

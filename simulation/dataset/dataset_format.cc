@@ -86,11 +86,13 @@ Manifest ManifestFromJson(const json& j) {
     throw std::runtime_error("manifest: field 'format' is not 'mqa-dataset'");
   }
   const int version = Field<int>(j, "version");
-  if (version != kFormatVersion) {
+  if (version < kOldestReadableVersion || version > kFormatVersion) {
     throw std::runtime_error("manifest: field 'version' is " + std::to_string(version) +
-                             ", this build reads " + std::to_string(kFormatVersion));
+                             ", this build reads " + std::to_string(kOldestReadableVersion) + ".." +
+                             std::to_string(kFormatVersion));
   }
   Manifest m;
+  m.version = version;
   GenerateConfig& c = m.config;
   try {
     c.split = ParseSplit(Field<std::string>(j, "split"));
@@ -226,6 +228,18 @@ json ToJson(const questions::Question& q) {
           {"phrasing", q.phrasing},
           {"text", q.text},
           {"answer", q.answer}};
+}
+
+json ToJson(const questions::FrameObservations& f) {
+  json relations = json::array(), undersides = json::array(), tops = json::array();
+  for (const questions::ObservedRelation& r : f.relations) {
+    relations.push_back({r.lower, r.upper, questions::ObservedHowName(r.how)});
+  }
+  for (const questions::ObservedContent& c : f.undersides) {
+    undersides.push_back({c.object, c.ids, questions::ObservedHowName(c.how)});
+  }
+  for (const questions::ObservedContent& c : f.tops) tops.push_back({c.object, c.ids});
+  return {{"relations", relations}, {"undersides", undersides}, {"tops", tops}};
 }
 
 questions::Question QuestionFromJson(const json& j) {

@@ -1,5 +1,5 @@
 #pragma once
-// The on-disk dataset format, version 1 (documented in FORMAT.md): JSON
+// The on-disk dataset format, version 2 (documented in FORMAT.md): JSON
 // records and the PNG frames of each episode, seeds of the splits.
 
 #include <cstdint>
@@ -11,11 +11,15 @@
 #include "simulation/dataset/episode_world.h"
 #include "simulation/ground_truth/ground_truth.h"
 #include "simulation/oracle/oracle.h"
+#include "simulation/questions/answerability.h"
 #include "simulation/questions/question.h"
 
 namespace mqa::dataset {
 
-inline constexpr int kFormatVersion = 1;
+// Version written; readers accept kOldestReadableVersion..kFormatVersion (version 2 only adds
+// fields, FORMAT.md).
+inline constexpr int kFormatVersion = 2;
+inline constexpr int kOldestReadableVersion = 1;
 
 enum class Split { kTrain = 0, kVal = 1, kTest = 2 };
 std::string_view SplitName(Split s);
@@ -46,6 +50,7 @@ struct GenerateConfig {
 
 // manifest.json
 struct Manifest {
+  int version = kFormatVersion;  // as read (1 or 2); written as kFormatVersion
   GenerateConfig config;
   bool complete = false;
   std::vector<std::string> episodes;  // sorted ids, when complete
@@ -61,6 +66,9 @@ std::string ConfigDifference(const GenerateConfig& a, const GenerateConfig& b);
 nlohmann::json ToJson(const sim::FrameTruth& t);
 sim::FrameTruth FrameTruthFromJson(const nlohmann::json& j);
 nlohmann::json ToJson(const questions::Question& q);
+// frames[].observed (version 2): {"relations": [[lower, upper, how]], "undersides":
+// [[object, [ids], how]], "tops": [[object, [ids]]]}, how "stacked" | "revealed".
+nlohmann::json ToJson(const questions::FrameObservations& f);
 questions::Question QuestionFromJson(const nlohmann::json& j);
 
 // Reads any JSON file; std::runtime_error naming the file when unreadable or corrupt.

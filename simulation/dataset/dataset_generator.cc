@@ -61,17 +61,22 @@ void WriteEpisode(const std::string& out_dir, const GenerateConfig& c, int scene
     WritePng(tmp + "/ids_" + s + ".png", f.ids);
   };
   const oracle::OracleEpisode ep = oracle::RunOracle(q.program, world, oo, on_obs);
+  bool answerable_at_0 = false;
   for (size_t k = 0; k < ep.observations.size(); ++k) {
     seen.Add(ep.observations[k].truth);
     const std::string s = std::to_string(k);
-    frames.push_back(
-        {{"step", k},
-         {"rgb", "rgb_" + s + ".png"},
-         {"depth", "depth_" + s + ".png"},
-         {"ids", "ids_" + s + ".png"},
-         {"seen", std::vector<int>(seen.ids().begin(), seen.ids().end())},
-         {"answerable", questions::IsAnswerable(q.program, ep.observations[0].truth, seen)},
-         {"truth", ToJson(ep.observations[k].truth)}});
+    const bool answerable = questions::IsAnswerable(q.program, ep.observations[0].truth, seen);
+    if (k == 0) answerable_at_0 = answerable;
+    frames.push_back({{"step", k},
+                      {"rgb", "rgb_" + s + ".png"},
+                      {"depth", "depth_" + s + ".png"},
+                      {"ids", "ids_" + s + ".png"},
+                      {"seen", std::vector<int>(seen.ids().begin(), seen.ids().end())},
+                      {"answerable", answerable},
+                      {"answerable_v1",
+                       questions::IsAnswerableSeenOnly(q.program, ep.observations[0].truth, seen)},
+                      {"observed", ToJson(seen.frames().back())},
+                      {"truth", ToJson(ep.observations[k].truth)}});
   }
   json actions = json::array();
   for (size_t k = 0; k < ep.actions.size(); ++k) {
@@ -85,6 +90,7 @@ void WriteEpisode(const std::string& out_dir, const GenerateConfig& c, int scene
       a["moved"] = st.result.moved;
       a["occluder_moved"] = st.occluder_moved;
       a["trials"] = st.trials;
+      a["unreachable"] = st.unreachable;
     }
     actions.push_back(a);
   }
@@ -97,10 +103,12 @@ void WriteEpisode(const std::string& out_dir, const GenerateConfig& c, int scene
                         {"scene_seed", scene_seed},
                         {"question_index", question_index},
                         {"question", ToJson(q)},
+                        {"needs_manipulation", !answerable_at_0},
                         {"oracle",
                          {{"pushes", ep.steps.size()},
                           {"answerable", ep.answerable},
-                          {"stop_reason", ep.stop_reason}}},
+                          {"stop_reason", ep.stop_reason},
+                          {"refused", ep.refused}}},
                         {"actions", actions},
                         {"frames", frames}};
   WriteJsonFileAtomic(tmp + "/episode.json", episode);
@@ -197,6 +205,12 @@ GenerateSummary Generate(const GenerateOptions& o, const questions::QuestionTemp
   // Resume only the same dataset.
   if (fs::exists(o.out_dir + "/manifest.json")) {
     const Manifest old = ReadManifest(o.out_dir);
+    if (old.version != kFormatVersion) {
+      throw std::runtime_error("--out: '" + o.out_dir + "' holds a version-" +
+                               std::to_string(old.version) +
+                               " dataset; this build writes version " +
+                               std::to_string(kFormatVersion) + ": choose another directory");
+    }
     const std::string diff = ConfigDifference(old.config, c);
     if (!diff.empty()) {
       throw std::runtime_error("--out: '" + o.out_dir + "' holds another dataset (its '" + diff +

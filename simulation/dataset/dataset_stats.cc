@@ -10,6 +10,7 @@
 
 #include "simulation/dataset/dataset_format.h"
 #include "simulation/oracle/footprint.h"
+#include "simulation/questions/answerability.h"
 
 namespace mqa::dataset {
 using nlohmann::json;
@@ -62,6 +63,33 @@ std::pair<K, V> Top(const std::map<K, V>& m) {
   return best;
 }
 
+// Frame-0 visibility of the question's reference object: B for SPATIAL_YESNO, A for
+// SPATIAL_WHAT ("seen" / "hidden"); "-" for EXIST and COUNT (no reference object).
+std::string ReferenceVisibility(const questions::Program& p, const sim::FrameTruth& t0,
+                                double threshold) {
+  if (p.type != questions::QuestionType::kSpatialYesNo &&
+      p.type != questions::QuestionType::kSpatialWhat) {
+    return "-";
+  }
+  const std::string& ref = p.type == questions::QuestionType::kSpatialYesNo ? p.b : p.a;
+  const std::vector<int> seen = questions::SeenInFrame(t0, threshold);
+  for (const int id : questions::InstancesOf(t0, ref)) {
+    if (std::binary_search(seen.begin(), seen.end(), id)) return "seen";
+  }
+  return "hidden";
+}
+
+// Accuracy of always answering the most frequent answer of each group (in-sample: an upper
+// bound on what a blind guesser learns from this split).
+double MajorityAccuracy(const std::map<std::string, std::map<std::string, int>>& groups) {
+  int correct = 0, total = 0;
+  for (const auto& [g, m] : groups) {
+    correct += Top(m).second;
+    for (const auto& kv : m) total += kv.second;
+  }
+  return total > 0 ? static_cast<double>(correct) / total : 0.0;
+}
+
 }  // namespace
 
 json ComputeStats(const std::string& dir, const std::string& train_dir) {
@@ -93,6 +121,78 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
     if (pushes > 0) ++needing_push[type];
     all_steps.push_back(pushes);
     answerable += e.at("oracle").at("answerable").get<bool>();
+  }
+  // The answerability rule of this build (answerability.h), recomputed from the recorded frames'
+  // truth, so a version-1 dataset is scored under the version-2 rule too; the frame-0 blind
+  // baselines.
+  {
+    struct PerType {
+      int n = 0, answerable = 0, at0 = 0, answerable_v1 = 0;
+      std::map<std::string, std::map<std::string, int>> majority, by_visibility;
+    };
+    std::map<std::string, PerType> per;
+    const double threshold = l.manifest.config.seen_threshold;
+    for (const json& e : l.episodes) {
+      const questions::Question q = QuestionFromJson(e.at("question"));
+      const std::string type(questions::TypeName(q.program.type));
+      PerType& pt = per[type];
+      questions::SeenHistory seen(threshold);
+      sim::FrameTruth t0;
+      bool at0 = false;
+      const json& frames = e.at("frames");
+      for (size_t k = 0; k < frames.size(); ++k) {
+        const sim::FrameTruth t = FrameTruthFromJson(frames[k].at("truth"));
+        if (k == 0) t0 = t;
+        seen.Add(t);
+        if (k == 0) at0 = questions::IsAnswerable(q.program, t0, seen);
+      }
+      ++pt.n;
+      pt.at0 += at0;
+      pt.answerable += questions::IsAnswerable(q.program, t0, seen);
+      pt.answerable_v1 += questions::IsAnswerableSeenOnly(q.program, t0, seen);
+      ++pt.majority[type][q.answer];
+      ++pt.by_visibility[ReferenceVisibility(q.program, t0, threshold)][q.answer];
+    }
+    json strict = json::object(), blind = json::object();
+    int n = 0, answerable_all = 0, at0_all = 0, v1_all = 0;
+    std::map<std::string, std::map<std::string, int>> all_major, all_vis;
+    for (const auto& [type, pt] : per) {
+      strict[type] = {{"n", pt.n},
+                      {"answerable", static_cast<double>(pt.answerable) / pt.n},
+                      {"answerable_v1_rule", static_cast<double>(pt.answerable_v1) / pt.n},
+                      {"answerable_at_frame0", static_cast<double>(pt.at0) / pt.n},
+                      {"needs_manipulation", 1.0 - static_cast<double>(pt.at0) / pt.n}};
+      json vis = json::object();
+      for (const auto& [v, m] : pt.by_visibility) {
+        int tot = 0;
+        for (const auto& kv : m) tot += kv.second;
+        vis[v] = {{"n", tot},
+                  {"majority", Top(m).first},
+                  {"share", static_cast<double>(Top(m).second) / tot}};
+        for (const auto& kv : m) all_vis[type + "|" + v][kv.first] += kv.second;
+      }
+      blind[type] = {{"answers", pt.majority.begin()->second.size()},
+                     {"type_majority", MajorityAccuracy(pt.majority)},
+                     {"majority_given_frame0_visibility", MajorityAccuracy(pt.by_visibility)},
+                     {"by_reference_visibility", vis}};
+      for (const auto& kv : pt.majority.begin()->second) all_major[type][kv.first] += kv.second;
+      n += pt.n;
+      answerable_all += pt.answerable;
+      at0_all += pt.at0;
+      v1_all += pt.answerable_v1;
+    }
+    if (n > 0) {
+      strict["all"] = {{"n", n},
+                       {"answerable", static_cast<double>(answerable_all) / n},
+                       {"answerable_v1_rule", static_cast<double>(v1_all) / n},
+                       {"answerable_at_frame0", static_cast<double>(at0_all) / n},
+                       {"needs_manipulation", 1.0 - static_cast<double>(at0_all) / n}};
+      blind["all"] = {{"type_majority", MajorityAccuracy(all_major)},
+                      {"majority_given_frame0_visibility", MajorityAccuracy(all_vis)}};
+    }
+    s["format_version"] = l.manifest.version;
+    s["answerability"] = strict;
+    s["blind_frame0"] = blind;
   }
   s["question_types"] = types;
   s["answers"] = answers;
@@ -185,6 +285,23 @@ std::string FormatStats(const json& s) {
   out << "oracle answerable: " << s["oracle_answerable_fraction"] << "\n";
   out << "oracle push outcomes: " << s["oracle_push_outcomes"].dump() << "\n";
   out << "episodes with pushes: " << s["episodes_with_pushes"].dump() << "\n";
+  if (s.contains("answerability")) {
+    out << "answerable under the rule of this build (recomputed from the frames):\n";
+    for (const auto& [t, v] : s["answerability"].items()) {
+      out << "  " << t << ": end " << v["answerable"] << ", frame 0 " << v["answerable_at_frame0"]
+          << ", needs manipulation " << v["needs_manipulation"] << ", v1 rule "
+          << v["answerable_v1_rule"] << " (n=" << v["n"] << ")\n";
+    }
+  }
+  if (s.contains("blind_frame0")) {
+    out << "blind baselines (in-sample majority answer):\n";
+    for (const auto& [t, v] : s["blind_frame0"].items()) {
+      out << "  " << t << ": type majority " << v["type_majority"]
+          << ", given frame-0 reference visibility " << v["majority_given_frame0_visibility"];
+      if (v.contains("by_reference_visibility")) out << " " << v["by_reference_visibility"].dump();
+      out << "\n";
+    }
+  }
   if (s.contains("blind_baseline")) out << "blind baseline: " << s["blind_baseline"].dump() << "\n";
   return out.str();
 }

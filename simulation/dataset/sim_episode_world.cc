@@ -24,6 +24,7 @@ void SimEpisodeWorld::Reset(uint64_t seed, Difficulty difficulty) {
   last_reset_ = world_->Reset(
       seed, difficulty == Difficulty::kEasy ? sim::Difficulty::kEasy : sim::Difficulty::kHard);
   pusher_->SyncScene();
+  plan_depth_valid_ = false;
   has_saved_ = false;
   has_checkpoint_ = false;
 }
@@ -36,6 +37,7 @@ void SimEpisodeWorld::SaveState() {
 void SimEpisodeWorld::RestoreState() {
   if (!has_saved_) throw std::logic_error("SimEpisodeWorld::RestoreState before SaveState");
   world_->RestoreState(saved_);
+  plan_depth_valid_ = false;
 }
 
 void SimEpisodeWorld::Checkpoint() {
@@ -46,6 +48,7 @@ void SimEpisodeWorld::Checkpoint() {
 void SimEpisodeWorld::Rollback() {
   if (!has_checkpoint_) throw std::logic_error("SimEpisodeWorld::Rollback before Checkpoint");
   world_->RestoreState(checkpoint_);
+  plan_depth_valid_ = false;
 }
 
 oracle::Observation SimEpisodeWorld::Observe() {
@@ -83,6 +86,7 @@ oracle::PushResult SimEpisodeWorld::Push(const oracle::PushAction& action) {
   command.grid_x = action.grid_x;
   command.grid_y = action.grid_y;
   command.direction = action.direction;
+  plan_depth_valid_ = false;
   last_push_ = pusher_->Push(command);
   r.accepted = last_push_.accepted;
   if (!r.accepted) {
@@ -90,6 +94,24 @@ oracle::PushResult SimEpisodeWorld::Push(const oracle::PushAction& action) {
   }
   r.moved = last_push_.moved_ids;
   return r;
+}
+
+std::string SimEpisodeWorld::PredictRefusal(const oracle::PushAction& action) {
+  if (action.stop) return "";
+  if (!plan_depth_valid_) {
+    sim::RenderOutputs depth_only;  // as robot::WorldPusher::Push renders it
+    depth_only.rgb = false;
+    depth_only.ids = false;
+    renderer_->Render(world_->CalcPoses(), &plan_depth_, depth_only);
+    plan_depth_valid_ = true;
+  }
+  robot::PushCommand command;
+  command.grid_x = action.grid_x;
+  command.grid_y = action.grid_y;
+  command.direction = action.direction;
+  const robot::PushPlan plan = pusher_->planner().Plan(command, plan_depth_.depth_m);
+  if (plan.accepted) return "";
+  return std::string(robot::ToString(plan.code)) + ": " + plan.reason;
 }
 
 }  // namespace mqa::dataset

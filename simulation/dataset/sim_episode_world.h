@@ -10,6 +10,8 @@
 //   Observe      sim::Renderer (RGB, metric depth, instance ids, silhouettes) and
 //                sim::GroundTruthCalculator (visibility, occluders, 3-D relations); the
 //                oracle's footprints are oracle::FootprintOf of each object's box and pose.
+//   PredictRefusal  robot::PushPlanner::Plan on a depth render of the current state (the
+//                check Push starts with): the oracle drops refused candidates before trying.
 //   Push         robot::WorldPusher: the push planner (cell centre pixel -> surface point from
 //                the rendered depth -> tool path of 56 px = 0.15 m at the floor -> IK), its
 //                contact phase driven through the objects by World::ExecuteToolPath, then
@@ -51,6 +53,9 @@ class SimEpisodeWorld : public EpisodeWorld {
   void Rollback() override;
   oracle::Observation Observe() override;
   oracle::PushResult Push(const oracle::PushAction& action) override;
+  // The push planner's verdict (cell, out-of-bin, IK along the whole path) on the current
+  // state's depth, exactly as Push would plan it, without moving anything.
+  std::string PredictRefusal(const oracle::PushAction& action) override;
   const Frame& LastFrame() const override { return frame_; }
   std::string BackendName() const override { return "sim"; }
 
@@ -71,6 +76,8 @@ class SimEpisodeWorld : public EpisodeWorld {
   sim::ResetStats last_reset_;
   robot::PushOutcome last_push_;
   sim::RenderedFrame rendered_;
+  sim::RenderedFrame plan_depth_;  // depth for PredictRefusal, valid while plan_depth_valid_
+  bool plan_depth_valid_ = false;
   sim::Silhouettes silhouettes_;
   Frame frame_;
 };

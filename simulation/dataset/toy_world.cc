@@ -144,23 +144,41 @@ oracle::Observation ToyWorld::Observe() {
   return obs;
 }
 
+namespace {
+std::string ToyRefusal(const oracle::PushAction& a) {
+  if (a.grid_x < 0 || a.grid_x >= oracle::kGridCells || a.grid_y < 0 ||
+      a.grid_y >= oracle::kGridCells || a.direction < 0 || a.direction > 7) {
+    return "out of range";
+  }
+  const Eigen::Vector2d start(oracle::kCellPx * a.grid_x + 4.0, oracle::kCellPx * a.grid_y + 4.0);
+  const double lo = oracle::BinLoPx(), hi = oracle::BinHiPx();
+  if (start.x() < lo || start.x() > hi || start.y() < lo || start.y() > hi) {
+    return "start cell outside the bin";
+  }
+  return "";
+}
+}  // namespace
+
+std::string ToyWorld::PredictRefusal(const oracle::PushAction& a) {
+  if (a.stop) return "";
+  std::string reason = ToyRefusal(a);
+  if (reason.empty() && predict_unreachable_ && unreachable_.count({a.grid_x, a.grid_y}) != 0) {
+    reason = "unreachable";
+  }
+  return reason;
+}
+
 oracle::PushResult ToyWorld::Push(const oracle::PushAction& a) {
   oracle::PushResult r;
   if (a.stop) {
     r.accepted = true;
     return r;
   }
-  if (a.grid_x < 0 || a.grid_x >= oracle::kGridCells || a.grid_y < 0 ||
-      a.grid_y >= oracle::kGridCells || a.direction < 0 || a.direction > 7) {
-    r.reason = "out of range";
-    return r;
-  }
+  r.reason = ToyRefusal(a);
+  if (r.reason.empty() && unreachable_.count({a.grid_x, a.grid_y}) != 0) r.reason = "unreachable";
+  if (!r.reason.empty()) return r;
   const Eigen::Vector2d start(oracle::kCellPx * a.grid_x + 4.0, oracle::kCellPx * a.grid_y + 4.0);
   const double lo = oracle::BinLoPx(), hi = oracle::BinHiPx();
-  if (start.x() < lo || start.x() > hi || start.y() < lo || start.y() > hi) {
-    r.reason = "start cell outside the bin";
-    return r;
-  }
   r.accepted = true;
   const Eigen::Vector2d u = oracle::DirectionPx(a.direction);
   constexpr double kToyToolRadiusPx = 3.0;

@@ -12,7 +12,9 @@
 // around 1-3 cluster centres so that objects overlap.
 
 #include <cstdint>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "simulation/dataset/episode_world.h"
@@ -40,17 +42,28 @@ class ToyWorld : public EpisodeWorld {
   void Rollback() override { objects_ = checkpoint_; }
   oracle::Observation Observe() override;
   oracle::PushResult Push(const oracle::PushAction& action) override;
+  // The out-of-range and outside-the-bin refusals of Push, and the test's unreachable cells
+  // when predict_unreachable is set.
+  std::string PredictRefusal(const oracle::PushAction& action) override;
   const Frame& LastFrame() const override { return frame_; }
   std::string BackendName() const override { return "toy-test"; }
 
   // For tests: replace the scene.
   void SetObjects(std::vector<ToyObject> objects) { objects_ = std::move(objects); }
   const std::vector<ToyObject>& objects() const { return objects_; }
+  // For tests: start cells (grid_x, grid_y) that Push refuses as "unreachable" (as the robot's
+  // IK does far from its base); PredictRefusal reports them only when `predict` is true.
+  void SetUnreachable(std::set<std::pair<int, int>> cells, bool predict) {
+    unreachable_ = std::move(cells);
+    predict_unreachable_ = predict;
+  }
   static oracle::Footprint FootprintOf(const ToyObject& o);
 
  private:
   std::vector<std::string> categories_;
   std::vector<ToyObject> objects_, saved_, checkpoint_;
+  std::set<std::pair<int, int>> unreachable_;
+  bool predict_unreachable_ = false;
   Frame frame_;
 };
 

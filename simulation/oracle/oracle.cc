@@ -160,6 +160,32 @@ std::optional<PlannedPush> PlanPush(const questions::Program& program,
   return c.front();
 }
 
+namespace {
+
+// Up to `limit` candidates the env does not predict to refuse, from a pool of geometric ones.
+std::vector<PlannedPush> ReachableCandidates(const questions::Program& program,
+                                             const sim::FrameTruth& initial,
+                                             const questions::SeenHistory& seen,
+                                             const Observation& now,
+                                             const std::set<std::pair<int, int>>& failed, int limit,
+                                             OracleEnv& env, int* unreachable) {
+  constexpr int kPoolFactor = 4;
+  const std::vector<PlannedPush> pool =
+      CandidatePushes(program, initial, seen, now, failed, std::max(8, kPoolFactor * limit));
+  std::vector<PlannedPush> out;
+  for (const PlannedPush& p : pool) {
+    if (static_cast<int>(out.size()) >= limit) break;
+    if (!env.PredictRefusal(p.action).empty()) {
+      ++*unreachable;
+      continue;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
 OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
                         const OracleOptions& options,
                         const std::function<void(int)>& on_observation) {
@@ -178,41 +204,61 @@ OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
       break;
     }
     if (static_cast<int>(ep.steps.size()) >= options.max_steps) break;
+    if (ep.refused > options.max_refusals) {
+      ep.stop_reason = "no_push_helps";
+      break;
+    }
     const Observation& before = ep.observations.back();
-    const std::vector<PlannedPush> candidates = CandidatePushes(
-        program, initial, seen, before, failed, lookahead ? options.trials_per_step : 1);
+    OracleStep step;
+    const std::vector<PlannedPush> candidates =
+        ReachableCandidates(program, initial, seen, before, failed,
+                            lookahead ? options.trials_per_step : 1, env, &step.unreachable);
     if (candidates.empty()) {
       ep.stop_reason = "no_push_helps";
       break;
     }
-    OracleStep step;
     std::optional<Observation> after;
     if (!lookahead) {
       step.plan = candidates.front();
       step.result = env.Push(step.plan.action);
+      if (!step.result.accepted) {  // costs no step: mark it and re-plan
+        failed.insert({step.plan.occluder, step.plan.action.direction});
+        ++ep.refused;
+        continue;
+      }
       after = env.Observe();
     } else {
-      // Try each candidate from the same state; score by the evidence it reveals.
+      // Try each candidate from the same state; score by the evidence it leaves missing.
       const std::vector<int> missing = questions::MissingEvidence(program, initial, seen);
       env.Checkpoint();
       int best = -1;
       double best_value = 0.0;
       bool best_is_current = false;  // the world is in the best trial's end state
+      bool dirty = false;            // the world left the checkpoint
       for (size_t k = 0; k < candidates.size(); ++k) {
-        if (k > 0) env.Rollback();
+        if (dirty) env.Rollback();
         const PushResult r = env.Push(candidates[k].action);
-        Observation o = env.Observe();
         ++step.trials;
+        best_is_current = false;
+        if (!r.accepted) {
+          failed.insert({candidates[k].occluder, candidates[k].action.direction});
+          ++ep.refused;
+          dirty = true;  // a refusal moves nothing, but an execution failure may have
+          continue;
+        }
+        dirty = true;
+        Observation o = env.Observe();
         const bool moved = OccluderMoved(r, before, o, candidates[k].occluder);
         if (!moved) failed.insert({candidates[k].occluder, candidates[k].action.direction});
-        best_is_current = false;
-        if (!r.accepted) continue;
         questions::SeenHistory s = seen;
         s.Add(o.truth);
+        const std::vector<int> left = questions::MissingEvidence(program, initial, s);
+        const bool answerable = left.empty();
         double value = moved ? 0.1 : 0.0;
+        if (answerable) value += 10.0;
         for (const int id : missing) {
           value += std::max(0.0, VisibleFraction(o.truth, id) - VisibleFraction(before.truth, id));
-          if (s.Seen(id)) value += 2.0;
+          if (!std::binary_search(left.begin(), left.end(), id)) value += 2.0;
         }
         if (best < 0 || value > best_value) {
           best = static_cast<int>(k);
@@ -222,15 +268,14 @@ OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
           step.result = r;
           after = std::move(o);
         }
-        if (best == static_cast<int>(k) && questions::IsAnswerable(program, initial, s)) break;
+        if (best == static_cast<int>(k) && answerable) break;
       }
       if (best < 0) {
-        // Every candidate was refused: take the first, for the record, and re-plan.
-        env.Rollback();
-        step.plan = candidates.front();
-        step.result = env.Push(step.plan.action);
-        after = env.Observe();
-      } else if (!best_is_current) {
+        // Every candidate was refused (each is marked failed): re-plan without a step.
+        if (dirty) env.Rollback();
+        continue;
+      }
+      if (!best_is_current) {
         env.Rollback();
         step.result = env.Push(step.plan.action);
         after = env.Observe();

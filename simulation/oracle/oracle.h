@@ -22,14 +22,21 @@
 // answerable, when no push can help, or after max_steps pushes; the action list always ends with a
 // stop.
 //
+// Reachability: an env that can tell (OracleEnv::PredictRefusal: the same push planner, depth
+// and IK check the driver runs, without moving anything) drops the candidates it would refuse
+// before any is tried, so a refused push costs no step; a push refused anyway is marked failed
+// and the oracle re-plans without counting a step (at most max_refusals per episode).
+//
 // Lookahead (when the env can checkpoint, as the simulation can): the geometric score only
-// ranks candidates (CandidatePushes: up to trials_per_step = 8 distinct starts beside the
-// occluders, at most two per (occluder, direction) first). Each is tried in the env from a
-// checkpoint of the step's state and valued by what it reveals: +2 for each missing evidence
-// object that becomes seen, + the gain in visible fraction of each, + 0.1 if the occluder moved
-// >= 4 px; refused trials are discarded. The best (first among equals) is taken: at once when it
-// makes the question answerable (no further trials), else by rolling back and executing it for
-// real. Same inputs, same trials, same bytes (the env is deterministic).
+// ranks candidates (CandidatePushes: up to trials_per_step = 8 distinct reachable starts beside
+// the occluders, at most two per (occluder, direction) first, so several sides of the stack are
+// tried). Each is tried in the env from a checkpoint of the step's state and valued by the
+// evidence still missing under the answerability rule (questions/answerability.h): +10 when it
+// makes the question answerable, +2 for each object that leaves MissingEvidence, + the gain in
+// visible fraction of each missing object, + 0.1 if the occluder moved >= 4 px; refused trials
+// are discarded. The best (first among equals) is taken: at once when it makes the question
+// answerable (no further trials), else by rolling back and executing it for real. Same inputs,
+// same trials, same bytes (the env is deterministic).
 
 #include <functional>
 #include <optional>
@@ -76,6 +83,9 @@ class OracleEnv {
   // Checkpoint() keeps the current state in a slot of its own (separate from any other saved
   // state, e.g. EpisodeWorld::SaveState), Rollback() returns to it (any number of times).
   virtual bool CanCheckpoint() const { return false; }
+  // Why the env would refuse `action` in its current state ("" when it would accept it or
+  // cannot tell). Moves nothing.
+  virtual std::string PredictRefusal(const PushAction& /*action*/) { return ""; }
   virtual void Checkpoint() {}
   virtual void Rollback() {}
 };
@@ -86,6 +96,8 @@ struct OracleOptions {
   // Pushes tried in the simulator per step when the env can checkpoint (0: plan geometrically
   // only, as without a checkpoint).
   int trials_per_step = 8;
+  // Pushes refused by the env (not predicted) tolerated per episode before it stops.
+  int max_refusals = 8;
 };
 
 struct PlannedPush {
@@ -99,7 +111,8 @@ struct OracleStep {
   PlannedPush plan;
   PushResult result;
   bool occluder_moved = false;
-  int trials = 0;  // pushes tried in the simulator before this one was chosen
+  int trials = 0;       // pushes tried in the simulator before this one was chosen
+  int unreachable = 0;  // candidates dropped because the env predicted a refusal
 };
 
 struct OracleEpisode {
@@ -108,6 +121,7 @@ struct OracleEpisode {
   std::vector<PushAction> actions;        // pushes, then a stop
   bool answerable = false;                // at the end
   std::string stop_reason;                // "answerable", "max_steps", "no_push_helps"
+  int refused = 0;                        // pushes the env refused (no step taken)
 };
 
 // The next push, or nullopt when nothing helps. `failed` holds (occluder,

@@ -110,10 +110,63 @@ TEST(DatasetCommandTest, StatsShowAndBlindBaseline) {
   const std::string png = Tmp("show") + ".png";
   EXPECT_EQ(RunCmd({"show", test, "s000000_q0", "--out", png}), 0);
   EXPECT_TRUE(fs::exists(png));
+  // Without --out: under DIR/show/, never the working directory.
+  const fs::path cwd = fs::current_path();
+  const std::string elsewhere = Tmp("show_cwd");
+  fs::create_directories(elsewhere);
+  fs::current_path(elsewhere);
+  EXPECT_EQ(RunCmd({"show", test, "s000000_q1"}), 0);
+  fs::current_path(cwd);
+  EXPECT_TRUE(fs::exists(test + "/show/s000000_q1.png"));
+  EXPECT_TRUE(fs::is_empty(elsewhere));
+  // Version 2: the strict rule recomputed, the blind baselines of frame 0.
+  EXPECT_EQ(s.at("format_version").get<int>(), 2);
+  EXPECT_TRUE(s.at("answerability").contains("all"));
+  EXPECT_TRUE(s.at("blind_frame0").contains("all"));
   // Train and test scenes never share a seed.
   const auto s0 = ReadJsonFile(train + "/scenes/s000000.json"),
              t0 = ReadJsonFile(test + "/scenes/s000000.json");
   EXPECT_NE(s0.at("scene_seed"), t0.at("scene_seed"));
+}
+
+TEST(DatasetCommandTest, EpisodesRecordVersionTwoFields) {
+  const std::string out = Tmp("v2");
+  auto args = GenArgs(out, 1, 8);
+  args[4] = "hard";
+  ASSERT_EQ(RunCmd(args), 0);
+  int needing = 0, total = 0;
+  for (const std::string& id : ReadManifest(out).episodes) {
+    const auto e = ReadJsonFile(out + "/episodes/" + id + "/episode.json");
+    EXPECT_EQ(e.at("version").get<int>(), 2);
+    const auto& frames = e.at("frames");
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(e.at("needs_manipulation").get<bool>(), !frames[0].at("answerable").get<bool>());
+    EXPECT_EQ(e.at("oracle").at("answerable"), frames.back().at("answerable"));
+    EXPECT_TRUE(e.at("oracle").contains("refused"));
+    for (const auto& f : frames) {
+      ASSERT_TRUE(f.contains("observed")) << id;
+      EXPECT_TRUE(f.at("observed").contains("relations"));
+      EXPECT_TRUE(f.at("observed").contains("undersides"));
+      EXPECT_TRUE(f.at("observed").contains("tops"));
+      EXPECT_TRUE(f.contains("answerable_v1"));
+    }
+    for (size_t k = 0; k + 1 < e.at("actions").size(); ++k) {
+      EXPECT_TRUE(e.at("actions")[k].contains("unreachable"));
+    }
+    needing += e.at("needs_manipulation").get<bool>();
+    ++total;
+  }
+  EXPECT_GT(total, 0);
+  EXPECT_GT(needing, 0);  // toy hard scenes overlap: some questions need a push
+}
+
+TEST(DatasetCommandTest, AVersionOneDirectoryIsNotResumed) {
+  const std::string out = Tmp("v1dir");
+  ASSERT_EQ(RunCmd(GenArgs(out, 1, 2)), 0);
+  auto m = ReadJsonFile(out + "/manifest.json");
+  m["version"] = 1;
+  WriteJsonFileAtomic(out + "/manifest.json", m);
+  EXPECT_EQ(RunCmd(GenArgs(out, 1, 2)), 1);
 }
 
 TEST(DatasetCommandTest, BadInputGivesClearErrors) {

@@ -72,8 +72,14 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
         return std::string();
       }(),
       HasSubstr("'scenes'"));
+  EXPECT_EQ(back.version, 2);
   j = ToJson(m);
-  j["version"] = 99;
+  EXPECT_EQ(j.at("version"), 2);
+  j["version"] = 1;  // version-1 datasets stay readable
+  EXPECT_EQ(ManifestFromJson(j).version, 1);
+  j["version"] = 3;
+  EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
+  j["version"] = 0;
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
   const std::string dir = ::testing::TempDir() + "/corrupt_manifest";
   std::filesystem::create_directories(dir);

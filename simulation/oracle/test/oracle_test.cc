@@ -82,6 +82,68 @@ TEST(OracleTest, ReplansWhenAPushIsRefused) {
   EXPECT_LE(ep.steps.size(), 5u);
 }
 
+// The cells around the start the oracle picks when every cell is reachable.
+std::set<std::pair<int, int>> AroundFirstPush(const Program& p) {
+  ToyWorld w = HiddenKeyWorld();
+  const OracleEpisode free_ep = RunOracle(p, w);
+  EXPECT_GE(free_ep.steps.size(), 1u);
+  std::set<std::pair<int, int>> cells;
+  if (free_ep.steps.empty()) return cells;
+  const PushAction& a = free_ep.steps[0].plan.action;
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) cells.insert({a.grid_x + dx, a.grid_y + dy});
+  }
+  return cells;
+}
+
+TEST(OracleTest, RefusedPushesCostNoStep) {
+  const Program p{QuestionType::kExist, "key", ""};
+  const std::set<std::pair<int, int>> blocked = AroundFirstPush(p);
+  for (const int trials : {0, 8}) {  // geometric only, and with lookahead
+    ToyWorld w = HiddenKeyWorld();
+    w.SetUnreachable(blocked, /*predict=*/false);
+    OracleOptions o;
+    o.trials_per_step = trials;
+    const OracleEpisode ep = RunOracle(p, w, o);
+    EXPECT_TRUE(ep.answerable) << trials;
+    EXPECT_GE(ep.refused, 1) << trials;
+    for (const OracleStep& st : ep.steps) {
+      EXPECT_TRUE(st.result.accepted) << trials;
+      EXPECT_EQ(blocked.count({st.plan.action.grid_x, st.plan.action.grid_y}), 0u) << trials;
+    }
+    EXPECT_EQ(ep.actions.size(), ep.steps.size() + 1);
+    EXPECT_EQ(ep.observations.size(), ep.steps.size() + 1);
+  }
+}
+
+TEST(OracleTest, PredictedRefusalsAreNeverTried) {
+  const Program p{QuestionType::kExist, "key", ""};
+  const std::set<std::pair<int, int>> blocked = AroundFirstPush(p);
+  for (const int trials : {0, 8}) {
+    ToyWorld w = HiddenKeyWorld();
+    w.SetUnreachable(blocked, /*predict=*/true);
+    OracleOptions o;
+    o.trials_per_step = trials;
+    const OracleEpisode ep = RunOracle(p, w, o);
+    EXPECT_TRUE(ep.answerable) << trials;
+    EXPECT_EQ(ep.refused, 0) << trials;
+    ASSERT_GE(ep.steps.size(), 1u);
+    EXPECT_GE(ep.steps[0].unreachable, 1) << trials;
+  }
+}
+
+TEST(OracleTest, SpatialWhatRevealsWhereTheReferenceLay) {
+  // "What is under the notebook?" (the key): the notebook is pushed off the key, which stays.
+  ToyWorld w = HiddenKeyWorld();
+  const Program p{QuestionType::kSpatialWhat, "notebook", ""};
+  const OracleEpisode ep = RunOracle(p, w);
+  ASSERT_TRUE(ep.answerable);
+  questions::SeenHistory seen;
+  for (const Observation& o : ep.observations) seen.Add(o.truth);
+  EXPECT_TRUE(seen.RelationObserved(1, 2));
+  EXPECT_TRUE(questions::UndersideEstablished(ep.observations[0].truth, seen, 2));
+}
+
 TEST(OracleTest, StopsAtMaxSteps) {
   ToyWorld w = HiddenKeyWorld();
   OracleOptions o;

@@ -34,6 +34,18 @@ class SceneBuilder {
     truth_.relations.push_back({b, a, sim::Relation::kNearby});
     return *this;
   }
+  // Places the object's centre (m); objects start at the origin.
+  SceneBuilder& At(int id, double x_m, double y_m) {
+    object(id).X_WO.translation() = Eigen::Vector3d(x_m, y_m, 0.0);
+    return *this;
+  }
+  // Removes every relation that involves `id` (it was pushed out of its stack).
+  SceneBuilder& Unstack(int id) {
+    std::erase_if(truth_.relations, [&](const sim::RelationTruth& r) {
+      return r.relation != sim::Relation::kNearby && (r.src == id || r.dst == id);
+    });
+    return *this;
+  }
   sim::ObjectTruth& object(int id) { return truth_.objects[static_cast<size_t>(id - 1)]; }
   const sim::FrameTruth& truth() const { return truth_; }
 
