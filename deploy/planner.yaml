@@ -2,7 +2,10 @@
 dds:
   health_period_s: 1.0
 planner:
-  default: graph            # graph: reads the dynamic scene graph | none: never pushes
+  default: graph            # graph: reads the dynamic scene graph | none: never pushes |
+                            # gru (lstm, rnn, transformer): the learned planner of `model`
+  model: models/planner_gru.pt  # the learned planner's weights (relative paths are under deploy/)
+  threads: 1                # the learned planner's torch threads (1..64)
   seen_threshold: 0.5       # estimated visible fraction at which an object counts as seen
   min_explore_area_px: 400  # smaller objects are not explored as hiding places
   graph_timeout_s: 60       # wait for the scene graph of a step

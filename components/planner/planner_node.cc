@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 
+#include "components/common/config/deploy_path.h"
+#include "components/common/dds/conversions.h"
 #include "components/common/dds/scene_graph_wire.h"
 
 namespace mqa::planner {
@@ -15,6 +18,26 @@ using Clock = std::chrono::steady_clock;
 Clock::duration Seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
+
+bool IsLearned(const std::string& planner) {
+  return std::find(learned::kEncoderNames.begin(), learned::kEncoderNames.end(), planner) !=
+         learned::kEncoderNames.end();
+}
+
+// The packed pixels of a validated image as a cv::Mat of `type` (a copy).
+cv::Mat ImageToMat(const sensor_msgs::msg::Image& image, const std::string& encoding, int type,
+                   const std::string& field) {
+  if (image.encoding() != encoding)
+    throw std::invalid_argument(field + ": encoding '" + image.encoding() + "', expected " +
+                                encoding);
+  dds::ValidateImage(image);
+  if (image.is_bigendian() != 0) throw std::invalid_argument(field + ": big-endian data");
+  cv::Mat m(static_cast<int>(image.height()), static_cast<int>(image.width()), type);
+  const size_t row = m.cols * m.elemSize();
+  for (int v = 0; v < m.rows; ++v)
+    std::memcpy(m.ptr(v), image.data().data() + static_cast<size_t>(v) * image.step(), row);
+  return m;
+}
 }  // namespace
 
 // ---- options -------------------------------------------------------------------
@@ -24,6 +47,9 @@ PlannerNodeOptions PlannerNodeOptions::Load(ConfigReader& config, const Componen
   o.node = NodeOptions::LoadComponent(config, args.domain_id, "planner");
   ConfigReader p = config.Child("planner");
   o.default_planner = p.GetChoice("default", kPlannerNames, o.default_planner);
+  const std::string model = p.GetString("model", "models/planner_gru.pt");
+  o.model_path = model.empty() || model.front() == '/' ? model : DeployPath(model);
+  o.threads = static_cast<int>(p.GetInt("threads", o.threads, 1, 64));
   o.graph.seen_threshold = p.GetDouble("seen_threshold", o.graph.seen_threshold, 0.01, 1.0);
   o.graph.min_explore_area_px =
       p.GetDouble("min_explore_area_px", o.graph.min_explore_area_px, 0.0, 224.0 * 224.0);
@@ -49,6 +75,22 @@ PlannerNode::PlannerNode(PlannerNodeOptions options)
   // A silent component counts from start-up, not from the epoch.
   const auto now = Clock::now();
   for (const auto& name : options_.required_components) last_health_[name] = now;
+  // The learned planner's weights: a learned default needs them (no start without), else a
+  // missing file only refuses the learned planners' requests, naming it.
+  if (options_.model_path.empty()) {
+    learned_error_ = "no model file configured (planner.model)";
+  } else {
+    try {
+      learned::SetTorchThreads(options_.threads);
+      learned_ = std::make_unique<learned::LearnedPlanner>(options_.model_path);
+    } catch (const std::exception& e) {
+      learned_error_ = e.what();
+    }
+  }
+  if (IsLearned(options_.default_planner)) {
+    if (const std::string why = LearnedUnavailable(options_.default_planner); !why.empty())
+      throw std::runtime_error("default planner " + why);
+  }
   worker_ = std::thread([this] { WorkerLoop(); });
 
   // Callbacks only store samples and wake the worker.
@@ -88,6 +130,24 @@ PlannerNode::PlannerNode(PlannerNodeOptions options)
           last_health_[h.component_name()] = Clock::now();
         }
       });
+  if (learned_) {
+    observation_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ObservationPubSubType>>(
+        participant(), dds::topics::kObservation,
+        [this](const mqa::msg::Observation& w, const dds::ReceiveInfo&) {
+          health().CountIn();
+          try {
+            Frame f{ImageToMat(w.color(), "rgb8", CV_8UC3, "observation.color"),
+                    ImageToMat(w.depth(), "32FC1", CV_32FC1, "observation.depth")};
+            std::lock_guard<std::mutex> lock(mutex_);
+            frames_[{w.episode_id(), static_cast<int>(w.step())}] = std::move(f);
+            while (frames_.size() > 8) frames_.erase(frames_.begin());
+          } catch (const std::exception& e) {
+            health().CountError(std::string("observation: ") + e.what());
+            return;
+          }
+          cv_.notify_all();
+        });
+  }
   request_sub_ = std::make_unique<dds::Subscriber<mqa::msg::ExplorationRequestPubSubType>>(
       participant(), dds::topics::kExplorationRequest,
       [this](const mqa::msg::ExplorationRequest& r, const dds::ReceiveInfo&) {
@@ -127,6 +187,7 @@ PlannerNode::~PlannerNode() {
   graph_sub_.reset();
   result_sub_.reset();
   health_sub_.reset();
+  observation_sub_.reset();
   StopHealth();
 }
 
@@ -164,8 +225,16 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
                                           const std::string& planner) {
   // Validate the request before anything moves.
   if (std::find(kPlannerNames.begin(), kPlannerNames.end(), planner) == kPlannerNames.end()) {
-    return {mqa::msg::EXPLORATION_FAILED, "unknown planner '" + planner + "' (known: graph, none)",
+    return {mqa::msg::EXPLORATION_FAILED,
+            "unknown planner '" + planner + "' (known: graph, none, gru, lstm, rnn, transformer)",
             0, 0};
+  }
+  if (IsLearned(planner)) {
+    if (const std::string why = LearnedUnavailable(planner); !why.empty())
+      return {mqa::msg::EXPLORATION_FAILED, why, 0, 0};
+    if (request.text().empty())
+      return {mqa::msg::EXPLORATION_FAILED,
+              "planner '" + planner + "' reads the question text, and the request has none", 0, 0};
   }
   questions::Program program;
   try {
@@ -206,12 +275,27 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
 
   PlannerMemory memory;
   int rejections = 0;
+  if (IsLearned(planner)) learned_->Begin(request.text());
   while (out.pushes < request.max_steps()) {
     // Decide on the graph of the current step.
     PlanStep plan;
     if (planner == "none") {
       plan.stop = true;
       plan.reason = "planner 'none' never pushes";
+    } else if (IsLearned(planner)) {
+      const std::optional<Frame> frame = WaitForFrame(episode, g->step, options_.graph_timeout_s);
+      if (!frame) {
+        return {mqa::msg::EXPLORATION_FAILED,
+                "no observation for step " + std::to_string(g->step) + " of episode '" + episode +
+                    "' within " + std::to_string(options_.graph_timeout_s) + " s",
+                out.step, out.pushes};
+      }
+      const learned::LearnedPlan lp = learned_->Plan(frame->rgb, frame->depth_m);
+      plan.stop = lp.stop;
+      plan.reason = lp.reason;
+      plan.push.grid_x = lp.push.grid_x;
+      plan.push.grid_y = lp.push.grid_y;
+      plan.push.direction = lp.push.direction;
     } else {
       plan = PlanGraphStep(program, *g, memory, options_.graph);
     }
@@ -272,6 +356,8 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
     if (!result->accepted()) {
       // A refused push costs no step; never propose it again.
       memory.failed.insert({plan.pushed_node, plan.push.direction});
+      if (IsLearned(planner))
+        learned_->Refused({plan.push.grid_x, plan.push.grid_y, plan.push.direction, false});
       if (++rejections > options_.max_rejections) {
         out.reason = "stopped: " + std::to_string(rejections) +
                      " pushes refused (last: " + result->reason() + ")";
@@ -280,6 +366,8 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
       continue;
     }
     memory.pushed.insert(plan.pushed_node);
+    if (IsLearned(planner))
+      learned_->Accepted({plan.push.grid_x, plan.push.grid_y, plan.push.direction, false});
     ++out.pushes;
 
     // The graph of the step this push produced.
@@ -311,6 +399,29 @@ std::optional<graph::SceneGraph> PlannerNode::WaitForGraph(const std::string& ep
     return true;
   });
   return found;
+}
+
+std::optional<PlannerNode::Frame> PlannerNode::WaitForFrame(const std::string& episode, int step,
+                                                            double timeout_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  std::optional<Frame> found;
+  cv_.wait_for(lock, Seconds(timeout_s), [&] {
+    if (stopping_) return true;
+    auto it = frames_.find({episode, step});
+    if (it == frames_.end()) return false;
+    found = it->second;
+    return true;
+  });
+  return found;
+}
+
+std::string PlannerNode::LearnedUnavailable(const std::string& planner) const {
+  if (!learned_) return "'" + planner + "' is not available: " + learned_error_;
+  const std::string& encoder = learned_->model().config().encoder;
+  if (encoder != planner)
+    return "'" + planner + "' is not available: the model file '" + learned_->model_path() +
+           "' holds a " + encoder + " planner";
+  return "";
 }
 
 std::string PlannerNode::MissingComponent() {

@@ -14,6 +14,13 @@
 // that arrives while one runs is queued (status QUEUED) up to queue_size, else refused
 // (FAILED "queue full"); none is dropped silently. The planner never reads the simulator's
 // truth (not the ground-truth topics, not ActionResult.objects_moved).
+//
+// Planners: `graph` (reads the scene graph), `none`, and the learned planner under its
+// encoder's name (`gru`, `lstm`, `rnn`, `transformer`: components/planner/learned), which reads
+// the settled frame of each step (rt/mqa/observation), the question text and its own previous
+// pushes. Its weights come from planner.model; a request for a learned planner whose model
+// is missing or of another encoder is FAILED naming the file (a learned default exits at
+// start-up instead).
 
 #include <chrono>
 #include <condition_variable>
@@ -24,6 +31,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "components/common/config/config.h"
@@ -33,9 +41,11 @@
 #include "components/common/node/node.h"
 #include "components/common/scene_graph/scene_graph.h"
 #include "components/planner/core/graph_planner.h"
+#include "components/planner/learned/learned_planner.h"
 #include "mqa/msg/ActionResultPubSubTypes.h"
 #include "mqa/msg/ComponentHealthPubSubTypes.h"
 #include "mqa/msg/ExplorationPubSubTypes.h"
+#include "mqa/msg/ObservationPubSubTypes.h"
 #include "mqa/msg/PushActionPubSubTypes.h"
 #include "mqa/msg/SceneGraphPubSubTypes.h"
 
@@ -43,8 +53,10 @@ namespace mqa::planner {
 
 struct PlannerNodeOptions {
   NodeOptions node;
-  std::string default_planner = "graph";  // graph | none
+  std::string default_planner = "graph";  // graph | none | gru | lstm | rnn | transformer
   GraphPlannerOptions graph;
+  std::string model_path;           // the learned planner's weights ("" = none)
+  int threads = 1;                  // torch threads of the learned planner
   double graph_timeout_s = 60.0;    // wait for the scene graph of a step
   double result_timeout_s = 120.0;  // wait for the driver's ActionResult
   double health_timeout_s = 3.0;    // a required component silent this long is gone
@@ -52,14 +64,15 @@ struct PlannerNodeOptions {
   int queue_size = 4;
   std::vector<std::string> required_components = {"ur_driver"};
 
-  // deploy/planner.yaml: `dds:` and `planner:` (default, seen_threshold,
-  // min_explore_area_px, graph_timeout_s, result_timeout_s, health_timeout_s,
-  // max_rejections, queue_size, required_components).
+  // deploy/planner.yaml: `dds:` and `planner:` (default, model (relative: under deploy/),
+  // threads, seen_threshold, min_explore_area_px, graph_timeout_s, result_timeout_s,
+  // health_timeout_s, max_rejections, queue_size, required_components).
   static PlannerNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
 };
 
 // The planners the node knows.
-inline const std::vector<std::string> kPlannerNames = {"graph", "none"};
+inline const std::vector<std::string> kPlannerNames = {"graph", "none", "gru",
+                                                       "lstm",  "rnn",  "transformer"};
 
 class PlannerNode : public Node {
  public:
@@ -88,6 +101,13 @@ class PlannerNode : public Node {
                                                 double timeout_s);
   // The name of a required component that has gone silent, or "".
   std::string MissingComponent();
+  // The settled frame of (episode, step) for the learned planner, waiting up to timeout.
+  struct Frame {
+    cv::Mat rgb, depth_m;
+  };
+  std::optional<Frame> WaitForFrame(const std::string& episode, int step, double timeout_s);
+  // "" when `planner` can run, else why not.
+  std::string LearnedUnavailable(const std::string& planner) const;
 
   PlannerNodeOptions options_;
   dds::Publisher<mqa::msg::PushActionPubSubType> push_pub_;
@@ -103,12 +123,16 @@ class PlannerNode : public Node {
   std::map<uint64_t, mqa::msg::ActionResult> results_;
   std::map<std::string, std::chrono::steady_clock::time_point> last_health_;
   uint64_t next_action_id_;
+  std::unique_ptr<learned::LearnedPlanner> learned_;     // worker thread only
+  std::string learned_error_;                            // why learned_ is null
+  std::map<std::pair<std::string, int>, Frame> frames_;  // the last few (episode, step)
 
   std::thread worker_;
   std::unique_ptr<dds::Subscriber<mqa::msg::ExplorationRequestPubSubType>> request_sub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::SceneGraphPubSubType>> graph_sub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::ActionResultPubSubType>> result_sub_;
   std::unique_ptr<dds::Subscriber<mqa::msg::ComponentHealthPubSubType>> health_sub_;
+  std::unique_ptr<dds::Subscriber<mqa::msg::ObservationPubSubType>> observation_sub_;
 };
 
 }  // namespace mqa::planner

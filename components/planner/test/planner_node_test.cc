@@ -16,7 +16,10 @@
 #include <thread>
 #include <vector>
 
+#include "components/common/dds/conversions.h"
 #include "components/common/dds/scene_graph_wire.h"
+#include "components/planner/learned/planner_model.h"
+#include "mqa/msg/ObservationPubSubTypes.h"
 
 namespace mqa::planner {
 namespace {
@@ -57,6 +60,7 @@ class Harness {
         graph_pub_(participant_, dds::topics::kSceneGraph),
         result_pub_(participant_, dds::topics::kActionResult),
         health_pub_(participant_, dds::topics::kHealth),
+        observation_pub_(participant_, dds::topics::kObservation),
         status_sub_(participant_, dds::topics::kExplorationStatus,
                     [this](const mqa::msg::ExplorationStatus& s, const dds::ReceiveInfo&) {
                       std::lock_guard<std::mutex> lock(mutex_);
@@ -75,6 +79,7 @@ class Harness {
                     r.action_id(a.action_id());
                     r.accepted(true);
                     result_pub_.Publish(r);
+                    PublishObservation(a.episode_id(), static_cast<int>(a.step()));
                     graph_pub_.Publish(dds::ToWire(
                         KeyUnderBook(a.episode_id(), static_cast<int>(a.step()), true)));
                   }) {
@@ -100,15 +105,35 @@ class Harness {
     EXPECT_TRUE(graph_pub_.WaitForSubscribers(1, 30));
     EXPECT_TRUE(status_sub_.WaitForPublishers(1, 30));
     EXPECT_TRUE(push_sub_.WaitForPublishers(1, 30));
+    PublishObservation("ep", 0);
     graph_pub_.Publish(dds::ToWire(KeyUnderBook("ep", 0, false)));
   }
-  void Request(const std::string& question_id, const std::string& type, uint32_t max_steps) {
+  // The settled frame of a step (what the learned planner reads): a grey bin, one box.
+  void PublishObservation(const std::string& episode, int step) {
+    mqa::msg::Observation o;
+    o.episode_id(episode);
+    o.step(static_cast<uint32_t>(step));
+    std::vector<uint8_t> rgb(224 * 224 * 3, 90);
+    std::vector<float> depth(224 * 224, 1.0f);
+    for (int v = 100; v < 140; ++v)
+      for (int u = 80 + 10 * step; u < 130 + 10 * step; ++u) {
+        depth[v * 224 + u] = 0.9f;
+        rgb[(v * 224 + u) * 3] = 200;
+      }
+    dds::FillImage(224, 224, "rgb8", rgb.data(), o.color());
+    dds::FillImage(224, 224, "32FC1", depth.data(), o.depth());
+    observation_pub_.Publish(o);
+  }
+  void Request(const std::string& question_id, const std::string& type, uint32_t max_steps,
+               const std::string& planner = "", const std::string& text = "") {
     mqa::msg::ExplorationRequest r;
     r.episode_id("ep");
     r.question_id(question_id);
     r.program_type(type);
     r.arg_a("key");
     r.max_steps(max_steps);
+    r.planner(planner);
+    r.text(text);
     request_pub_.Publish(r);
   }
   // The final (DONE or FAILED) status of a question.
@@ -136,6 +161,7 @@ class Harness {
   dds::Publisher<mqa::msg::SceneGraphPubSubType> graph_pub_;
   dds::Publisher<mqa::msg::ActionResultPubSubType> result_pub_;
   dds::Publisher<mqa::msg::ComponentHealthPubSubType> health_pub_;
+  dds::Publisher<mqa::msg::ObservationPubSubType> observation_pub_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<mqa::msg::ExplorationStatus> statuses_;
@@ -199,8 +225,65 @@ TEST(PlannerNodeTest, ASilentDriverEndsTheExplorationFailedNamingIt) {
 }
 
 TEST(PlannerNodeTest, UnknownPlannerIsRefusedAtLoad) {
-  ConfigReader config = ConfigReader::Parse("planner:\n  default: gru\n", "test.yaml");
+  ConfigReader config = ConfigReader::Parse("planner:\n  default: gpt\n", "test.yaml");
   EXPECT_THROW(PlannerNodeOptions::Load(config, ComponentArgs{}), std::exception);
+}
+
+// The learned planner (components/planner/learned): a missing model refuses its requests
+// FAILED naming the file; a learned default without its model does not start; with a model
+// it reads the frames and ends DONE (stop or max steps) without crashing.
+TEST(PlannerNodeTest, ALearnedDefaultWithoutItsModelDoesNotStart) {
+  setenv("MQA_DOMAIN_ID", "173", 1);
+  PlannerNodeOptions o = Options();
+  o.default_planner = "gru";
+  o.model_path = ::testing::TempDir() + "/no_such_planner_gru.pt";
+  try {
+    PlannerNode node(o);
+    ADD_FAILURE() << "started without its model";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_planner_gru.pt"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PlannerNodeTest, TheLearnedPlannerRunsOverDdsAndAMissingModelIsNamed) {
+  setenv("MQA_DOMAIN_ID", "174", 1);
+  PlannerNodeOptions o = Options();
+  o.model_path = ::testing::TempDir() + "/missing_planner.pt";
+  {
+    Harness harness(/*driver_alive=*/true);
+    PlannerNode node(o);
+    harness.Start(&node);
+    harness.Request("q-missing", "EXIST", 3, "gru", "Is there a key in the bin?");
+    auto failed = harness.Final("q-missing");
+    ASSERT_TRUE(failed.has_value());
+    EXPECT_EQ(failed->state(), mqa::msg::EXPLORATION_FAILED);
+    EXPECT_NE(failed->reason().find("missing_planner.pt"), std::string::npos) << failed->reason();
+    EXPECT_EQ(harness.pushes(), 0);
+  }
+  learned::PlannerModelConfig c;
+  c.encoder = "gru";
+  c.image_size = 16;
+  c.image_dim = c.hidden = 32;
+  c.question_dim = 16;
+  c.vocabulary = learned::Vocabulary::Build({"Is there a key in the bin?"});
+  o.model_path = ::testing::TempDir() + "/planner_node_test_gru.pt";
+  learned::PlannerModel(c, 1).Save(o.model_path);
+  setenv("MQA_DOMAIN_ID", "175", 1);
+  Harness harness(/*driver_alive=*/true);
+  PlannerNode node(o);
+  harness.Start(&node);
+  harness.Request("q-lstm", "EXIST", 3, "lstm", "Is there a key in the bin?");
+  auto other = harness.Final("q-lstm");
+  ASSERT_TRUE(other.has_value());
+  EXPECT_EQ(other->state(), mqa::msg::EXPLORATION_FAILED);
+  EXPECT_NE(other->reason().find("holds a gru planner"), std::string::npos) << other->reason();
+  harness.Request("q-gru", "EXIST", 2, "gru", "Is there a key in the bin?");
+  auto done = harness.Final("q-gru");
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(done->state(), mqa::msg::EXPLORATION_DONE) << done->reason();
+  EXPECT_EQ(done->planner(), "gru");
+  EXPECT_LE(done->pushes_used(), 2u);
+  EXPECT_EQ(static_cast<int>(done->pushes_used()), harness.pushes());
 }
 
 }  // namespace
