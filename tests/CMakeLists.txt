@@ -18,6 +18,11 @@ add_test(NAME two_hosts_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_hosts_test.
 set_tests_properties(two_hosts_test PROPERTIES TIMEOUT 180 LABELS "dds;netns"
   ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
 
+# The learned perception's commands on a tiny toy-test dataset (train, eval, perceive, bench).
+add_test(NAME perception_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perception_cli_test.sh)
+set_tests_properties(perception_cli_test PROPERTIES TIMEOUT 300
+  ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
 add_test(NAME format_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh)
 set_tests_properties(format_test PROPERTIES TIMEOUT 120
   ENVIRONMENT "MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

@@ -63,5 +63,5 @@ mqa_cc_test(NAME wire_format_test SRCS test/wire_format_test.cc DEPS mqa_wire_fo
 mqa_cc_library(NAME mqa_perception_commands SRCS perception_commands.cc HDRS perception_commands.h
   PRIVATE_DEPS mqa_perception_trainer mqa_perception_eval mqa_learned_detector mqa_segmenter
   mqa_frame_dataset mqa_instance_grouping mqa_detection_picture mqa_deploy_path mqa::opencv
-  nlohmann_json::nlohmann_json)
+  mqa_perception_node mqa_dds mqa_dds_conversions mqa_mask_rle nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_perception_commands)

@@ -25,6 +25,10 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   qa->add_option("--max-steps", o.max_steps, "push budget per question")->check(CLI::Range(0, 100));
   qa->add_option("--perception", o.perception, "perception backend")
       ->check(CLI::IsMember({"ground-truth", "learned"}));
+  qa->add_option("--model", o.model,
+                 "learned perception: the model file (default deploy/models/perception.pt)");
+  qa->add_option("--threads", o.threads, "learned perception: torch threads")
+      ->check(CLI::Range(1, 64));
   qa->add_option("--planner", o.planner, "planner")
       ->check(CLI::IsMember({"graph", "oracle", "none"}));
   qa->add_option("--alignment", alignment, "dynamic-graph alignment")

@@ -4,15 +4,23 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "components/common/config/deploy_path.h"
+#include "components/common/dds/conversions.h"
+#include "components/common/dds/participant.h"
+#include "components/common/dds/publisher.h"
+#include "components/common/dds/subscriber.h"
+#include "components/common/dds/topics.h"
+#include "components/common/scene_graph/mask_rle.h"
 #include "components/eval/perception_eval.h"
 #include "components/perception/core/detection_picture.h"
 #include "components/perception/core/instance_grouping.h"
@@ -20,6 +28,7 @@
 #include "components/perception/learned/learned_detector.h"
 #include "components/perception/learned/perception_trainer.h"
 #include "components/perception/learned/segmenter.h"
+#include "components/perception/perception_node.h"
 
 namespace mqa::cli {
 
@@ -46,7 +55,8 @@ std::vector<std::string> SplitDirs(const std::vector<std::string>& values) {
     size_t start = 0;
     while (start <= v.size()) {
       const size_t comma = v.find(',', start);
-      const std::string part = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      const std::string part =
+          v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       if (!part.empty()) dirs.push_back(part);
       if (comma == std::string::npos) break;
       start = comma + 1;
@@ -76,12 +86,15 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
       ->required();
   app.add_option("--out", o.out, "model file to write")->required();
   app.add_option("--epochs", o.epochs, "epochs")->check(CLI::Range(1, 10000));
-  app.add_option("--minutes", o.max_minutes, "stop after the epoch that passes this budget (0: none)")
+  app.add_option("--minutes", o.max_minutes,
+                 "stop after the epoch that passes this budget (0: none)")
       ->check(CLI::Range(0.0, 100000.0));
-  app.add_option("--threads", o.threads, "torch threads (results vary with it)")->check(CLI::Range(1, 64));
+  app.add_option("--threads", o.threads, "torch threads (results vary with it)")
+      ->check(CLI::Range(1, 64));
   app.add_option("--batch", o.batch, "frames per batch")->check(CLI::Range(1, 256));
   app.add_option("--lr", o.lr, "AdamW learning rate")->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--channels", o.base_channels, "base width of the network")->check(CLI::Range(2, 128));
+  app.add_option("--channels", o.base_channels, "base width of the network")
+      ->check(CLI::Range(2, 128));
   app.add_option("--val-fraction", o.val_fraction, "share of scenes for validation")
       ->check(CLI::Range(0.0, 0.9));
   app.add_option("--max-frames", max_frames, "at most this many frames (0: all)")
@@ -102,8 +115,8 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
       std::cerr << "train perception: nothing trained\n";
       return 1;
     }
-    const perception::EpochRecord& best = r.history.at(static_cast<size_t>(
-        std::max(0, r.best_epoch - (r.history.front().epoch))));
+    const perception::EpochRecord& best =
+        r.history.at(static_cast<size_t>(std::max(0, r.best_epoch - (r.history.front().epoch))));
     std::printf("model %s (best epoch %d: val recall %.3f precision %.3f); curve %s.curve.png\n",
                 o.out.c_str(), r.best_epoch + 1, best.val_recall, best.val_precision,
                 o.out.c_str());
@@ -185,8 +198,10 @@ int RunPerceiveCommand(const std::vector<std::string>& args) {
     }
     cv::Mat rgb, depth;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    if (depth_raw.depth() == CV_16U) depth_raw.convertTo(depth, CV_32F, depth_scale);
-    else depth = depth_raw;
+    if (depth_raw.depth() == CV_16U)
+      depth_raw.convertTo(depth, CV_32F, depth_scale);
+    else
+      depth = depth_raw;
     perception::RgbdFrame frame;
     frame.episode_id = "perceive";
     frame.color_width = rgb.cols;
@@ -203,20 +218,6 @@ int RunPerceiveCommand(const std::vector<std::string>& args) {
     std::filesystem::create_directories(out_dir);
     json dets = json::array();
     for (const graph::Detection& det : d.detections) {
-      // Masks as run-length pairs over the row-major image: [start, length, ...].
-      json runs = json::array();
-      const size_t n = det.mask.data.size();
-      for (size_t i = 0; i < n;) {
-        if (!det.mask.data[i]) {
-          ++i;
-          continue;
-        }
-        size_t j = i;
-        while (j < n && det.mask.data[j]) ++j;
-        runs.push_back(i);
-        runs.push_back(j - i);
-        i = j;
-      }
       dets.push_back({{"id", det.id},
                       {"category", det.category},
                       {"score", det.score},
@@ -224,10 +225,14 @@ int RunPerceiveCommand(const std::vector<std::string>& args) {
                       {"visible_fraction", det.visible_fraction},
                       {"p_W", {det.p_W.x, det.p_W.y, det.p_W.z}},
                       {"mask_area", det.mask.Area()},
-                      {"mask_runs", runs}});
+                      {"mask_runs", graph::EncodeRle(det.mask)}});
     }
-    const json out = {{"width", d.width}, {"height", d.height}, {"model", model},
-                      {"mask_encoding", "row-major runs [start, length] of mask pixels"},
+    const json out = {{"width", d.width},
+                      {"height", d.height},
+                      {"model", model},
+                      {"mask_encoding",
+                       "run lengths over the row-major image, alternating background and "
+                       "mask, starting with background (as Detection.mask_runs on the wire)"},
                       {"detections", dets}};
     std::ofstream(out_dir + "/detections.json") << out.dump(2) << "\n";
     cv::imwrite(out_dir + "/overlay.png", perception::DrawDetections(rgb, d.detections));
@@ -245,6 +250,65 @@ int RunPerceiveCommand(const std::vector<std::string>& args) {
   }
 }
 
+namespace {
+
+// Image in -> detections out over DDS: an in-process perception node (learned
+// backend) and a bench participant on `domain`; one observation at a time, the
+// time from its write to the matching Detections' arrival.
+std::vector<double> BenchOverDds(const std::string& model, int threads, int domain,
+                                 const std::vector<perception::RgbdFrame>& inputs, int frames) {
+  perception::PerceptionNodeOptions o;
+  o.node.component_name = "perception";
+  o.node.dds.domain_id = domain;
+  o.backend = "learned";
+  o.model_path = model;
+  o.threads = threads;
+  perception::PerceptionNode node(o);
+  dds::ParticipantOptions po;
+  po.domain_id = domain;
+  po.name = "bench-perception";
+  dds::Participant participant(po);
+  dds::Publisher<mqa::msg::ObservationPubSubType> pub(participant, dds::topics::kObservation);
+  std::mutex mutex;
+  std::condition_variable cv;
+  int64_t last_step = -1;
+  std::chrono::steady_clock::time_point received;
+  dds::Subscriber<mqa::msg::DetectionsPubSubType> sub(
+      participant, dds::topics::kDetections,
+      [&](const mqa::msg::Detections& d, const dds::ReceiveInfo&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (d.episode_id() != "bench-perception") return;
+        last_step = d.step();
+        received = std::chrono::steady_clock::now();
+        cv.notify_all();
+      });
+  if (!pub.WaitForSubscribers(1, 10.0) || !sub.WaitForPublishers(1, 10.0)) {
+    throw std::runtime_error("bench perception --dds: the node and the bench did not match");
+  }
+  std::vector<double> ms;
+  for (int k = 0; k < frames + 3; ++k) {
+    const perception::RgbdFrame& f = inputs[k % inputs.size()];
+    mqa::msg::Observation obs;
+    obs.episode_id("bench-perception");
+    obs.step(static_cast<uint32_t>(k));
+    dds::FillImage(f.color_width, f.color_height, "rgb8", f.rgb.data(), obs.color());
+    dds::FillImage(f.depth.width, f.depth.height, "32FC1", f.depth.data.data(), obs.depth());
+    std::unique_lock<std::mutex> lock(mutex);
+    const auto t0 = std::chrono::steady_clock::now();
+    lock.unlock();
+    pub.Publish(obs);
+    lock.lock();
+    if (!cv.wait_for(lock, std::chrono::seconds(10), [&] { return last_step == k; })) {
+      throw std::runtime_error("bench perception --dds: no detections for step " +
+                               std::to_string(k) + " within 10 s");
+    }
+    if (k >= 3) ms.push_back(std::chrono::duration<double, std::milli>(received - t0).count());
+  }
+  return ms;
+}
+
+}  // namespace
+
 int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
   CLI::App app{"learned detector speed per frame (median) at 1 and 2 threads",
                "mqa bench perception"};
@@ -255,6 +319,11 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--data", data, "take frames from this dataset (default: a synthetic frame)");
   app.add_option("--frames", frames, "timed frames per thread count")->check(CLI::Range(1, 100000));
   app.add_flag("--quick", quick, "5 frames");
+  bool over_dds = false;
+  int domain = 97;
+  app.add_flag("--dds", over_dds,
+               "also image in -> detections out over DDS (an in-process node, 1 and 2 threads)");
+  app.add_option("--domain-id", domain, "DDS domain of --dds")->check(CLI::Range(0, 232));
   bool done = false;
   const int rc = Parse(app, args, done);
   if (done) return rc;
@@ -313,10 +382,19 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
       }
       std::printf("  threads %d: network %.1f ms  grouping %.2f ms  Detect() %.1f ms (medians)\n",
                   threads, Median(net_ms), Median(group_ms), Median(detect_ms));
-      out.push_back({{"threads", threads},
-                     {"network_ms_median", Median(net_ms)},
-                     {"grouping_ms_median", Median(group_ms)},
-                     {"detect_ms_median", Median(detect_ms)}});
+      json row = {{"threads", threads},
+                  {"network_ms_median", Median(net_ms)},
+                  {"grouping_ms_median", Median(group_ms)},
+                  {"detect_ms_median", Median(detect_ms)}};
+      if (over_dds) {
+        const double e2e = Median(BenchOverDds(model, threads, domain, inputs, frames));
+        std::printf(
+            "  threads %d: node over DDS, observation in -> detections out %.1f ms "
+            "(median)\n",
+            threads, e2e);
+        row["dds_end_to_end_ms_median"] = e2e;
+      }
+      out.push_back(row);
     }
     std::printf("%s\n", out.dump().c_str());
     return 0;

@@ -2,7 +2,7 @@
 # nothing below it may). Front-end: `mqa eval qa` (components/cli).
 mqa_cc_library(NAME mqa_qa_eval SRCS qa_eval.cc HDRS qa_eval.h
   DEPS mqa_dynamic_graph
-  PRIVATE_DEPS mqa_ground_truth_detector mqa_graph_planner mqa_answerer mqa_question_parser
+  PRIVATE_DEPS mqa_detector_backends mqa_graph_planner mqa_answerer mqa_question_parser
   mqa_catalogue mqa_dataset_format mqa_make_episode_world mqa_oracle mqa_answerability
   mqa_deploy_path nlohmann_json::nlohmann_json)
 # `mqa eval graph`: the dynamic graph replayed over a dataset's recorded frames and actions,

@@ -60,8 +60,8 @@ void WriteConfusion(const PerceptionEvalReport& r, const std::string& path) {
       cv::rectangle(img, box, cv::Scalar(255, shade, shade), cv::FILLED);
       if (r.confusion[t][p] > 0) {
         cv::putText(img, std::to_string(r.confusion[t][p]), {box.x + 2, box.y + 17},
-                    cv::FONT_HERSHEY_SIMPLEX, 0.33, share > 0.5 ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0), 1,
-                    cv::LINE_AA);
+                    cv::FONT_HERSHEY_SIMPLEX, 0.33,
+                    share > 0.5 ? cv::Scalar(255, 255, 255) : cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
       }
     }
     cv::putText(img, r.categories[t], {4, top + t * cell + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
@@ -69,8 +69,8 @@ void WriteConfusion(const PerceptionEvalReport& r, const std::string& path) {
   }
   for (int p = 0; p < n; ++p) {
     cv::Mat label(cell, 100, CV_8UC3, cv::Scalar(255, 255, 255));
-    cv::putText(label, r.categories[p], {2, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
-                cv::LINE_AA);
+    cv::putText(label, r.categories[p], {2, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0),
+                1, cv::LINE_AA);
     cv::Mat rotated;
     cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
     rotated.copyTo(img(cv::Rect(left + p * cell, 5, cell, 100)));
@@ -121,8 +121,8 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
     for (const graph::Detection& det : d.detections) masks.push_back(&det.mask);
     std::vector<int> truth_ids;
     for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
-    const perception::InstanceMatch m = perception::MatchInstances(
-        masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
+    const perception::InstanceMatch m =
+        perception::MatchInstances(masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
     ++r.frames;
     r.detections += static_cast<int>(masks.size());
     for (size_t t = 0; t < truth_ids.size(); ++t) {
@@ -186,7 +186,7 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
 
 std::string FormatPerceptionReport(const PerceptionEvalReport& r) {
   std::ostringstream s;
-  char buf[256];
+  char buf[1024];
   std::snprintf(buf, sizeof(buf),
                 "perception (%s, %d frames, model %s)\n"
                 "  seen objects (visible >= 0.5): recall %.3f  precision %.3f  mask mIoU %.3f\n"

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "components/common/config/deploy_path.h"
-#include "components/perception/core/ground_truth_detector.h"
+#include "components/perception/backends/backend_registry.h"
 #include "components/planner/core/graph_planner.h"
 #include "components/qa/core/answerer.h"
 #include "components/qa/core/question_parser.h"
@@ -147,10 +147,6 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     throw std::invalid_argument("--planner: expected graph, oracle or none, got '" +
                                 options.planner + "'");
   }
-  if (options.perception != "ground-truth") {
-    throw std::invalid_argument("--perception: '" + options.perception +
-                                "' is not available (this release ships ground-truth only)");
-  }
   if (options.max_steps < 0) throw std::invalid_argument("--max-steps must be >= 0");
   const dataset::Manifest manifest = dataset::ReadManifest(data_dir);
   if (!manifest.complete) {
@@ -170,7 +166,11 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       qa::LoadVocabulary(DeployPath("question_vocabulary.yaml"), sim::DefaultCataloguePath()));
   std::unique_ptr<dataset::EpisodeWorld> world =
       dataset::MakeEpisodeWorld(manifest.config.backend, categories);
-  perception::GroundTruthDetector detector;
+  // The detector: the ground truth's, or the learned model (never shown the truth).
+  const std::unique_ptr<perception::Detector> detector = perception::MakeDetector(
+      options.perception,
+      {options.model.empty() ? DeployPath("models/perception.pt") : options.model,
+       options.threads});
 
   std::vector<std::string> ids = manifest.episodes;
   if (options.limit > 0 && static_cast<int>(ids.size()) > options.limit) ids.resize(options.limit);
@@ -199,7 +199,8 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       const dataset::Frame& f = world->LastFrame();
       const perception::RgbdFrame frame = ToRgbdFrame(f, step);
       const perception::SimTruth truth = ToSimTruth(f, obs.truth, step);
-      graph::FrameDetections d = detector.Detect(frame, &truth);
+      graph::FrameDetections d =
+          detector->Detect(frame, detector->needs_truth() ? &truth : nullptr);
       d.episode_id = id;
       graph.Update(d, frame.depth, push);
     };

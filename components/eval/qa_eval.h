@@ -29,7 +29,9 @@ namespace mqa::eval {
 
 struct QaEvalOptions {
   int max_steps = 5;
-  std::string perception = "ground-truth";  // ground-truth (learned: when a model ships)
+  std::string perception = "ground-truth";  // ground-truth | learned (perception/backends)
+  std::string model;                        // learned: the model file
+  int threads = 1;                          // learned: torch threads
   std::string planner = "graph";            // graph | oracle | none
   graph_store::DynamicGraphOptions graph;
   int limit = 0;           // at most this many episodes (0: all)

@@ -7,7 +7,8 @@ mqa_cc_library(NAME mqa_perception_node SRCS perception_node.cc HDRS perception_
   PRIVATE_DEPS mqa_detector_backends mqa_dds_conversions mqa_mask_rle mqa_deploy_path)
 mqa_cc_binary(NAME mqa-perception-node SRCS main.cc DEPS mqa_perception_node)
 mqa_cc_test(NAME perception_node_test SRCS test/perception_node_test.cc
-  DEPS mqa_perception_node mqa_mask_rle mqa_dds_conversions LABELS dds)
+  DEPS mqa_perception_node mqa_mask_rle mqa_dds_conversions mqa_perception_trainer mqa::opencv
+  LABELS dds)
 if(TARGET perception_node_test)
   add_dependencies(perception_node_test mqa-perception-node)
 endif()

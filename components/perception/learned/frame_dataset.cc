@@ -52,10 +52,9 @@ std::vector<LabelledFrame> LoadLabelledFrames(const std::vector<std::string>& di
         const cv::Mat bgr =
             ReadImage(ep_dir + f.at("rgb").get<std::string>(), cv::IMREAD_COLOR, CV_8UC3);
         cv::cvtColor(bgr, lf.rgb, cv::COLOR_BGR2RGB);
-        lf.depth = dataset::DepthFromMillimetres(ReadImage(
-            ep_dir + f.at("depth").get<std::string>(), cv::IMREAD_UNCHANGED, CV_16UC1));
-        lf.ids = ReadImage(ep_dir + f.at("ids").get<std::string>(), cv::IMREAD_UNCHANGED,
-                           CV_16UC1);
+        lf.depth = dataset::DepthFromMillimetres(
+            ReadImage(ep_dir + f.at("depth").get<std::string>(), cv::IMREAD_UNCHANGED, CV_16UC1));
+        lf.ids = ReadImage(ep_dir + f.at("ids").get<std::string>(), cv::IMREAD_UNCHANGED, CV_16UC1);
         for (const json& o : f.at("truth").at("objects")) {
           lf.objects.push_back({o.at("id").get<int>(), o.at("category").get<std::string>(),
                                 o.at("visible_fraction").get<double>()});
@@ -91,11 +90,15 @@ FrameSplit SplitByScene(const std::vector<LabelledFrame>& frames, double val_fra
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   Rng rng = Rng(seed).Fork("perception-val-split");
   for (size_t i = order.size(); i > 1; --i) {
-    std::swap(order[i - 1], order[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(i) - 1))]);
+    std::swap(order[i - 1],
+              order[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(i) - 1))]);
   }
   int n_val = static_cast<int>(val_fraction * static_cast<double>(scenes.size()) + 0.5);
-  if (scenes.size() >= 2) n_val = std::clamp(n_val, 1, static_cast<int>(scenes.size()) - 1);
-  else n_val = 0;
+  if (val_fraction > 0 && scenes.size() >= 2) {
+    n_val = std::clamp(n_val, 1, static_cast<int>(scenes.size()) - 1);
+  } else {
+    n_val = 0;
+  }
   std::vector<bool> is_val(scenes.size(), false);
   for (int i = 0; i < n_val; ++i) is_val[order[i]] = true;
   FrameSplit split;

@@ -32,7 +32,7 @@ struct LabelledFrame {
 };
 
 struct FrameDatasetOptions {
-  int max_frames = 0;        // 0 = all
+  int max_frames = 0;  // 0 = all
   bool unique_scene_frame0 = true;
 };
 
@@ -45,8 +45,8 @@ std::vector<LabelledFrame> LoadLabelledFrames(const std::vector<std::string>& di
 std::vector<std::string> CategoriesOf(const std::vector<LabelledFrame>& frames);
 
 // Splits frame indices by scene (dataset + scene index), deterministically from
-// `seed`: about `val_fraction` of the scenes (at least one when there are two or
-// more) go to validation.
+// `seed`: about `val_fraction` of the scenes go to validation (at least one when
+// val_fraction > 0 and there are two or more; none when val_fraction is 0).
 struct FrameSplit {
   std::vector<int> train, val;
 };

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -302,7 +303,7 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   const std::string ckpt = o.out + ".ckpt";
   const json fingerprint = Fingerprint(o, report.categories, split);
   int start_epoch = 0;
-  double best_score = -1;
+  double best_score = -std::numeric_limits<double>::infinity();
   double elapsed_before = 0;
   if (o.resume && std::filesystem::exists(ckpt + "/state.json")) {
     std::ifstream in(ckpt + "/state.json");

@@ -2,7 +2,9 @@
 // Observation + GroundTruth give Detections with the frame's episode and step
 // and masks equal to the ids; bad frames are counted and skipped while the node
 // keeps working; a late-started node serves the current frame; a learned
-// backend without its model refuses to start, naming the file.
+// backend without its model refuses to start, naming the file; a learned backend
+// with a (tiny, trained here) model publishes the frame's detections without any
+// truth and skips a NaN-free-less frame with an error.
 
 #include "components/perception/perception_node.h"
 
@@ -20,8 +22,11 @@
 #include <limits>
 #include <mutex>
 
+#include <opencv2/core.hpp>
+#include <sstream>
 #include "components/common/dds/conversions.h"
 #include "components/common/scene_graph/mask_rle.h"
+#include "components/perception/learned/perception_trainer.h"
 
 namespace mqa::perception {
 namespace {
@@ -272,6 +277,74 @@ TEST(PerceptionNodeTest, ALateStartedNodeServesTheCurrentFrame) {
       dds::WaitUntil([&] { return node.health().CalcReport().messages_out >= 1; }, kTimeoutS));
   EXPECT_EQ(node.health().CalcReport().errors, 0u);
   EXPECT_EQ(node.health().CalcReport().messages_in, 2u);
+}
+
+// A tiny model trained on copies of the scripted frame (a few seconds), then the
+// node with the learned backend: detections with the frame's episode, step, size
+// and backend, masks of the frame's size, no truth topic needed; a frame with no
+// valid depth is an error in health and skipped, and the next one is served.
+TEST(PerceptionNodeTest, LearnedBackendPublishesDetectionsWithoutTruth) {
+  const ScriptedFrame frame;
+  std::vector<LabelledFrame> frames;
+  for (int k = 0; k < 4; ++k) {
+    LabelledFrame f;
+    f.dataset = "scripted";
+    f.episode_id = "ep-" + std::to_string(k);
+    f.scene_index = k;
+    f.rgb = cv::Mat(kH, kW, CV_8UC3, cv::Scalar(90, 90, 90));
+    f.depth = cv::Mat(kH, kW, CV_32FC1);
+    f.ids = cv::Mat(kH, kW, CV_16UC1);
+    for (int i = 0; i < kW * kH; ++i) {
+      f.depth.ptr<float>()[i] = frame.depth[i];
+      f.ids.ptr<uint16_t>()[i] = frame.ids[i];
+      if (frame.ids[i] == 4) f.rgb.ptr<cv::Vec3b>()[i] = {200, 180, 40};
+      if (frame.ids[i] == 6) f.rgb.ptr<cv::Vec3b>()[i] = {40, 60, 200};
+    }
+    f.objects = {{4, "key", 1.0}, {6, "notebook", 0.75}};
+    frames.push_back(std::move(f));
+  }
+  PerceptionTrainOptions t;
+  t.out = (std::filesystem::temp_directory_path() / "mqa_perception_node_tiny.pt").string();
+  t.epochs = 2;
+  t.batch = 4;
+  t.base_channels = 4;
+  t.val_fraction = 0;
+  t.resume = false;
+  t.log_every_batches = 0;
+  std::ostringstream log;
+  TrainPerception(frames, t, log);
+
+  Bench bench;
+  PerceptionNodeOptions o = Options("learned");
+  o.model_path = t.out;
+  PerceptionNode node(o);
+  EXPECT_FALSE(node.detector().needs_truth());
+  ASSERT_TRUE(bench.Connect(node));
+  ScriptedFrame scripted;
+  scripted.episode_id = "ep-learned";
+  scripted.step = 3;
+  bench.Publish(scripted.Observation());
+  std::optional<mqa::msg::Detections> d = bench.WaitFor("ep-learned", 3);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->backend(), "learned");
+  EXPECT_EQ(d->width(), static_cast<uint32_t>(kW));
+  EXPECT_EQ(d->height(), static_cast<uint32_t>(kH));
+  EXPECT_EQ(d->header().stamp().sec(), 1700000000);
+  for (const mqa::msg::Detection& det : d->detections()) {
+    EXPECT_TRUE(det.category() == "key" || det.category() == "notebook") << det.category();
+    EXPECT_EQ(graph::DecodeRle(det.mask_runs(), kW, kH).data.size(), static_cast<size_t>(kW * kH));
+  }
+  // No valid depth at all: an error, skipped; the next frame is served.
+  mqa::msg::Observation bad = scripted.Observation();
+  bad.step(4);
+  std::vector<float> nan_depth(kW * kH, std::numeric_limits<float>::quiet_NaN());
+  dds::FillImage(kW, kH, "32FC1", nan_depth.data(), bad.depth());
+  bench.Publish(bad);
+  EXPECT_TRUE(WaitForErrors(node, 1));
+  scripted.step = 5;
+  bench.Publish(scripted.Observation());
+  ASSERT_TRUE(bench.WaitFor("ep-learned", 5));
+  for (const auto& r : bench.received()) EXPECT_NE(r.step(), 4u);
 }
 
 TEST(PerceptionNodeTest, LearnedBackendWithoutItsModelRefusesToStart) {

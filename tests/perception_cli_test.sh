@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The learned perception's command lines as a user meets them, on a tiny toy-test
+# dataset (seconds): train a tiny model, evaluate it (JSON and pictures), run it on
+# one image pair, bench it; and the errors: no data, a missing model, a corrupt
+# model, a depth image of the wrong kind.
+set -uo pipefail
+mqa=${MQA_BIN_DIR:?}/mqa
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0 failed=0
+
+# expect NAME CODE PATTERN -- COMMAND...: exit code CODE and PATTERN in its output.
+expect() {
+  local name=$1 code=$2 pattern=$3
+  shift 4
+  local out rc
+  out=$("$@" 2>&1)
+  rc=$?
+  if [ "$rc" -eq "$code" ] && grep -q -- "$pattern" <<<"$out"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL $name: exit $rc (want $code), output:"
+    echo "$out" | tail -20
+  fi
+}
+# check NAME CONDITION...: the condition holds.
+check() {
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL $name"; fi
+}
+
+expect dataset 0 "episodes in" -- "$mqa" dataset generate --backend toy-test --split train \
+  --difficulty easy --scenes 3 --questions-per-scene 1 --seed 5 --out "$work/data" --no-progress
+expect train 0 "best epoch" -- "$mqa" train perception --data "$work/data" --seed 1 \
+  --out "$work/tiny.pt" --epochs 2 --channels 4 --batch 2 --val-fraction 0.34
+check model-written test -s "$work/tiny.pt"
+check curve-written test -s "$work/tiny.pt.curve.png"
+check checkpoint-written test -s "$work/tiny.pt.ckpt/state.json"
+expect train-resumes 0 "resuming from" -- "$mqa" train perception --data "$work/data" --seed 1 \
+  --out "$work/tiny.pt" --epochs 2 --channels 4 --batch 2 --val-fraction 0.34
+expect eval 0 "category accuracy" -- "$mqa" eval perception --data "$work/data" \
+  --model "$work/tiny.pt" --json "$work/eval.json" --out "$work/eval" --overlays 2 --quiet
+check eval-json grep -q '"recall_seen"' "$work/eval.json"
+check eval-confusion test -s "$work/eval/confusion_easy.png"
+check eval-overlay compgen -G "$work/eval/overlay_000_*.png"
+frame_dir=$(ls -d "$work"/data/episodes/*/ | head -1)
+expect perceive 0 "detections:" -- "$mqa" perceive --rgb "$frame_dir/rgb_0.png" \
+  --depth "$frame_dir/depth_0.png" --model "$work/tiny.pt" --out "$work/perceive"
+check perceive-json grep -q '"mask_runs"' "$work/perceive/detections.json"
+check perceive-overlay test -s "$work/perceive/overlay.png"
+expect bench 0 "threads 2: network" -- "$mqa" bench perception --model "$work/tiny.pt" --quick
+
+expect train-no-data 2 "--data is required" -- "$mqa" train perception --seed 1 --out "$work/x.pt"
+expect train-missing-dir 1 "manifest" -- "$mqa" train perception --data "$work/nope" --seed 1 \
+  --out "$work/x.pt"
+expect eval-missing-model 1 "model file '$work/missing.pt' not found" -- "$mqa" eval perception \
+  --data "$work/data" --model "$work/missing.pt"
+echo "not a model" > "$work/corrupt.pt"
+expect perceive-corrupt-model 1 "cannot load model file '$work/corrupt.pt'" -- "$mqa" perceive \
+  --rgb "$frame_dir/rgb_0.png" --depth "$frame_dir/depth_0.png" --model "$work/corrupt.pt" \
+  --out "$work/p2"
+expect perceive-colour-as-depth 1 "is not a one-channel 16-bit or 32-bit float image" -- "$mqa" \
+  perceive --rgb "$frame_dir/rgb_0.png" --depth "$frame_dir/rgb_0.png" --model "$work/tiny.pt" \
+  --out "$work/p3"
+
+echo "perception_cli_test: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
