@@ -25,11 +25,11 @@
 namespace mqa::eval {
 
 struct PerceptionEvalOptions {
-  std::string model;          // the learned backend's model file
+  std::string model;  // the learned backend's model file
   int threads = 1;
-  int limit = 0;              // at most this many frames (0: all)
-  int overlays = 0;           // write overlay pictures of the first N frames
-  std::string out_dir;        // pictures (confusion, overlays); "" = none
+  int limit = 0;        // at most this many frames (0: all)
+  int overlays = 0;     // write overlay pictures of the first N frames
+  std::string out_dir;  // pictures (confusion, overlays); "" = none
   bool progress = true;
 };
 
@@ -48,9 +48,9 @@ struct PerceptionEvalReport {
   double recall_all = 0, recall_seen = 0, precision_all = 0, precision_seen = 0;
   double category_accuracy = 0, mask_miou = 0, visible_mae = 0;
   std::map<std::string, CategoryFigures> per_category;
-  std::vector<std::string> categories;  // the confusion's order
+  std::vector<std::string> categories;      // the confusion's order
   std::vector<std::vector<int>> confusion;  // [truth][predicted], matched pairs
-  double net_ms_median = 0;  // per frame, detector time (informative, not canonical)
+  double net_ms_median = 0;                 // per frame, detector time (informative, not canonical)
 };
 
 // Throws std::invalid_argument for an incomplete dataset, std::runtime_error for a

@@ -12,8 +12,8 @@ namespace mqa::plot {
 
 namespace {
 
-const cv::Scalar kColours[] = {{200, 80, 30}, {40, 140, 40}, {30, 60, 200}, {150, 50, 150},
-                               {20, 150, 180}, {90, 90, 90}};
+const cv::Scalar kColours[] = {{200, 80, 30},  {40, 140, 40},  {30, 60, 200},
+                               {150, 50, 150}, {20, 150, 180}, {90, 90, 90}};
 
 std::string Number(double v) {
   char buf[32];
@@ -56,7 +56,9 @@ void WriteLineChart(const LineChart& chart, const std::string& path) {
   const int w = chart.width, h = chart.height;
   const int left = 70, right = w - 60, top = 40, bottom = h - 50;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto px = [&](double x) { return left + static_cast<int>((x - x0) / (x1 - x0) * (right - left)); };
+  const auto px = [&](double x) {
+    return left + static_cast<int>((x - x0) / (x1 - x0) * (right - left));
+  };
   const auto py = [&](double y, bool r) {
     const double lo = r ? 0.0 : y0, hi = r ? 1.0 : y1;
     return bottom - static_cast<int>((y - lo) / (hi - lo) * (bottom - top));

@@ -38,7 +38,8 @@ cv::Mat DrawDetections(const cv::Mat& rgb, const std::vector<graph::Detection>& 
     char label[96];
     std::snprintf(label, sizeof(label), "%d %s %.2f", d.id, d.category.c_str(), d.score);
     const cv::Point at(box.x + 1, std::max(10, box.y - 2));
-    cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+    cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 2,
+                cv::LINE_AA);
     cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(255, 255, 255), 1,
                 cv::LINE_AA);
   }

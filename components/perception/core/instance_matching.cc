@@ -50,7 +50,8 @@ InstanceMatch MatchInstances(const std::vector<const graph::Mask*>& masks, const
   }
   std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) {
     if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) > std::get<0>(b);
-    return std::make_pair(std::get<1>(a), std::get<2>(a)) < std::make_pair(std::get<1>(b), std::get<2>(b));
+    return std::make_pair(std::get<1>(a), std::get<2>(a)) <
+           std::make_pair(std::get<1>(b), std::get<2>(b));
   });
   for (const auto& [iou, d, t] : pairs) {
     if (m.truth_of_detection[d] >= 0 || m.detection_of_truth[t] >= 0) continue;

@@ -12,10 +12,10 @@
 namespace mqa::perception {
 
 struct InstanceMatch {
-  std::vector<int> truth_of_detection;  // index into truth_ids, -1 = unmatched
-  std::vector<int> detection_of_truth;  // index into masks, -1 = unmatched
-  std::vector<double> iou_of_detection; // IoU with its match (0 when unmatched)
-  std::vector<int> truth_area;          // visible pixels of each truth object
+  std::vector<int> truth_of_detection;   // index into truth_ids, -1 = unmatched
+  std::vector<int> detection_of_truth;   // index into masks, -1 = unmatched
+  std::vector<double> iou_of_detection;  // IoU with its match (0 when unmatched)
+  std::vector<int> truth_area;           // visible pixels of each truth object
 };
 
 // ids: width * height instance ids (0 = background), the masks' size.

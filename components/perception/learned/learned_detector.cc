@@ -9,9 +9,7 @@ namespace mqa::perception {
 
 LearnedDetector::LearnedDetector(const std::string& model_path, GroupingOptions grouping,
                                  sim::CameraModel camera)
-    : segmenter_(Segmenter::Load(model_path)),
-      grouping_(grouping),
-      camera_(std::move(camera)) {}
+    : segmenter_(Segmenter::Load(model_path)), grouping_(grouping), camera_(std::move(camera)) {}
 
 ImageSize LearnedDetector::input_size() const {
   return {segmenter_->info().width, segmenter_->info().height};
@@ -47,7 +45,8 @@ graph::FrameDetections LearnedDetector::DoDetect(const RgbdFrame& frame, const S
     }
     if (count == 0 || depths_.empty()) continue;
     const size_t mid = depths_.size() / 2;
-    std::nth_element(depths_.begin(), depths_.begin() + static_cast<std::ptrdiff_t>(mid), depths_.end());
+    std::nth_element(depths_.begin(), depths_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     depths_.end());
     graph::Detection d;
     d.id = next_id++;
     d.category = info.categories[g.category_index];

@@ -38,10 +38,10 @@ constexpr double kSeenThreshold = 0.5;
 
 // One frame's network input and targets.
 struct Sample {
-  std::vector<float> input;   // 4 x H x W
-  std::vector<int64_t> sem;   // H x W
-  std::vector<float> centre;  // h x w (head)
-  std::vector<float> offset;  // 2 x h x w
+  std::vector<float> input;                         // 4 x H x W
+  std::vector<int64_t> sem;                         // H x W
+  std::vector<float> centre;                        // h x w (head)
+  std::vector<float> offset;                        // 2 x h x w
   std::vector<float> offset_w, visible, visible_w;  // h x w
 };
 
@@ -168,7 +168,8 @@ Batch Stack(const std::vector<Sample>& samples, int w, int h) {
   out.visible_w = torch::empty({b, 1, hh, hw});
   for (int64_t k = 0; k < b; ++k) {
     const Sample& s = samples[k];
-    std::copy(s.input.begin(), s.input.end(), out.x.data_ptr<float>() + k * kSegmenterInputChannels * n);
+    std::copy(s.input.begin(), s.input.end(),
+              out.x.data_ptr<float>() + k * kSegmenterInputChannels * n);
     std::copy(s.sem.begin(), s.sem.end(), out.sem.data_ptr<int64_t>() + k * n);
     std::copy(s.centre.begin(), s.centre.end(), out.centre.data_ptr<float>() + k * hn);
     std::copy(s.offset.begin(), s.offset.end(), out.offset.data_ptr<float>() + k * 2 * hn);
@@ -193,7 +194,8 @@ LossParts Loss(net::SegmenterNet& model, const Batch& b) {
   const torch::Tensor ce =
       F::cross_entropy(logits, b.sem, F::CrossEntropyFuncOptions().reduction(torch::kNone))
           .flatten();
-  const int64_t k = std::max<int64_t>(1, static_cast<int64_t>(0.3 * static_cast<double>(ce.numel())));
+  const int64_t k =
+      std::max<int64_t>(1, static_cast<int64_t>(0.3 * static_cast<double>(ce.numel())));
   LossParts l;
   l.sem = std::get<0>(ce.topk(k)).mean();
   l.centre = 200.0 * F::mse_loss(out.centre, b.centre);
@@ -212,17 +214,22 @@ std::string Hms(double seconds) {
 
 json Fingerprint(const PerceptionTrainOptions& o, const std::vector<std::string>& categories,
                  const FrameSplit& split) {
-  return {{"seed", o.seed},         {"epochs", o.epochs},       {"batch", o.batch},
-          {"lr", o.lr},             {"val_fraction", o.val_fraction},
-          {"base_channels", o.base_channels}, {"augment", o.augment},
-          {"categories", categories}, {"train_frames", split.train.size()},
+  return {{"seed", o.seed},
+          {"epochs", o.epochs},
+          {"batch", o.batch},
+          {"lr", o.lr},
+          {"val_fraction", o.val_fraction},
+          {"base_channels", o.base_channels},
+          {"augment", o.augment},
+          {"categories", categories},
+          {"train_frames", split.train.size()},
           {"val_frames", split.val.size()}};
 }
 
 json ToJson(const EpochRecord& r) {
-  return {{"epoch", r.epoch},           {"train_loss", r.train_loss}, {"val_loss", r.val_loss},
-          {"val_recall", r.val_recall}, {"val_precision", r.val_precision},
-          {"seconds", r.seconds}};
+  return {
+      {"epoch", r.epoch},           {"train_loss", r.train_loss},       {"val_loss", r.val_loss},
+      {"val_recall", r.val_recall}, {"val_precision", r.val_precision}, {"seconds", r.seconds}};
 }
 
 EpochRecord EpochFromJson(const json& j) {
@@ -283,7 +290,8 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
     class_of[report.categories[k]] = static_cast<int>(k) + 1;
   }
   const FrameSplit split = SplitByScene(frames, o.val_fraction, o.seed);
-  if (split.train.empty()) throw std::invalid_argument("--data: no training frames after the split");
+  if (split.train.empty())
+    throw std::invalid_argument("--data: no training frames after the split");
   report.train_frames = static_cast<int>(split.train.size());
   report.val_frames = static_cast<int>(split.val.size());
 
@@ -343,7 +351,8 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
     std::vector<int> order = split.train;
     Rng shuffle = epoch_rng.Fork("order");
     for (size_t i = order.size(); i > 1; --i) {
-      std::swap(order[i - 1], order[static_cast<size_t>(shuffle.UniformInt(0, static_cast<int64_t>(i) - 1))]);
+      std::swap(order[i - 1],
+                order[static_cast<size_t>(shuffle.UniformInt(0, static_cast<int64_t>(i) - 1))]);
     }
     model->train();
     double loss_sum = 0;
@@ -419,7 +428,8 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
       }
       rec.val_loss = val_batches > 0 ? val_loss / val_batches : 0.0;
       rec.val_recall = truth_seen > 0 ? static_cast<double>(truth_seen_matched) / truth_seen : 0.0;
-      rec.val_precision = detections > 0 ? static_cast<double>(detections_matched) / detections : 0.0;
+      rec.val_precision =
+          detections > 0 ? static_cast<double>(detections_matched) / detections : 0.0;
     }
     rec.seconds = seconds();
     report.history.push_back(rec);
@@ -443,8 +453,11 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
     torch::save(optimizer, ckpt + "/optim.pt");
     json history = json::array();
     for (const EpochRecord& r : report.history) history.push_back(ToJson(r));
-    json state = {{"fingerprint", fingerprint}, {"epoch", epoch}, {"best_score", best_score},
-                  {"best_epoch", report.best_epoch}, {"history", history}};
+    json state = {{"fingerprint", fingerprint},
+                  {"epoch", epoch},
+                  {"best_score", best_score},
+                  {"best_epoch", report.best_epoch},
+                  {"history", history}};
     {
       std::ofstream out(ckpt + "/state.json.tmp");
       out << state.dump(2) << "\n";
@@ -452,9 +465,13 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
     std::filesystem::rename(ckpt + "/state.json.tmp", ckpt + "/state.json");
     {
       std::ofstream out(o.out + ".history.json");
-      out << json{{"categories", report.categories}, {"train_frames", report.train_frames},
-                  {"val_frames", report.val_frames}, {"parameters", report.parameters},
-                  {"best_epoch", report.best_epoch}, {"threads", o.threads}, {"history", history}}
+      out << json{{"categories", report.categories},
+                  {"train_frames", report.train_frames},
+                  {"val_frames", report.val_frames},
+                  {"parameters", report.parameters},
+                  {"best_epoch", report.best_epoch},
+                  {"threads", o.threads},
+                  {"history", history}}
                  .dump(2)
           << "\n";
     }

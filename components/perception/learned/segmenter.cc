@@ -79,8 +79,8 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     }
     if (j.at("version").get<int>() != kSegmenterModelVersion) {
       throw std::runtime_error("segmenter model version " +
-                               std::to_string(j.at("version").get<int>()) +
-                               " (this build reads " + std::to_string(kSegmenterModelVersion) + ")");
+                               std::to_string(j.at("version").get<int>()) + " (this build reads " +
+                               std::to_string(kSegmenterModelVersion) + ")");
     }
     info.categories = j.at("categories").get<std::vector<std::string>>();
     info.width = j.at("width").get<int>();
@@ -98,7 +98,8 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     if (info_out != nullptr) *info_out = info;
     return model;
   } catch (const c10::Error& e) {
-    throw std::runtime_error("cannot load model file '" + path + "': " + e.what_without_backtrace());
+    throw std::runtime_error("cannot load model file '" + path +
+                             "': " + e.what_without_backtrace());
   } catch (const json::exception& e) {
     throw std::runtime_error("cannot load model file '" + path + "': metadata: " + e.what());
   } catch (const std::runtime_error& e) {
@@ -142,11 +143,10 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
       torch::from_blob(input.data(), {1, kSegmenterInputChannels, h, w}, torch::kFloat32);
   const net::SegmenterOut out = model->forward(x);
   // Semantic: upsampled to the input size, then the most likely class and its probability.
-  const torch::Tensor logits = F::interpolate(
-      out.semantic, F::InterpolateFuncOptions()
-                        .size(std::vector<int64_t>{h, w})
-                        .mode(torch::kBilinear)
-                        .align_corners(false));
+  const torch::Tensor logits = F::interpolate(out.semantic, F::InterpolateFuncOptions()
+                                                                .size(std::vector<int64_t>{h, w})
+                                                                .mode(torch::kBilinear)
+                                                                .align_corners(false));
   const auto [prob, cls] = torch::softmax(logits, 1).max(1);
   const torch::Tensor cls8 = cls.to(torch::kUInt8).contiguous();
   const torch::Tensor probc = prob.contiguous();

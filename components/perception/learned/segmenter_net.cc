@@ -32,10 +32,14 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c) {
   d1 = register_module("d1", ConvBnRelu(3 * c + c, 2 * c));
   head_sem = register_module("head_sem", ConvBnRelu(2 * c, 2 * c));
   head_inst = register_module("head_inst", ConvBnRelu(2 * c, 2 * c));
-  sem_out = register_module("sem_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, classes + 1, 1)));
-  centre_out = register_module("centre_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
-  offset_out = register_module("offset_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 2, 1)));
-  visible_out = register_module("visible_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
+  sem_out = register_module("sem_out",
+                            torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, classes + 1, 1)));
+  centre_out =
+      register_module("centre_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
+  offset_out =
+      register_module("offset_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 2, 1)));
+  visible_out =
+      register_module("visible_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
 }
 
 namespace {

@@ -34,9 +34,9 @@ struct SegmenterNetImpl : torch::nn::Module {
   SegmenterNetImpl(int classes, int c);
   SegmenterOut forward(const torch::Tensor& x);
 
-  ConvBnRelu e1a{nullptr}, e1b{nullptr};  // 1/2
-  ConvBnRelu e2a{nullptr}, e2b{nullptr};  // 1/4
-  ConvBnRelu e3a{nullptr}, e3b{nullptr};  // 1/8
+  ConvBnRelu e1a{nullptr}, e1b{nullptr};                // 1/2
+  ConvBnRelu e2a{nullptr}, e2b{nullptr};                // 1/4
+  ConvBnRelu e3a{nullptr}, e3b{nullptr};                // 1/8
   ConvBnRelu e4a{nullptr}, e4b{nullptr}, e4c{nullptr};  // 1/16
   ConvBnRelu d3{nullptr}, d2{nullptr}, d1{nullptr};
   ConvBnRelu head_sem{nullptr}, head_inst{nullptr};

@@ -10,7 +10,10 @@ namespace {
 
 TEST(LineChart, WritesAPictureWithTheSeriesDrawn) {
   const std::string path = ::testing::TempDir() + "/line_chart_test.png";
-  LineChart c{"loss", "epoch", {{"train", {0, 1, 2}, {3, 2, 1}, false}, {"recall", {0, 1, 2}, {0.2, 0.5, 0.9}, true}}};
+  LineChart c{
+      "loss",
+      "epoch",
+      {{"train", {0, 1, 2}, {3, 2, 1}, false}, {"recall", {0, 1, 2}, {0.2, 0.5, 0.9}, true}}};
   WriteLineChart(c, path);
   const cv::Mat img = cv::imread(path);
   ASSERT_FALSE(img.empty());

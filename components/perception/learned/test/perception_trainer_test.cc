@@ -38,7 +38,8 @@ std::vector<LabelledFrame> SyntheticFrames(int count, uint64_t seed) {
     const int n = static_cast<int>(rng.UniformInt(2, 3));
     for (int i = 0; i < n; ++i) {
       const int id = i + 1;
-      const int cu = static_cast<int>(rng.UniformInt(12, 52)), cv_ = static_cast<int>(rng.UniformInt(12, 52));
+      const int cu = static_cast<int>(rng.UniformInt(12, 52)),
+                cv_ = static_cast<int>(rng.UniformInt(12, 52));
       const bool square = rng.Bernoulli(0.5);
       const float z = static_cast<float>(0.8 - rng.Uniform(0.03, 0.04));
       if (square) {
