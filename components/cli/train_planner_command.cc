@@ -38,6 +38,10 @@ int RunTrainPlannerCommand(const std::vector<std::string>& args) {
   app.add_option("--lr", o.learning_rate, "Adam learning rate")
       ->check(CLI::Range(1e-7, 1.0))
       ->capture_default_str();
+  app.add_option("--cell-sigma", o.cell_sigma,
+                 "x/y targets: Gaussian over neighbouring cells, std in cells (0: one-hot)")
+      ->check(CLI::Range(0.0, 28.0))
+      ->capture_default_str();
   app.add_option("--patience", o.patience, "early stopping: epochs without a better val loss")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

@@ -118,6 +118,11 @@ std::string F(double v) {
   std::snprintf(b, sizeof b, "%.4f", v);
   return b;
 }
+std::string P(double v) {  // the paper's figures as printed there
+  char b[32];
+  std::snprintf(b, sizeof b, "%.5g", v);
+  return b;
+}
 }  // namespace
 
 std::string ToJson(const PlannerEvalReport& r) { return MetricsJson(r).dump(2); }
@@ -144,9 +149,9 @@ std::string AblationToMarkdown(const std::vector<AblationRow>& rows) {
   for (const AblationRow& r : rows) {
     const auto it = Paper().find(r.encoder);
     const PaperRow p = it == Paper().end() ? PaperRow{0, 0, 0, 0} : it->second;
-    s += "| " + Name(r.encoder) + " | " + F(p.easy_dis) + " \\| " + F(r.easy.metrics.dis_e()) +
-         " | " + F(p.easy_a) + " \\| " + F(r.easy.metrics.a_e()) + " | " + F(p.hard_dis) + " \\| " +
-         F(r.hard.metrics.dis_e()) + " | " + F(p.hard_a) + " \\| " + F(r.hard.metrics.a_e()) +
+    s += "| " + Name(r.encoder) + " | " + P(p.easy_dis) + " \\| " + F(r.easy.metrics.dis_e()) +
+         " | " + P(p.easy_a) + " \\| " + F(r.easy.metrics.a_e()) + " | " + P(p.hard_dis) + " \\| " +
+         F(r.hard.metrics.dis_e()) + " | " + P(p.hard_a) + " \\| " + F(r.hard.metrics.a_e()) +
          " | " + F(r.easy.metrics.stop_accuracy()) + " | " + F(r.hard.metrics.stop_accuracy()) +
          " |\n";
   }

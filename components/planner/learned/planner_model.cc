@@ -264,9 +264,23 @@ struct PlannerModel::Impl {
     return torch::nn::functional::cross_entropy(l, target.flatten().index({m}));
   }
 
-  std::pair<torch::Tensor, LossParts> LossOf(const Outputs& o) {
-    auto lx = MaskedCe(o.x, o.tx, o.push);
-    auto ly = MaskedCe(o.y, o.ty, o.push);
+  // Cross entropy against a Gaussian over the cells around the target (sigma in cells).
+  static torch::Tensor MaskedSoftCe(const torch::Tensor& logits, const torch::Tensor& target,
+                                    const torch::Tensor& mask, double sigma) {
+    if (sigma <= 0) return MaskedCe(logits, target, mask);
+    auto m = mask.flatten();
+    if (m.sum().item<int64_t>() == 0) return torch::zeros({});
+    auto l = logits.flatten(0, 1).index({m});
+    auto t = target.flatten().index({m}).to(torch::kFloat).unsqueeze(1);
+    auto cells = torch::arange(l.size(1), torch::kFloat).unsqueeze(0);
+    auto q = torch::exp(-(cells - t).pow(2) / (2.0 * sigma * sigma));
+    q = q / q.sum(1, true);
+    return -(q * torch::log_softmax(l, 1)).sum(1).mean();
+  }
+
+  std::pair<torch::Tensor, LossParts> LossOf(const Outputs& o, double cell_sigma) {
+    auto lx = MaskedSoftCe(o.x, o.tx, o.push, cell_sigma);
+    auto ly = MaskedSoftCe(o.y, o.ty, o.push, cell_sigma);
     auto lo = MaskedCe(o.o, o.to, o.valid);
     auto total = kLossWeightX * lx + kLossWeightY * ly + kLossWeightDirection * lo;
     LossParts p;
@@ -522,10 +536,11 @@ std::vector<std::vector<StepPrediction>> PlannerModel::PredictBatch(
   return out;
 }
 
-LossParts PlannerModel::Loss(const std::vector<const PlannerSample*>& batch) const {
+LossParts PlannerModel::Loss(const std::vector<const PlannerSample*>& batch,
+                             double cell_sigma) const {
   torch::NoGradGuard no_grad;
   impl_->net->eval();
-  return impl_->LossOf(impl_->Forward(batch)).second;
+  return impl_->LossOf(impl_->Forward(batch), cell_sigma).second;
 }
 
 LossParts PlannerModel::TrainStep(const std::vector<const PlannerSample*>& batch,
@@ -533,7 +548,7 @@ LossParts PlannerModel::TrainStep(const std::vector<const PlannerSample*>& batch
   impl_->EnsureOptimizer(hyper);
   impl_->net->train();
   impl_->optimizer->zero_grad();
-  auto [loss, parts] = impl_->LossOf(impl_->Forward(batch));
+  auto [loss, parts] = impl_->LossOf(impl_->Forward(batch), hyper.cell_sigma);
   loss.backward();
   impl_->optimizer->step();
   return parts;

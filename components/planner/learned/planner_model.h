@@ -80,6 +80,9 @@ struct LossParts {
 
 struct TrainHyper {
   double learning_rate = 1e-3;
+  // x and y targets: one-hot (0), or a Gaussian over the neighbouring cells with this standard
+  // deviation in cells (a near miss costs less than a far one; still a cross entropy).
+  double cell_sigma = 0;
   double weight_decay = 1e-5;
 };
 
@@ -105,7 +108,7 @@ class PlannerModel {
   std::vector<StepPrediction> Predict(const PlannerSample& sample) const;
   std::vector<std::vector<StepPrediction>> PredictBatch(
       const std::vector<const PlannerSample*>& batch) const;
-  LossParts Loss(const std::vector<const PlannerSample*>& batch) const;
+  LossParts Loss(const std::vector<const PlannerSample*>& batch, double cell_sigma = 0) const;
   // One Adam step on the batch; returns the loss before the step.
   LossParts TrainStep(const std::vector<const PlannerSample*>& batch, const TrainHyper& hyper);
 

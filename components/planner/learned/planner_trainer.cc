@@ -34,6 +34,7 @@ nlohmann::json Fingerprint(const TrainPlannerOptions& o, size_t episodes) {
           {"batch_size", o.batch_size},
           {"learning_rate", o.learning_rate},
           {"weight_decay", o.weight_decay},
+          {"cell_sigma", o.cell_sigma},
           {"val_fraction", o.val_fraction},
           {"augment", o.augment},
           {"episodes", episodes}};
@@ -193,6 +194,7 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
   if (o.batch_size < 1) throw std::invalid_argument("--batch-size: must be at least 1");
   if (o.patience < 1) throw std::invalid_argument("--patience: must be at least 1");
   if (!(o.learning_rate > 0)) throw std::invalid_argument("--lr: must be positive");
+  if (!(o.cell_sigma >= 0)) throw std::invalid_argument("--cell-sigma: must not be negative");
   SetTorchThreads(o.threads);
 
   const auto load_start = Clock::now();
@@ -276,6 +278,7 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
 
   TrainHyper hyper;
   hyper.learning_rate = o.learning_rate;
+  hyper.cell_sigma = o.cell_sigma;
   hyper.weight_decay = o.weight_decay;
   const auto run_start = Clock::now();
   auto elapsed = [&] {
@@ -319,7 +322,7 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
       for (size_t i = 0; i < val_ptrs.size(); i += 64) {
         const std::vector<const PlannerSample*> part(
             val_ptrs.begin() + i, val_ptrs.begin() + std::min(val_ptrs.size(), i + 64));
-        vl += model->Loss(part).total * part.size();
+        vl += model->Loss(part, o.cell_sigma).total * part.size();
         n += part.size();
       }
       rec.val_loss = vl / n;

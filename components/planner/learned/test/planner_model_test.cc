@@ -147,6 +147,12 @@ TEST(PlannerModelTest, LossIsWeightedQuarterQuarterHalf) {
   EXPECT_EQ(ls.x, 0.0);
   EXPECT_EQ(ls.y, 0.0);
   EXPECT_NEAR(ls.total, 0.5 * ls.direction, 1e-9);
+  // Soft cell targets: still a cross entropy (>= the one-hot's lower bound 0), same o loss.
+  const LossParts soft = model.Loss({&a, &b}, 1.5);
+  EXPECT_EQ(soft.direction, l.direction);
+  EXPECT_GT(soft.x, 0.0);
+  EXPECT_NE(soft.x, l.x);
+  EXPECT_NEAR(soft.total, CombinedLoss(soft.x, soft.y, soft.direction), 1e-6);
 }
 
 TEST(PlannerModelTest, CausalTransformerCannotSeeTheFuture) {
