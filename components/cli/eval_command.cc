@@ -57,6 +57,20 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   gr->add_option("--json", graph_json, "write every figure as JSON to this file");
   gr->add_option("--db", go.db_path, "also write every step's graph to this SQLite store");
   gr->add_flag("--quiet", quiet, "no progress on stderr");
+  int graph_errors = 0;
+  std::string graph_errors_tsv;
+  gr->add_option("--errors", graph_errors,
+                 "diagnostics: above/below errors by kind and the first N (fp, fn) with their "
+                 "image evidence")
+      ->check(CLI::Range(0, 1000000));
+  gr->add_option("--errors-tsv", graph_errors_tsv, "diagnostics: every above/below error, TSV");
+  std::string graph_pairs_tsv;
+  gr->add_option("--pairs-tsv", graph_pairs_tsv,
+                 "diagnostics: every touching or overlapping pair with its evidence and the "
+                 "truth's word, TSV");
+  gr->add_option("--scene-parity", go.scene_parity,
+                 "only scenes whose index % 2 is this (two disjoint halves; -1: all)")
+      ->check(CLI::Range(-1, 1));
 
   CLI::App* all = app.add_subcommand("all", "every QA table of the paper, into OUT.md and OUT/");
   eval::ResultsOptions ro;
@@ -79,6 +93,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   if (gr->parsed()) {
     go.graph.alignment = graph_store::ParseAlignmentMode(graph_alignment);
     go.graph.relations.mode = graph::ParseRelationMode(graph_relations);
+    go.collect_errors = graph_errors > 0 || !graph_errors_tsv.empty();
+    go.collect_pairs = !graph_pairs_tsv.empty();
     try {
       std::vector<eval::GraphEvalReport> reports;
       for (const std::string& dir : graph_data) {
@@ -89,6 +105,25 @@ int RunEvalCommand(const std::vector<std::string>& args) {
         if (!quiet) std::fprintf(stderr, "\n");
       }
       std::printf("%s", eval::GraphEvalToMarkdown(reports).c_str());
+      if (go.collect_errors) {
+        std::vector<eval::RelationError> errors;
+        for (const auto& r : reports) errors.insert(errors.end(), r.errors.begin(), r.errors.end());
+        if (graph_errors > 0) {
+          std::printf("\n%s", eval::RelationErrorsSummary(errors, graph_errors).c_str());
+        }
+        if (!graph_errors_tsv.empty()) {
+          std::ofstream(graph_errors_tsv) << eval::RelationErrorsToTsv(errors);
+          std::printf("errors: %s\n", graph_errors_tsv.c_str());
+        }
+      }
+      if (go.collect_pairs) {
+        std::ofstream pairs(graph_pairs_tsv);
+        for (size_t r = 0; r < reports.size(); ++r) {
+          const std::string& t = reports[r].pairs_tsv;
+          pairs << (r == 0 ? t : t.substr(std::min(t.size(), t.find('\n') + 1)));
+        }
+        std::printf("pairs: %s\n", graph_pairs_tsv.c_str());
+      }
       if (!graph_json.empty()) {
         std::ofstream(graph_json) << eval::GraphEvalToJson(reports) << "\n";
         std::printf("report: %s\n", graph_json.c_str());

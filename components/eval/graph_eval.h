@@ -16,7 +16,9 @@
 //     by a camera); `truth_all` counts every truth pair, for a recall over the whole scene.
 //   above_below: ordered pairs (upper, lower): "a above b" and "b below a" name the same pair.
 //   nearby: unordered pairs.
-//   precision = tp / predicted, recall = tp / truth (0 when the denominator is 0).
+//   precision = tp / predicted, recall = tp / truth (0 when the denominator is 0);
+//   recall_all = tp / every truth pair (the raw figure, hidden objects included);
+//   recall_touching = recall over the truth pairs whose masks touch (within 2 px).
 //
 // Alignment accuracy: for every persistent node of an episode, the set of truth ids it was
 // matched to (the detection it took at each step it was detected, mapped to the truth id).
@@ -46,6 +48,15 @@ struct GraphEvalOptions {
   // When set, every step's graph is also written to this graph-store database
   // (graph_db.h; written_unix_ns = the write's sequence number), for `mqa graph --db`.
   std::string db_path;
+  // Diagnostics: keep every above/below error (RelationError) in the report.
+  bool collect_errors = false;
+  // Diagnostics: every pair of detections of a frame that touch (masks within 2 px) or whose
+  // boxes overlap, or that the truth stacks, with its image evidence and the truth's word on
+  // it, as TSV lines into GraphEvalReport::pairs_tsv (a header first).
+  bool collect_pairs = false;
+  // Only the episodes whose scene_index % 2 == this (0 or 1; -1: all). Two disjoint halves
+  // of a split (one to tune on, one to report), never sharing a scene.
+  int scene_parity = -1;
 };
 
 struct RelationCounts {
@@ -53,9 +64,15 @@ struct RelationCounts {
   int predicted = 0;
   int truth = 0;      // truth pairs with both objects detected
   int truth_all = 0;  // every truth pair of the frame
+  // Truth pairs whose two masks touch (within 2 px): what a camera sees directly; the rest
+  // (e.g. A over B with C between them in the image) needs inference. Counted when the
+  // caller gives the touching pairs.
+  int truth_touching = 0;
+  int tp_touching = 0;  // ... of them predicted
   double Precision() const;
   double Recall() const;
-  double RecallAll() const;  // tp / truth_all
+  double RecallAll() const;       // tp / truth_all
+  double RecallTouching() const;  // tp_touching / truth_touching
   RelationCounts& operator+=(const RelationCounts& o);
 };
 
@@ -71,13 +88,61 @@ struct TruthRelation {
   graph::Relation relation = graph::Relation::kNearby;
 };
 
+// The above/below pairs (upper, lower), in truth ids, that a frame got wrong.
+struct RelationMistake {
+  int upper = 0, lower = 0;
+  // What the other side says of the pair (fp: the truth, fn: the prediction): "none",
+  // "nearby" or "reversed" (the other one above).
+  std::string other;
+  bool operator==(const RelationMistake&) const = default;
+};
+struct FrameRelationMistakes {
+  std::vector<RelationMistake> false_positives;  // predicted, not in the truth
+  std::vector<RelationMistake> false_negatives;  // in the truth, both detected, missed
+};
+
 // Scores the edges of `graph` observed at graph.step against `truth`. `node_to_truth` maps
 // persistent ids to truth ids (edges with an unmapped end count as predicted and wrong);
-// `detected` is the set of truth ids detected in the frame.
+// `detected` is the set of truth ids detected in the frame. When `mistakes` is given it
+// receives the above/below errors (ascending).
 FrameRelationScore ScoreFrameRelations(const graph::SceneGraph& graph,
                                        const std::map<int, int>& node_to_truth,
                                        const std::vector<TruthRelation>& truth,
-                                       const std::set<int>& detected);
+                                       const std::set<int>& detected,
+                                       FrameRelationMistakes* mistakes = nullptr,
+                                       const std::set<std::pair<int, int>>* touching = nullptr);
+// Unordered pairs (smaller id first) of detections whose masks touch: a pixel of one within
+// `radius_px` (Chebyshev) of a pixel of the other.
+std::set<std::pair<int, int>> TouchingPairs(const graph::FrameDetections& frame, int radius_px = 2);
+
+// One above/below error with the image evidence of its pair (diagnostics, `--errors N`).
+// `upper`/`lower` are as predicted (fp) or as in the truth (fn), truth ids.
+struct RelationError {
+  std::string episode;
+  int step = 0;
+  bool false_positive = true;  // else a false negative
+  int upper = 0, lower = 0;
+  std::string upper_category, lower_category;
+  // What the other side says of the pair: for a fp the truth, for a fn the prediction:
+  // "none", "nearby" or "reversed" (the other one above).
+  std::string other;
+  int contact_px = 0;         // pixels of upper within 2 px (Chebyshev) of a pixel of lower
+  double contact_step_m = 0;  // median depth(lower) - depth(upper) over those contacts (NaN: none)
+  double upper_depth_m = 0;   // median depth of each mask
+  double lower_depth_m = 0;
+  double iou = 0, l = 0;                        // of the boxes
+  double upper_visible = 0, lower_visible = 0;  // the detections' visible fractions
+  int upper_area_px = 0, lower_area_px = 0;
+  // Evaluation only (the truth): upper is among lower's occluders, and the other way.
+  bool upper_occludes_lower = false;
+  bool lower_occludes_upper = false;
+};
+
+// One line per error, tab-separated, with a header line.
+std::string RelationErrorsToTsv(const std::vector<RelationError>& errors);
+// Counts of the errors by kind, the other side's word, contact and occlusion, and the
+// first `n` errors, for a terminal.
+std::string RelationErrorsSummary(const std::vector<RelationError>& errors, int n);
 
 // Inverts DynamicGraph::last_assignment() (detection id -> persistent id) into persistent id
 // -> truth id, given detection id -> truth id (identity for the ground-truth backend: pass
@@ -117,6 +182,8 @@ struct GraphEvalReport {
   AlignmentCounts alignment;              // all episodes
   AlignmentCounts alignment_with_pushes;  // episodes with >= 1 accepted push
   std::vector<GraphEpisodeResult> episodes;
+  std::vector<RelationError> errors;  // when options.collect_errors
+  std::string pairs_tsv;              // when options.collect_pairs
 };
 
 using GraphProgress = std::function<void(int, int)>;
@@ -129,8 +196,8 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
 // JSON of one or more reports (one per data directory), stable key order, no timestamps:
 // {"perception","relations","alignment",
 //  "splits":[{"data","difficulty","episodes","frames","episodes_with_pushes",
-//    "relations":{"above_below"|"nearby":{"precision","recall","recall_all","tp","predicted",
-//                 "truth","truth_all"}},
+//    "relations":{"above_below"|"nearby":{"precision","recall","recall_all","recall_touching",
+//                 "tp","predicted","truth","truth_all","truth_touching","tp_touching"}},
 //    "alignment"|"alignment_with_pushes":{"accuracy","nodes","consistent","truth_unique_fraction",
 //                 "truth_objects","truth_unique","inconsistent_episodes"},
 //    "per_episode":[{"id","frames","pushes","alignment_accuracy","nodes","consistent"}]}]}

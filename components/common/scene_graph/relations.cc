@@ -119,12 +119,25 @@ bool CalcUpper(const Detection& a, const Detection& b, const DepthMap& depth) {
 
 namespace {
 
-// Depth steps (depth of b's pixel - depth of a's pixel, metres) across every
-// contact between the masks of detections i < j, keyed by (i, j).
-std::map<std::pair<int, int>, std::vector<float>> CalcContacts(const FrameDetections& frame,
-                                                               const DepthMap& depth, int radius) {
-  std::map<std::pair<int, int>, std::vector<float>> contacts;
+// What touches what in one frame (mode `mask`).
+struct Contacts {
+  // Depth steps (depth of j's pixel - depth of i's pixel, metres) across every contact
+  // between the masks of detections i < j, keyed by (i, j).
+  std::map<std::pair<int, int>, std::vector<float>> steps;
+  // (a, b) -> how many pixels of a touch a pixel of b (any order of a and b).
+  std::map<std::pair<int, int>, int> touching_px;
+  // Per detection: its pixels touching a pixel of another mask nearer than them by more
+  // than occluding_step_m (its occluded boundary).
+  std::vector<int> occluded_px;
+  std::vector<int> area_px;  // per detection: its pixels in the label image
+};
+
+Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int radius,
+                      double occluding_step_m) {
+  Contacts c;
   const int w = frame.width, h = frame.height;
+  c.occluded_px.assign(frame.detections.size(), 0);
+  c.area_px.assign(frame.detections.size(), 0);
   // Label image: the index of the detection owning each pixel, -1 for none.
   std::vector<int> label(static_cast<size_t>(w) * h, -1);
   for (size_t i = 0; i < frame.detections.size(); ++i) {
@@ -139,11 +152,16 @@ std::map<std::pair<int, int>, std::vector<float>> CalcContacts(const FrameDetect
       }
     }
   }
-  // Each pixel against its neighbours within the radius, only towards higher labels.
+  // Each pixel against its neighbours within the radius.
+  std::vector<int> others;  // labels touching this pixel
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const int a = label[static_cast<size_t>(v) * w + u];
       if (a < 0) continue;
+      ++c.area_px[static_cast<size_t>(a)];
+      const float za = depth.width > 0 ? depth.At(u, v) : std::nanf("");
+      bool occluded = false;
+      others.clear();
       for (int dv = -radius; dv <= radius; ++dv) {
         const int vv = v + dv;
         if (vv < 0 || vv >= h) continue;
@@ -151,16 +169,32 @@ std::map<std::pair<int, int>, std::vector<float>> CalcContacts(const FrameDetect
           const int uu = u + du;
           if (uu < 0 || uu >= w) continue;
           const int b = label[static_cast<size_t>(vv) * w + uu];
-          if (b <= a) continue;
-          std::vector<float>& steps = contacts[{a, b}];
-          const float za = depth.width > 0 ? depth.At(u, v) : std::nanf("");
+          if (b < 0 || b == a) continue;
+          if (std::find(others.begin(), others.end(), b) == others.end()) others.push_back(b);
           const float zb = depth.width > 0 ? depth.At(uu, vv) : std::nanf("");
-          if (std::isfinite(za) && std::isfinite(zb)) steps.push_back(zb - za);
+          const bool finite = std::isfinite(za) && std::isfinite(zb);
+          if (finite && zb < za - occluding_step_m) occluded = true;
+          if (b < a) continue;
+          std::vector<float>& steps = c.steps[{a, b}];
+          if (finite) steps.push_back(zb - za);
         }
       }
+      for (int b : others) ++c.touching_px[{a, b}];
+      if (occluded) ++c.occluded_px[static_cast<size_t>(a)];
     }
   }
-  return contacts;
+  return c;
+}
+
+// Rule 4: the estimated area of `lower` (index l) that `upper` (index u) covers.
+double CoveredPx(const Contacts& c, int u, int l, const Detection& lower) {
+  const int area = c.area_px[static_cast<size_t>(l)];
+  const double vis = std::max(lower.visible_fraction, 0.01);
+  const double hidden = area * (1.0 / vis - 1.0);
+  const auto it = c.touching_px.find({l, u});
+  const int along = it == c.touching_px.end() ? 0 : it->second;
+  const int boundary = std::max(c.occluded_px[static_cast<size_t>(l)], 1);
+  return hidden * std::min(1.0, static_cast<double>(along) / boundary);
 }
 
 // Appends `upper above lower` and `lower below upper`.
@@ -208,19 +242,24 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
       }
     }
   } else {
-    // Ours: stacked only across touching masks with a depth step.
-    auto contacts = CalcContacts(frame, depth, std::max(options.touch_radius_px, 1));
+    // Ours: stacked only across touching masks with a depth step, where the upper one
+    // covers enough of the lower one.
+    Contacts contacts =
+        CalcContacts(frame, depth, std::max(options.touch_radius_px, 1), options.occluding_step_m);
     for (size_t i = 0; i < dets.size(); ++i) {
       for (size_t j = i + 1; j < dets.size(); ++j) {
-        const auto it = contacts.find({static_cast<int>(i), static_cast<int>(j)});
-        if (it != contacts.end() && !it->second.empty()) {
+        const int ii = static_cast<int>(i), jj = static_cast<int>(j);
+        const auto it = contacts.steps.find({ii, jj});
+        if (it != contacts.steps.end() && !it->second.empty()) {
           const double step_m = Median(it->second);  // > 0: j farther, i on top
           const bool i_up = step_m > 0;
           // The lower one must be partly covered: side by side, a taller neighbour also
           // makes a depth step across the contact, but hides nothing of the other.
           const Detection& lower = i_up ? dets[j] : dets[i];
           if (std::abs(step_m) > options.depth_step_m &&
-              lower.visible_fraction < options.max_lower_visible_fraction) {
+              lower.visible_fraction < options.max_lower_visible_fraction &&
+              CoveredPx(contacts, i_up ? ii : jj, i_up ? jj : ii, lower) >=
+                  options.min_covered_px) {
             AddStacked(i_up ? dets[i].id : dets[j].id, i_up ? dets[j].id : dets[i].id, frame.step,
                        edges);
             continue;

@@ -20,10 +20,30 @@
 //      not intersect) the smaller median depth over the whole masks is above.
 //   3. Otherwise (no depth) the larger visible fraction is above, then the
 //      smaller detection id.
-// Mode `mask` (ours): above/below only where the masks touch (a pixel of A
-// lies within `touch_radius_px` (Chebyshev) of a pixel of B) and the median
-// depth step across those contacts exceeds `depth_step_m`: the nearer side is
-// above. Pairs that are not stacked are nearby when l < 1.
+// Mode `mask` (ours): A above B only where the camera sees A cover part of B:
+//   1. the masks touch (a pixel of A lies within `touch_radius_px` (Chebyshev)
+//      of a pixel of B);
+//   2. the median depth step across those contacts exceeds `depth_step_m`: the
+//      nearer side (A) is the upper one;
+//   3. B is partly covered: its visible fraction is below
+//      `max_lower_visible_fraction` (side by side, a taller neighbour makes a
+//      depth step too but hides nothing of B);
+//   4. the part of B that A covers is at least `min_covered_px`: B's hidden
+//      area, estimated from its mask and visible fraction as
+//      area * (1 / visible_fraction - 1), times the share of B's occluded
+//      boundary that runs along A (B's pixels touching A over B's pixels
+//      touching any mask nearer than them by `occluding_step_m`). A lower
+//      object hidden by several neighbours is split between them; a thin
+//      strip hidden by a neighbour's rim (a tall neighbour's top seen in
+//      perspective) is less than 1 cm^2 and is not a stack.
+// Pairs that are not stacked are nearby when l < 1. Mode `mask` never relates
+// masks that do not touch: an object over another with a third one between
+// them in the image (stacked with a gap) is not observed by this rule.
+//
+// Measured against the truth's 3-D relations (`mqa eval graph`, README):
+// the truth calls A above B wherever A's solid lies over B's on >= 1 cm^2 of
+// columns, touching or not, so ~16 % of its hard above/below pairs with both
+// objects detected have masks that do not touch: out of this rule's reach.
 //
 // Edges use the detections' ids; above/below are listed both ways (a above b
 // and b below a), nearby once with src < dst; all carry the frame's step and
@@ -47,10 +67,16 @@ struct RelationOptions {
   double stacked_l = 0.5;       // paper: l below this -> above/below
   double nearby_l = 1.0;        // both modes: l below this -> nearby
   int touch_radius_px = 2;      // mask: how far apart two mask pixels still touch
-  double depth_step_m = 0.005;  // mask: depth step across the contact that means stacked
+  double depth_step_m = 0.003;  // mask: depth step across the contact that means stacked
   // mask: the lower object's (estimated) visible fraction must be below this: an object
   // that shows whole is beside its taller neighbour, not under it.
   double max_lower_visible_fraction = 0.97;
+  // mask: the least estimated area of the lower one that the upper one covers (rule 4):
+  // 15 px is 1 cm^2 at the bin floor (0.95 m from the camera), the truth's own least area.
+  double min_covered_px = 15;
+  // mask: a pixel is on its mask's occluded boundary when a touching pixel of another
+  // mask is nearer by more than this.
+  double occluding_step_m = 0.002;
 };
 
 // Intersection over union of two boxes (0 when both are empty).

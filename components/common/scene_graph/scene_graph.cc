@@ -141,6 +141,12 @@ std::string ToJson(const SceneGraph& graph, int indent) {
   j["step"] = graph.step;
   json nodes = json::array();
   for (const Node& n : graph.nodes) {
+    json placements = json::array();
+    for (const Placement& p : n.placements) {
+      placements.push_back({{"step", p.step},
+                            {"bbox", {p.bbox.x, p.bbox.y, p.bbox.w, p.bbox.h}},
+                            {"p_W", {p.p_W.x, p.p_W.y, p.p_W.z}}});
+    }
     nodes.push_back({{"id", n.id},
                      {"category", n.category},
                      {"score", n.score},
@@ -152,7 +158,8 @@ std::string ToJson(const SceneGraph& graph, int indent) {
                      {"first_step", n.first_step},
                      {"last_step", n.last_step},
                      {"seen", n.seen},
-                     {"visible_now", n.visible_now}});
+                     {"visible_now", n.visible_now},
+                     {"placements", std::move(placements)}});
   }
   j["nodes"] = std::move(nodes);
   json edges = json::array();
@@ -176,7 +183,7 @@ SceneGraph SceneGraphFromJson(std::string_view text) {
   }
   if (!j.is_object()) throw std::invalid_argument("scene graph json: not an object");
   const int version = Get<int>(j, "version", "graph");
-  if (version != kSceneGraphJsonVersion) {
+  if (version != 1 && version != kSceneGraphJsonVersion) {
     throw std::invalid_argument("scene graph json: unsupported version " + std::to_string(version));
   }
   SceneGraph g;
@@ -203,6 +210,22 @@ SceneGraph SceneGraphFromJson(std::string_view text) {
     n.last_step = Get<int>(jn, "last_step", where);
     n.seen = Get<bool>(jn, "seen", where);
     n.visible_now = Get<bool>(jn, "visible_now", where);
+    if (version >= 2) {
+      const json placements = Get<json>(jn, "placements", where);
+      if (!placements.is_array()) {
+        throw std::invalid_argument("scene graph json: '" + where + ".placements' not a list");
+      }
+      for (size_t k = 0; k < placements.size(); ++k) {
+        const std::string at = where + ".placements[" + std::to_string(k) + "]";
+        Placement pl;
+        pl.step = Get<int>(placements[k], "step", at);
+        const std::vector<double> pb = GetNumbers(placements[k], "bbox", at, 4);
+        pl.bbox = BoxPx{pb[0], pb[1], pb[2], pb[3]};
+        const std::vector<double> pp = GetNumbers(placements[k], "p_W", at, 3);
+        pl.p_W = Vec3{pp[0], pp[1], pp[2]};
+        n.placements.push_back(pl);
+      }
+    }
     g.nodes.push_back(std::move(n));
   }
   // Edges.

@@ -41,6 +41,14 @@ enum class EdgeSource { kObservedNow, kObservedEarlier, kInferred };
 std::string_view EdgeSourceName(EdgeSource source);  // "now", "earlier", "inferred"
 EdgeSource ParseEdgeSource(std::string_view name);
 
+// Where a node was seen at a step: its box and 3-D position then.
+struct Placement {
+  int step = 0;
+  BoxPx bbox;
+  Vec3 p_W;  // metres, world frame
+  bool operator==(const Placement&) const = default;
+};
+
 struct Node {
   int id = 0;  // persistent id
   std::string category;
@@ -54,6 +62,14 @@ struct Node {
   int last_step = 0;
   bool seen = false;         // visible fraction >= the seen threshold at some step
   bool visible_now = false;  // detected in the frame of the graph's step
+  // Its relocations (position history), oldest first: where it was first detected, then one
+  // entry for each step at which it was detected moved (the dynamic graph's moved_px) since its
+  // previous detection. Empty for a node read from JSON version 1 (not recorded then).
+  std::vector<Placement> placements;
+  // Moves recorded: placements.size() - 1 (0 when none or not recorded).
+  int Relocations() const {
+    return placements.empty() ? 0 : static_cast<int>(placements.size()) - 1;
+  }
   bool operator==(const Node&) const = default;
 };
 
@@ -84,12 +100,15 @@ struct SceneGraph {
   bool operator==(const SceneGraph&) const = default;
 };
 
-inline constexpr int kSceneGraphJsonVersion = 1;
+// Version 2 added the nodes' "placements"; version 1 is still read (placements empty).
+inline constexpr int kSceneGraphJsonVersion = 2;
 
-// {"version":1,"episode_id":..,"step":..,"nodes":[{"id",..,"bbox":[x,y,w,h],"p_W":[x,y,z],..}],
+// {"version":2,"episode_id":..,"step":..,"nodes":[{"id",..,"bbox":[x,y,w,h],"p_W":[x,y,z],..,
+//    "placements":[{"step","bbox":[x,y,w,h],"p_W":[x,y,z]}]}],
 //  "edges":[{"src","dst","relation":"above","step","source":"now"}]}.
 std::string ToJson(const SceneGraph& graph, int indent = -1);
-// Throws std::invalid_argument naming the bad field (or an unsupported version).
+// Reads version 1 or 2. Throws std::invalid_argument naming the bad field (or an unsupported
+// version).
 SceneGraph SceneGraphFromJson(std::string_view json);
 // Graphviz: nodes labelled "id: category", edges labelled by relation; earlier
 // edges dashed, inferred dotted, hidden nodes grey.

@@ -57,6 +57,51 @@ TEST(ScoreFrameRelations, CountsOrderedStackedAndUnorderedNearbyPairs) {
   EXPECT_DOUBLE_EQ(s.nearby.Recall(), 0.5);
 }
 
+// The errors of Graph() against its truth: the reversed pair is one false positive (3 above 4)
+// and one false negative (4 above 3), each naming what the other side said; 1 above 2 is right.
+// Only 1-2 touch: the touching recall counts that pair alone.
+TEST(ScoreFrameRelations, ListsMistakesAndTheTouchingRecall) {
+  const std::vector<TruthRelation> truth = {
+      {1, 2, Relation::kAbove}, {2, 1, Relation::kBelow}, {4, 3, Relation::kAbove},
+      {3, 4, Relation::kBelow}, {2, 4, Relation::kAbove}, {4, 2, Relation::kBelow},
+  };
+  FrameRelationMistakes m;
+  const std::set<std::pair<int, int>> touching = {{1, 2}, {2, 4}};
+  const FrameRelationScore s =
+      ScoreFrameRelations(Graph(), kNodeToTruth, truth, {1, 2, 3, 4}, &m, &touching);
+  EXPECT_EQ(m.false_positives, (std::vector<RelationMistake>{{3, 4, "reversed"}}));
+  // 2 above 4 was predicted nearby; 4 above 3 the other way round.
+  EXPECT_EQ(m.false_negatives,
+            (std::vector<RelationMistake>{{2, 4, "nearby"}, {4, 3, "reversed"}}));
+  EXPECT_EQ(s.above_below.truth_touching, 2);
+  EXPECT_EQ(s.above_below.tp_touching, 1);
+  EXPECT_DOUBLE_EQ(s.above_below.RecallTouching(), 0.5);
+  EXPECT_DOUBLE_EQ(s.above_below.Recall(), 1.0 / 3);
+}
+
+TEST(TouchingPairs, MasksWithinTwoPixels) {
+  graph::FrameDetections f;
+  f.width = 20;
+  f.height = 10;
+  const auto det = [&](int id, int u0, int u1) {
+    graph::Detection d;
+    d.id = id;
+    d.mask.width = f.width;
+    d.mask.height = f.height;
+    d.mask.data.assign(200, 0);
+    for (int v = 2; v < 8; ++v) {
+      for (int u = u0; u < u1; ++u) d.mask.data[v * 20 + u] = 1;
+    }
+    return d;
+  };
+  // 7 spans columns 0-3, 5 columns 5-8 (one empty column between: touching), 9 columns 12-15
+  // (three empty columns after 5: not touching).
+  f.detections = {det(7, 0, 4), det(5, 5, 9), det(9, 12, 16)};
+  EXPECT_EQ(TouchingPairs(f), (std::set<std::pair<int, int>>{{5, 7}}));
+  EXPECT_EQ(TouchingPairs(f, 3), (std::set<std::pair<int, int>>{{5, 7}}));
+  EXPECT_EQ(TouchingPairs(f, 4), (std::set<std::pair<int, int>>{{5, 7}, {5, 9}}));
+}
+
 TEST(ScoreFrameRelations, UnmappedNodesAreWrongAndEmptyIsZero) {
   graph::SceneGraph g;
   g.step = 0;

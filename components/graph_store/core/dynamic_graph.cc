@@ -335,17 +335,24 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   for (size_t j = 0; j < dets.size(); ++j) {
     const Detection& d = dets[j];
     Node n;
+    bool relocated = false;
     if (det_to_old[j] >= 0) {
       const Node& o = old_nodes[det_to_old[j]];
       n = o;
       if (std::hypot(d.bbox.CentreX() - o.bbox.CentreX(), d.bbox.CentreY() - o.bbox.CentreY()) >=
           options_.moved_px) {
         moved_step[o.id] = frame.step;
+        relocated = true;
       }
     } else {
       n.id = next_id++;
       n.first_step = frame.step;
       new_ids.insert(n.id);
+    }
+    // Position history: where it was first detected, then each relocation (a node restored
+    // from a version-1 graph starts its history at its next detection).
+    if (relocated || n.placements.empty()) {
+      n.placements.push_back(graph::Placement{frame.step, d.bbox, d.p_W});
     }
     n.category = d.category;
     n.score = d.score;

@@ -22,6 +22,9 @@
 //             it reaches the box), so its path is a segment; others stay put.
 // Unmatched detections become new nodes with new ids (ascending from 1);
 // unmatched old nodes are kept with visible_now = false (never forgotten).
+// Relocations: a node's placements (scene_graph.h) get its box and position where it
+// was first detected and again at every step its box centre moved by >= moved_px since its
+// previous detection (a hidden and revealed node is compared with where it was last seen).
 // A node is `seen` once its visible fraction reached seen_threshold at a step.
 //
 // Relations (the frame's own, relations.h, mapped to persistent ids):

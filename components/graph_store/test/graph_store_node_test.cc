@@ -226,7 +226,17 @@ TEST(GraphStoreNodeTest, FrameInGraphOutLateJoinerAndRestart) {
   ASSERT_EQ(steps.size(), 2u);
   EXPECT_EQ(steps[0].step, 0);
   EXPECT_EQ(steps[1].step, 2);
-  EXPECT_EQ(reader.LoadLatest(), *g2);
+  // The store keeps the nodes' placements (JSON version 2); the wire type carries none
+  // (idl/, not yet extended), so compare without them, and check the book's relocation.
+  std::optional<graph::SceneGraph> stored = reader.LoadLatest();
+  ASSERT_TRUE(stored.has_value());
+  const graph::Node* stored_book = stored->FindNode(book);
+  ASSERT_NE(stored_book, nullptr);
+  ASSERT_EQ(stored_book->placements.size(), 2u);
+  EXPECT_EQ(stored_book->placements[1].step, 2);
+  EXPECT_EQ(stored_book->placements[1].bbox.x, 92);
+  for (graph::Node& n : stored->nodes) n.placements.clear();
+  EXPECT_EQ(*stored, *g2);
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace mqa::graph {
 namespace {
@@ -189,8 +191,8 @@ TEST(RelationsTest, MaskModeStackedNeedsTouchAndDepthStep) {
   EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d, MaskMode()),
             (std::vector<Edge>{{4, 9, Relation::kBelow, 4, EdgeSource::kObservedNow},
                                {9, 4, Relation::kAbove, 4, EdgeSource::kObservedNow}}));
-  // A 4 mm step is below the 5 mm threshold: touching, not stacked, so nearby.
-  SetDepth(d, upper.mask, 0.946f);
+  // A 2 mm step is below the 3 mm threshold: touching, not stacked, so nearby.
+  SetDepth(d, upper.mask, 0.948f);
   EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d, MaskMode()),
             (std::vector<Edge>{{4, 9, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
   // The paper's rule on the same boxes calls it stacked (l = 0).
@@ -228,6 +230,139 @@ TEST(RelationsTest, MaskModeGapsWithinTheRadiusTouch) {
   SetDepth(d, far.mask, 0.95f);
   edges = CalcFrameRelations(Frame({a, far}), d, MaskMode());
   EXPECT_EQ(edges, (std::vector<Edge>{{1, 2, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
+}
+
+// ---- mask mode: the four cases of the rule -------------------------------------------
+
+std::vector<Edge> Stacked(int upper, int lower) {
+  return {{std::min(upper, lower), std::max(upper, lower),
+           upper < lower ? Relation::kAbove : Relation::kBelow, 4, EdgeSource::kObservedNow},
+          {std::max(upper, lower), std::min(upper, lower),
+           upper < lower ? Relation::kBelow : Relation::kAbove, 4, EdgeSource::kObservedNow}};
+}
+const std::vector<Edge> kNearby12 = {{1, 2, Relation::kNearby, 4, EdgeSource::kObservedNow}};
+
+// Stacked, touching: a 10 x 10 key (1) lies on a 30 x 30 book (2) at the book's centre; the
+// book shows a ring of 800 px (visible 800 / 900), a 3.5 mm step across the key's rim.
+TEST(RelationsTest, MaskModeStackedTouching) {
+  Detection key, book;
+  key.id = 1;
+  book.id = 2;
+  Fill(book.mask, 10, 10, 40, 40);
+  Fill(book.mask, 20, 20, 30, 30, 0);
+  Fill(key.mask, 20, 20, 30, 30);
+  key.bbox = BoxOf(key.mask);
+  book.bbox = BoxOf(book.mask);
+  book.visible_fraction = 800.0 / 900.0;
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, book.mask, 0.970f);
+  SetDepth(d, key.mask, 0.9665f);
+  EXPECT_EQ(CalcFrameRelations(Frame({key, book}), d, MaskMode()), Stacked(1, 2));
+  // The book hides no more than 10 px under the key (visible 800 / 810): less than 1 cm^2
+  // (min_covered_px 15), not a stack, even with rule 3 relaxed.
+  book.visible_fraction = 800.0 / 810.0;
+  RelationOptions o = MaskMode();
+  o.max_lower_visible_fraction = 1.0;
+  EXPECT_EQ(CalcFrameRelations(Frame({key, book}), d, o), kNearby12);
+  o.min_covered_px = 5;
+  EXPECT_EQ(CalcFrameRelations(Frame({key, book}), d, o), Stacked(1, 2));
+}
+
+// Stacked with a gap: a pen (1) lies on a book (3) that lies on a tray (2); the book's ring
+// separates the pen's mask from the tray's by 5 px. The camera sees pen on book and book on
+// tray; pen over tray is not observed (the masks do not touch), whatever the depth says.
+TEST(RelationsTest, MaskModeStackedWithAGapRelatesOnlyTheTouchingPairs) {
+  Detection pen, tray, book;
+  pen.id = 1;
+  tray.id = 2;
+  book.id = 3;
+  Fill(tray.mask, 0, 0, 60, 60);
+  Fill(tray.mask, 15, 15, 45, 45, 0);
+  Fill(book.mask, 15, 15, 45, 45);
+  Fill(book.mask, 20, 20, 40, 40, 0);
+  Fill(pen.mask, 20, 20, 40, 40);
+  for (Detection* det : {&pen, &tray, &book}) det->bbox = BoxOf(det->mask);
+  tray.visible_fraction = 0.75;  // 2700 of 3600 px: 900 hidden under the book
+  book.visible_fraction = 0.55;  // 500 of 900 px: 400 under the pen
+  pen.visible_fraction = 1.0;
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, tray.mask, 0.98f);
+  SetDepth(d, book.mask, 0.96f);
+  SetDepth(d, pen.mask, 0.95f);
+  const std::vector<Edge> edges = CalcFrameRelations(Frame({pen, tray, book}), d, MaskMode());
+  std::vector<Edge> expected = {
+      {1, 2, Relation::kNearby, 4, EdgeSource::kObservedNow},  // l < 1, not touching
+      {1, 3, Relation::kAbove, 4, EdgeSource::kObservedNow},
+      {2, 3, Relation::kBelow, 4, EdgeSource::kObservedNow},
+      {3, 1, Relation::kBelow, 4, EdgeSource::kObservedNow},
+      {3, 2, Relation::kAbove, 4, EdgeSource::kObservedNow},
+  };
+  EXPECT_EQ(edges, expected);
+}
+
+// Side by side, touching: a tall cup (1) stands beside a book (2) on the floor; the cup's rim,
+// seen in perspective, hides a 1 px strip of the book along their 20 px contact, and the book
+// is otherwise whole. The step is 8 cm, but what the cup covers (20 px of the book's 600) is
+// the book's whole hidden area only if the book's visible fraction says so.
+TEST(RelationsTest, MaskModeSideBySideTouchingIsNearby) {
+  Detection cup, book;
+  cup.id = 1;
+  book.id = 2;
+  Fill(cup.mask, 10, 20, 25, 40);
+  Fill(book.mask, 25, 20, 55, 40);
+  cup.bbox = BoxOf(cup.mask);
+  book.bbox = BoxOf(book.mask);
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, cup.mask, 0.90f);
+  SetDepth(d, book.mask, 0.98f);
+  book.visible_fraction = 600.0 / 620.0;  // 20 px hidden: under 0.97, over 15 px
+  // Rule 3 alone lets it through (0.968 < 0.97) and rule 4 too (20 >= 15): stacked.
+  EXPECT_EQ(CalcFrameRelations(Frame({cup, book}), d, MaskMode()), Stacked(1, 2));
+  // A 12 px strip (visible 600 / 612 = 0.980): whole enough for rule 3, nearby.
+  book.visible_fraction = 600.0 / 612.0;
+  EXPECT_EQ(CalcFrameRelations(Frame({cup, book}), d, MaskMode()), kNearby12);
+  // Rule 3 relaxed: rule 4 still refuses a 12 px strip (less than 1 cm^2).
+  RelationOptions o = MaskMode();
+  o.max_lower_visible_fraction = 1.0;
+  EXPECT_EQ(CalcFrameRelations(Frame({cup, book}), d, o), kNearby12);
+  o.min_covered_px = 0;
+  EXPECT_EQ(CalcFrameRelations(Frame({cup, book}), d, o), Stacked(1, 2));
+}
+
+// One partly covering another: a notebook (2) lies across the corner of a phone (1); the phone
+// is also covered on its other side by a wallet (3). The phone's hidden area (400 px) is
+// shared by the two along its occluded boundary: the notebook's 2-px band along 10 rows
+// covers (20 / 40) * 400 = 200 px, the wallet's the other half; both are above it. With the
+// wallet's share alone shrunk to a sliver, only the notebook is above the phone.
+TEST(RelationsTest, MaskModeOnePartlyCoveringAnotherSharesTheHiddenArea) {
+  Detection phone, notebook, wallet;
+  phone.id = 1;
+  notebook.id = 2;
+  wallet.id = 3;
+  Fill(phone.mask, 20, 20, 40, 40);  // 400 px visible of 800
+  Fill(notebook.mask, 40, 10, 60, 30);
+  Fill(wallet.mask, 0, 30, 20, 50);
+  for (Detection* det : {&phone, &notebook, &wallet}) det->bbox = BoxOf(det->mask);
+  phone.visible_fraction = 0.5;
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, phone.mask, 0.985f);
+  SetDepth(d, notebook.mask, 0.975f);
+  SetDepth(d, wallet.mask, 0.978f);
+  std::vector<Edge> edges = CalcFrameRelations(Frame({phone, notebook, wallet}), d, MaskMode());
+  std::vector<Edge> stacked;
+  for (const Edge& e : edges) {
+    if (e.relation != Relation::kNearby) stacked.push_back(e);
+  }
+  std::vector<Edge> expected = Stacked(2, 1);
+  for (const Edge& e : Stacked(3, 1)) expected.push_back(e);
+  std::sort(expected.begin(), expected.end(), [](const Edge& a, const Edge& b) {
+    return std::tie(a.src, a.dst, a.relation) < std::tie(b.src, b.dst, b.relation);
+  });
+  EXPECT_EQ(stacked, expected);
+  // The phone mostly visible (hidden 20 px): each neighbour covers about 10 px, < 15.
+  phone.visible_fraction = 400.0 / 420.0;
+  edges = CalcFrameRelations(Frame({phone, notebook, wallet}), d, MaskMode());
+  for (const Edge& e : edges) EXPECT_EQ(e.relation, Relation::kNearby) << e.src << " " << e.dst;
 }
 
 TEST(RelationsTest, SizeMismatchThrows) {

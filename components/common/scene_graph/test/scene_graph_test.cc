@@ -28,6 +28,12 @@ SceneGraph MakeGraph() {
     n.last_step = id;
     n.seen = id != 2;
     n.visible_now = id != 3;
+    // Node 2 was pushed at step 2; node 1 never moved; node 3 has no history (as in v1).
+    if (id == 1) n.placements = {Placement{0, n.bbox, n.p_W}};
+    if (id == 2) {
+      n.placements = {Placement{0, BoxPx{1, 2, 10, 20}, Vec3{0.01, 0.02, 0.03}},
+                      Placement{2, n.bbox, n.p_W}};
+    }
     g.nodes.push_back(n);
   }
   g.edges.push_back(Edge{2, 1, Relation::kAbove, 3, EdgeSource::kObservedNow});
@@ -58,6 +64,32 @@ TEST(SceneGraphTest, JsonRoundTrip) {
   EXPECT_EQ(SceneGraphFromJson(ToJson(empty)), empty);
 }
 
+TEST(SceneGraphTest, PlacementsRoundTripAndCountRelocations) {
+  const SceneGraph g = MakeGraph();
+  EXPECT_EQ(g.FindNode(1)->Relocations(), 0);
+  EXPECT_EQ(g.FindNode(2)->Relocations(), 1);
+  EXPECT_EQ(g.FindNode(3)->Relocations(), 0);
+  const SceneGraph back = SceneGraphFromJson(ToJson(g));
+  ASSERT_EQ(back.FindNode(2)->placements.size(), 2u);
+  EXPECT_EQ(back.FindNode(2)->placements[0].bbox, (BoxPx{1, 2, 10, 20}));
+  EXPECT_EQ(back.FindNode(2)->placements[1].step, 2);
+  EXPECT_NE(ToJson(g).find("\"version\":2"), std::string::npos);
+}
+
+// A graph written before placements existed (JSON version 1) still reads, with no history.
+TEST(SceneGraphTest, ReadsVersion1) {
+  const std::string v1 =
+      R"({"version":1,"episode_id":"e","step":2,"nodes":[{"id":1,"category":"cup","score":1,)"
+      R"("bbox":[1,2,3,4],"mask_area_px":12,"visible_fraction":0.5,"max_visible_fraction":0.5,)"
+      R"("p_W":[0.1,0.2,0.3],"first_step":0,"last_step":2,"seen":true,"visible_now":true}],)"
+      R"("edges":[]})";
+  const SceneGraph g = SceneGraphFromJson(v1);
+  ASSERT_EQ(g.nodes.size(), 1u);
+  EXPECT_EQ(g.nodes[0].bbox, (BoxPx{1, 2, 3, 4}));
+  EXPECT_TRUE(g.nodes[0].placements.empty());
+  EXPECT_EQ(g.nodes[0].Relocations(), 0);
+}
+
 TEST(SceneGraphTest, JsonErrorsNameTheField) {
   std::string json = ToJson(MakeGraph());
   auto expect_error = [](const std::string& text, const std::string& needle) {
@@ -69,7 +101,17 @@ TEST(SceneGraphTest, JsonErrorsNameTheField) {
     }
   };
   expect_error("{", "scene graph json");
-  expect_error(R"({"version":2,"episode_id":"e","step":0,"nodes":[],"edges":[]})", "version 2");
+  expect_error(R"({"version":3,"episode_id":"e","step":0,"nodes":[],"edges":[]})", "version 3");
+  // Version 2 nodes must carry their placements, each with step, bbox and p_W.
+  const std::string node =
+      R"({"id":1,"category":"cup","score":1,"bbox":[0,0,1,1],"mask_area_px":1,)"
+      R"("visible_fraction":1,"max_visible_fraction":1,"p_W":[0,0,0],"first_step":0,)"
+      R"("last_step":0,"seen":true,"visible_now":true)";
+  expect_error(R"({"version":2,"episode_id":"e","step":0,"nodes":[)" + node + R"(}],"edges":[]})",
+               "nodes[0].placements");
+  expect_error(R"({"version":2,"episode_id":"e","step":0,"nodes":[)" + node +
+                   R"(,"placements":[{"step":0,"bbox":[0,0,1]}]}],"edges":[]})",
+               "nodes[0].placements[0].bbox");
   expect_error(R"({"version":1,"step":0,"nodes":[],"edges":[]})", "episode_id");
   expect_error(R"({"version":1,"episode_id":"e","step":0,"nodes":[{"id":1}],"edges":[]})",
                "nodes[0].category");

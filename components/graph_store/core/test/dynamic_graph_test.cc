@@ -148,6 +148,40 @@ TEST(DynamicGraphTest, HiddenThenRevealedKeepsItsIdAndIsCountedOnce) {
   EXPECT_TRUE(g.graph().IsUnder(cup, box));
 }
 
+// Relocations: the box's placements record where it was first seen and where each push left
+// it (hidden at step 1: no entry; pushed back at step 2: one); the book never moved (one entry),
+// and small jitter below moved_px is not a relocation.
+TEST(DynamicGraphTest, PlacementsRecordEachRelocation) {
+  DynamicGraph g;
+  g.Update(Frame(0, {Det(1, "book", {20, 60, 40, 40}), Det(2, "cup", {100, 60, 20, 20}, 0.7),
+                     Det(3, "box", {150, 60, 30, 30})}),
+           {});
+  const int book = g.last_assignment().at(1), cup = g.last_assignment().at(2),
+            box = g.last_assignment().at(3);
+  g.Update(Frame(1, {Det(1, "book", {21, 61, 40, 40}), Det(3, "box", {100, 60, 30, 30})}), {},
+           Push(23, 9, 4));
+  g.Update(Frame(2, {Det(7, "book", {20, 60, 40, 40}), Det(8, "cup", {100, 60, 20, 20}, 0.7),
+                     Det(9, "box", {150, 60, 30, 30})}),
+           {}, Push(11, 9, 0));
+  ASSERT_EQ(g.last_assignment().at(9), box);
+  const graph::Node* b = g.graph().FindNode(box);
+  ASSERT_EQ(b->placements.size(), 3u);
+  EXPECT_EQ(b->Relocations(), 2);
+  EXPECT_EQ(b->placements[0].step, 0);
+  EXPECT_EQ(b->placements[0].bbox, (BoxPx{150, 60, 30, 30}));
+  EXPECT_EQ(b->placements[1].step, 1);
+  EXPECT_EQ(b->placements[1].bbox, (BoxPx{100, 60, 30, 30}));
+  EXPECT_EQ(b->placements[2].step, 2);
+  EXPECT_EQ(b->placements[2].bbox, (BoxPx{150, 60, 30, 30}));
+  EXPECT_EQ(g.graph().FindNode(book)->Relocations(), 0);  // 1.4 px jitter < moved_px 4
+  ASSERT_EQ(g.graph().FindNode(cup)->placements.size(), 1u);
+  EXPECT_EQ(g.graph().FindNode(cup)->placements[0].step, 0);
+  // The history survives a restore from the graph's JSON.
+  DynamicGraph restored;
+  restored.Restore(graph::SceneGraphFromJson(graph::ToJson(g.graph())));
+  EXPECT_EQ(restored.graph().FindNode(box)->placements, b->placements);
+}
+
 // Two books side by side pushed together: ids follow the objects, in both
 // alignment modes (the same shift for all is the case the key node handles).
 TEST(DynamicGraphTest, TwoObjectsMovedTogetherKeepTheirIds) {
