@@ -221,13 +221,15 @@ sim::FrameTruth FrameTruthFromJson(const json& j) {
 json ToJson(const questions::Question& q) {
   json args = json::array({q.program.a});
   if (!q.program.b.empty()) args.push_back(q.program.b);
-  return {{"type", questions::TypeName(q.program.type)},
-          {"args", args},
-          {"program", q.program.Key()},
-          {"template_id", q.template_id},
-          {"phrasing", q.phrasing},
-          {"text", q.text},
-          {"answer", q.answer}};
+  json j = {{"type", questions::TypeName(q.program.type)},
+            {"args", args},
+            {"program", q.program.Key()},
+            {"template_id", q.template_id},
+            {"phrasing", q.phrasing},
+            {"text", q.text},
+            {"answer", q.answer}};
+  if (!q.reference_at_frame0.empty()) j["reference_at_frame0"] = q.reference_at_frame0;  // v2
+  return j;
 }
 
 json ToJson(const questions::FrameObservations& f) {
@@ -253,6 +255,7 @@ questions::Question QuestionFromJson(const json& j) {
   q.phrasing = j.at("phrasing").get<int>();
   q.text = j.at("text").get<std::string>();
   q.answer = j.at("answer").get<std::string>();
+  q.reference_at_frame0 = j.value("reference_at_frame0", std::string());
   return q;
 }
 

@@ -45,7 +45,10 @@ struct GenerateConfig {
   double seen_threshold = questions::kDefaultSeenThreshold;
   std::string backend = "sim";  // make_episode_world.h
   std::string templates_fingerprint;
-  int block_scenes = 8;  // balancing granularity, part of the format
+  // Balancing granularity, part of the format: the balancer state of scene s is the questions of
+  // every scene before s's block. Version 2 writes 1 (every earlier scene; the questions are
+  // planned in one sequential pass before the episodes, dataset_generator.h); version 1 used 8.
+  int block_scenes = 1;
 };
 
 // manifest.json

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
@@ -117,26 +118,56 @@ void WriteEpisode(const std::string& out_dir, const GenerateConfig& c, int scene
   if (ec) fs::remove_all(tmp);  // another run finished it first
 }
 
-// Balancer state from the scene records of scenes [0, end).
-questions::BalanceState BalanceUpTo(const std::string& out_dir, int end) {
-  questions::BalanceState b;
-  for (int s = 0; s < end; ++s) {
-    const json rec = ReadJsonFile(out_dir + "/scenes/" + SceneId(s) + ".json");
-    for (const json& q : rec.at("questions")) b.Add(QuestionFromJson(q));
-  }
-  return b;
+std::string PlanPath(const std::string& out_dir, int scene_index) {
+  return out_dir + "/plan/" + SceneId(scene_index) + ".json";
 }
 
-void RunScene(const std::string& out_dir, const GenerateConfig& c,
-              const questions::QuestionTemplates& templates, const questions::BalanceState& balance,
-              int scene_index, EpisodeWorld& world, int progress_fd) {
+std::vector<questions::Question> ReadPlan(const std::string& out_dir, int scene_index) {
+  std::vector<questions::Question> qs;
+  const json plan = ReadJsonFile(PlanPath(out_dir, scene_index));  // outlives the loop
+  for (const json& q : plan.at("questions")) {
+    qs.push_back(QuestionFromJson(q));
+  }
+  return qs;
+}
+
+// The question pass: scenes in order, each scene's questions drawn with the balancer state of
+// every scene of an earlier block (block_scenes 1: every earlier scene), written to
+// plan/<scene>.json. Runs in one process; plans already written are read, not redrawn.
+void PlanQuestions(const std::string& out_dir, const GenerateConfig& c,
+                   const questions::QuestionTemplates& templates, EpisodeWorld* world) {
+  questions::BalanceState done;   // scenes of earlier blocks
+  questions::BalanceState block;  // done + the current block's scenes
+  for (int s = 0; s < c.scenes; ++s) {
+    if (s % c.block_scenes == 0) done = block;
+    std::vector<questions::Question> qs;
+    if (fs::exists(PlanPath(out_dir, s))) {
+      qs = ReadPlan(out_dir, s);
+    } else {
+      const uint64_t seed = SceneSeed(c.split, c.seed, static_cast<uint64_t>(s));
+      world->Reset(seed, c.difficulty);
+      const oracle::Observation first = world->Observe();
+      Rng rng = Rng(seed).Fork("questions");
+      questions::GeneratorOptions go;
+      go.seen_threshold = c.seen_threshold;
+      qs = questions::GenerateQuestions(first.truth, templates, done, c.questions_per_scene, rng,
+                                        go);
+      json qj = json::array();
+      for (const questions::Question& q : qs) qj.push_back(ToJson(q));
+      WriteJsonFileAtomic(PlanPath(out_dir, s),
+                          {{"scene_index", s}, {"scene_seed", seed}, {"questions", qj}});
+    }
+    for (const questions::Question& q : qs) block.Add(q);
+  }
+}
+
+void RunScene(const std::string& out_dir, const GenerateConfig& c, int scene_index,
+              EpisodeWorld& world, int progress_fd) {
   const uint64_t seed = SceneSeed(c.split, c.seed, static_cast<uint64_t>(scene_index));
   world.Reset(seed, c.difficulty);
   world.SaveState();
   const oracle::Observation first = world.Observe();
-  Rng rng = Rng(seed).Fork("questions");
-  const std::vector<questions::Question> qs =
-      questions::GenerateQuestions(first.truth, templates, balance, c.questions_per_scene, rng);
+  const std::vector<questions::Question> qs = ReadPlan(out_dir, scene_index);
   json qj = json::array();
   for (size_t k = 0; k < qs.size(); ++k) {
     WriteEpisode(out_dir, c, scene_index, seed, static_cast<int>(k), qs[k], world);
@@ -155,6 +186,47 @@ void RunScene(const std::string& out_dir, const GenerateConfig& c,
                        {"objects", first.truth.objects.size()},
                        {"visible_fractions", fractions},
                        {"questions", qj}});
+}
+
+// Runs fn(worker index) in `workers` forked processes (each dies with the parent) and reads
+// their progress bytes; throws when one fails.
+template <typename Fn>
+void RunWorkers(int workers, const Fn& fn, const std::function<void(int)>& on_progress) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  std::vector<pid_t> pids;
+  for (int w = 0; w < workers; ++w) {
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      close(fds[0]);
+      int rc = 0;
+      try {
+        fn(w, fds[1]);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "\nmqa dataset: worker %d: %s\n", w, e.what());
+        rc = 1;
+      }
+      close(fds[1]);
+      _exit(rc);
+    }
+    pids.push_back(pid);
+  }
+  close(fds[1]);
+  char buf[64];
+  ssize_t n;
+  while ((n = read(fds[0], buf, sizeof(buf))) > 0 || (n < 0 && errno == EINTR)) {
+    if (n > 0) on_progress(static_cast<int>(n));
+  }
+  close(fds[0]);
+  bool failed = false;
+  for (const pid_t pid : pids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+  }
+  if (failed) throw std::runtime_error("a worker failed (see above); rerun to resume");
 }
 
 void ProgressBar(int done, int total, double elapsed_s, int done_at_start) {
@@ -227,60 +299,44 @@ GenerateSummary Generate(const GenerateOptions& o, const questions::QuestionTemp
   const int at_start = CountEpisodes(o.out_dir);
   int done = at_start;
   const std::vector<std::string> categories = templates.Categories();
-  for (int block = 0; block * c.block_scenes < c.scenes; ++block) {
-    const int begin = block * c.block_scenes;
-    const int end = std::min(c.scenes, begin + c.block_scenes);
-    std::vector<int> todo;
-    for (int s = begin; s < end; ++s) {
-      if (!fs::exists(o.out_dir + "/scenes/" + SceneId(s) + ".json")) todo.push_back(s);
-    }
-    if (todo.empty()) continue;
-    const questions::BalanceState balance = BalanceUpTo(o.out_dir, begin);
+  fs::create_directories(o.out_dir + "/plan");
+  std::vector<int> todo;
+  bool plan_missing = false;
+  for (int s = 0; s < c.scenes; ++s) {
+    if (!fs::exists(o.out_dir + "/scenes/" + SceneId(s) + ".json")) todo.push_back(s);
+    plan_missing = plan_missing || !fs::exists(PlanPath(o.out_dir, s));
+  }
+  // Questions first, in scene order in one process (the balancer sees every earlier scene),
+  // then the episodes, scenes dealt to the workers: the bytes do not depend on the workers.
+  if (plan_missing) {
+    RunWorkers(
+        1,
+        [&](int, int) {
+          auto world = MakeEpisodeWorld(c.backend, categories);
+          PlanQuestions(o.out_dir, c, templates, world.get());
+        },
+        [](int) {});
+  }
+  if (!todo.empty()) {
     const int workers = std::min<int>(o.workers, static_cast<int>(todo.size()));
-    int fds[2];
-    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
-    std::vector<pid_t> pids;
-    for (int w = 0; w < workers; ++w) {
-      const pid_t pid = fork();
-      if (pid < 0) throw std::runtime_error("fork failed");
-      if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        close(fds[0]);
-        int rc = 0;
-        try {
+    RunWorkers(
+        workers,
+        [&](int w, int fd) {
           auto world = MakeEpisodeWorld(c.backend, categories);
           for (size_t k = static_cast<size_t>(w); k < todo.size();
                k += static_cast<size_t>(workers)) {
-            RunScene(o.out_dir, c, templates, balance, todo[k], *world, fds[1]);
+            RunScene(o.out_dir, c, todo[k], *world, fd);
           }
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "\nmqa dataset: worker %d: %s\n", w, e.what());
-          rc = 1;
-        }
-        close(fds[1]);
-        _exit(rc);
-      }
-      pids.push_back(pid);
-    }
-    close(fds[1]);
-    char buf[64];
-    ssize_t n;
-    while ((n = read(fds[0], buf, sizeof(buf))) > 0 || (n < 0 && errno == EINTR)) {
-      if (n > 0) done += static_cast<int>(n);
-      if (o.progress) {
-        ProgressBar(done, total,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                    at_start);
-      }
-    }
-    close(fds[0]);
-    bool failed = false;
-    for (const pid_t pid : pids) {
-      int status = 0;
-      waitpid(pid, &status, 0);
-      failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-    }
-    if (failed) throw std::runtime_error("a worker failed (see above); rerun to resume");
+        },
+        [&](int n) {
+          done += n;
+          if (o.progress) {
+            ProgressBar(
+                done, total,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                at_start);
+          }
+        });
   }
   // Finalize.
   std::set<std::string> ids;

@@ -1,18 +1,17 @@
 #pragma once
 // `mqa dataset generate`: seeded scenes, balanced questions, oracle episodes.
 //
-// Scenes are processed in blocks of config.block_scenes. The balancer state
-// used for every scene of block b is the answer counts of all questions of
-// blocks < b (in scene order), so questions do not depend on how the work
-// was shared out. Within a block the scenes are dealt to W worker processes
-// (fork; each dies with the parent). A worker settles a scene once, saves its
-// state, and for each of the scene's questions restores it, runs the oracle
-// and writes the episode to episodes/.tmp-<id>-<pid>/ before renaming it to
-// episodes/<id>/: an episode directory is whole or absent. When all of a
-// scene's episodes are written, scenes/<scene>.json records its questions; a
-// rerun skips finished scenes and episodes and removes stale temp dirs, so an
-// interrupted run resumes. The output is byte-identical whatever W; timings go
-// to log/generate.log only.
+// First the questions: one process resets every scene in order, draws its questions with the
+// balancer state of all earlier scenes (config.block_scenes 1; a block of b scenes would share
+// the state of the scenes before the block) and writes plan/<scene>.json, so a split of any
+// size is balanced and the questions do not depend on how the work is shared out. Then the
+// scenes are dealt to W worker processes (fork; each dies with the parent). A worker settles
+// a scene once, saves its state, and for each of the plan's questions restores it, runs the
+// oracle and writes the episode to episodes/.tmp-<id>-<pid>/ before renaming it to
+// episodes/<id>/: an episode directory is whole or absent. When all of a scene's episodes are
+// written, scenes/<scene>.json records its questions; a rerun skips finished plans, scenes
+// and episodes and removes stale temp dirs, so an interrupted run resumes. The output is
+// byte-identical whatever W; timings go to log/generate.log only.
 //
 // Each worker builds its own EpisodeWorld after the fork. Do not call Generate from a
 // process that already made an OSMesa context (a sim::Renderer): llvmpipe's threads do not

@@ -56,6 +56,10 @@ struct Question {
   int phrasing = 0;         // index into that template's phrasings
   std::string text;         // rendered natural language
   std::string answer;       // ground truth from the whole scene
+  // SPATIAL questions: whether the reference object (B of SPATIAL_YESNO, A of SPATIAL_WHAT) is
+  // seen in frame 0 ("seen" / "hidden", questions::kDefaultSeenThreshold); "" otherwise. The
+  // balancer balances the answer given it, so frame-0 visibility does not give the answer away.
+  std::string reference_at_frame0;
   bool operator==(const Question&) const = default;
 };
 

@@ -2,30 +2,66 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
 #include <set>
 
 namespace mqa::questions {
 
-std::vector<std::string> BalanceState::Families(const Program& p) {
+std::vector<std::pair<std::string, std::string>> BalanceState::Keys(const Question& q) {
+  const Program& p = q.program;
   const std::string type(TypeName(p.type));
+  const std::string ref = q.reference_at_frame0.empty() ? "unknown" : q.reference_at_frame0;
   switch (p.type) {
     case QuestionType::kExist:
-      return {type + ":" + p.a};
-    case QuestionType::kSpatialYesNo:
-      return {type, type + ":" + p.a};  // "yes" is rare: cap the type as a whole too
+      return {{type, q.answer}, {type + ":" + p.a, q.answer}};
     case QuestionType::kCount:
-      return {type, type + ":" + p.a};
+      return {{type, q.answer}, {type + ":" + p.a, q.answer}};
+    case QuestionType::kSpatialYesNo:
+      return {{type, q.answer}, {type + ":" + p.a, q.answer}, {type + "|ref:" + ref, q.answer}};
     case QuestionType::kSpatialWhat:
-      return {type};
+      return {{type, q.answer},
+              {type + "|ref:" + ref, q.answer == kAnswerNothing ? "nothing" : "something"}};
   }
-  return {type};
+  return {{type, q.answer}};
+}
+
+bool BalanceState::IsBinaryFamily(const std::string& f) {
+  return f.rfind("EXIST", 0) == 0 || f.rfind("SPATIAL_YESNO", 0) == 0 ||
+         f.rfind("SPATIAL_WHAT|", 0) == 0;
 }
 
 void BalanceState::Add(const Question& q) {
-  for (const std::string& f : Families(q.program)) {
-    ++counts_[f][q.answer];
+  for (const auto& [f, answer] : Keys(q)) {
+    ++counts_[f][answer];
     ++totals_[f];
   }
+}
+
+std::string SpatialNegativeKind(const Program& p, const sim::FrameTruth& truth) {
+  if (p.type != QuestionType::kSpatialYesNo) return "";
+  const std::vector<int> as = InstancesOf(truth, p.a), bs = InstancesOf(truth, p.b);
+  if (as.empty()) return "absent";
+  for (const int a : as) {
+    for (const int b : bs) {
+      if (IsUnder(truth, a, b)) return "";  // a yes
+    }
+  }
+  for (const int a : as) {
+    for (const int b : bs) {
+      if (IsUnder(truth, b, a)) return "on_top";
+    }
+  }
+  for (const int a : as) {
+    if (std::any_of(truth.relations.begin(), truth.relations.end(),
+                    [&](const sim::RelationTruth& r) {
+                      return (r.relation == sim::Relation::kBelow && r.src == a) ||
+                             (r.relation == sim::Relation::kAbove && r.dst == a);
+                    })) {
+      return "under_other";
+    }
+  }
+  return "apart";
 }
 
 int BalanceState::Count(const std::string& family, const std::string& answer) const {
@@ -50,7 +86,8 @@ bool AllInstancesHidden(const sim::FrameTruth& truth, const std::string& a, doub
 }
 
 std::vector<Question> CandidateQuestions(const sim::FrameTruth& truth,
-                                         const QuestionTemplates& templates) {
+                                         const QuestionTemplates& templates,
+                                         double seen_threshold) {
   const std::vector<std::string> categories = templates.Categories();
   std::vector<Program> programs;
   for (const std::string& a : categories) {
@@ -68,6 +105,13 @@ std::vector<Question> CandidateQuestions(const sim::FrameTruth& truth,
     q.phrasing = 0;
     q.text = templates.Render(p, 0);
     q.answer = ComputeAnswer(p, truth);
+    if (p.type == QuestionType::kSpatialYesNo || p.type == QuestionType::kSpatialWhat) {
+      const std::string& ref = p.type == QuestionType::kSpatialYesNo ? p.b : p.a;
+      q.reference_at_frame0 =
+          InstancesOf(truth, ref).empty() || AllInstancesHidden(truth, ref, seen_threshold)
+              ? "hidden"
+              : "seen";
+    }
     out.push_back(q);
   }
   return out;
@@ -75,28 +119,31 @@ std::vector<Question> CandidateQuestions(const sim::FrameTruth& truth,
 
 namespace {
 
-bool IsYesNo(QuestionType t) {
-  return t == QuestionType::kExist || t == QuestionType::kSpatialYesNo;
-}
-
 // Largest share an answer would reach in its families once q is added.
 bool Rejected(const Question& q, const BalanceState& b, const GeneratorOptions& o) {
-  for (const std::string& f : BalanceState::Families(q.program)) {
+  for (const auto& [f, answer] : BalanceState::Keys(q)) {
     const int total = b.Total(f);
     if (total < o.min_family_count) continue;
     // COUNT:<A> is tracked but not capped: a category's count is what it is.
-    if (q.program.type == QuestionType::kCount && f != "COUNT") continue;
-    const double cap = IsYesNo(q.program.type) ? o.max_share_yesno : o.max_share_open;
-    const double share = (b.Count(f, q.answer) + 1.0) / (total + 1.0);
-    if (share > cap) return true;
+    if (f.rfind("COUNT:", 0) == 0) continue;
+    const double cap = BalanceState::IsBinaryFamily(f) ? o.max_share_yesno : o.max_share_open;
+    const double share = (b.Count(f, answer) + 1.0) / (total + 1.0);
+    if (share <= cap) continue;
+    // Only the strictly leading answer is capped: with ties every answer of a small family
+    // could exceed the cap at once (3 yes, 3 no: 4/7 > 0.55) and the family would never grow.
+    bool leading = true;
+    for (const auto& [other, n] : b.counts().at(f)) {
+      if (other != answer && n >= b.Count(f, answer)) leading = false;
+    }
+    if (leading) return true;
   }
   return false;
 }
 
 double Weight(const Question& q, const BalanceState& b) {
   double w = 1.0;
-  for (const std::string& f : BalanceState::Families(q.program)) {
-    const double n = b.Count(f, q.answer);
+  for (const auto& [f, answer] : BalanceState::Keys(q)) {
+    const double n = b.Count(f, answer);
     w /= (1.0 + n) * (1.0 + n);
   }
   return w;
@@ -105,8 +152,8 @@ double Weight(const Question& q, const BalanceState& b) {
 // Share excess used to rank candidates when every one is rejected.
 double Excess(const Question& q, const BalanceState& b) {
   double worst = 0.0;
-  for (const std::string& f : BalanceState::Families(q.program)) {
-    worst = std::max(worst, (b.Count(f, q.answer) + 1.0) / (b.Total(f) + 1.0));
+  for (const auto& [f, answer] : BalanceState::Keys(q)) {
+    worst = std::max(worst, (b.Count(f, answer) + 1.0) / (b.Total(f) + 1.0));
   }
   return worst;
 }
@@ -128,7 +175,8 @@ std::vector<Question> GenerateQuestions(const sim::FrameTruth& truth,
                                         const QuestionTemplates& templates,
                                         const BalanceState& balance, int count, Rng& rng,
                                         const GeneratorOptions& options) {
-  const std::vector<Question> candidates = CandidateQuestions(truth, templates);
+  const std::vector<Question> candidates =
+      CandidateQuestions(truth, templates, options.seen_threshold);
   BalanceState state = balance;
   std::set<std::string> asked;
   std::vector<Question> out;
@@ -154,6 +202,19 @@ std::vector<Question> GenerateQuestions(const sim::FrameTruth& truth,
         }
         const double r = rng.Uniform();
         if (!hidden.empty() && r < options.hidden_exist_share) chosen = Draw(hidden, state, rng);
+      }
+      if (chosen != nullptr && type == QuestionType::kSpatialYesNo && chosen->answer == "no") {
+        std::map<std::string, std::vector<const Question*>> by_kind;
+        for (const Question* q : pool) {
+          const std::string kind = SpatialNegativeKind(q->program, truth);
+          if (!kind.empty() && kind != "absent") by_kind[kind].push_back(q);
+        }
+        const double r = rng.Uniform();
+        if (!by_kind.empty() && r < options.hard_negative_share) {
+          auto it = by_kind.begin();
+          std::advance(it, rng.UniformInt(0, static_cast<int64_t>(by_kind.size()) - 1));
+          chosen = Draw(it->second, state, rng);
+        }
       }
     }
     if (chosen == nullptr) {

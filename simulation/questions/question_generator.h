@@ -5,22 +5,25 @@
 // COUNT about every category with a noun (absent ones included), SPATIAL_YESNO
 // about (A, B) with B present once, SPATIAL_WHAT about A present once.
 //
-// Balance (as the entropy filtering of EmbodiedQA / CLEVR): answers are
-// counted per family (EXIST:<A>, COUNT:<A>, COUNT, SPATIAL_YESNO, SPATIAL_YESNO:<A>,
-// SPATIAL_WHAT); a candidate is rejected when, once added, its answer would
-// hold more than `max_share_yesno` (yes/no families) or `max_share_open`
-// (COUNT:<A> does not count; COUNT and SPATIAL_WHAT families) of its family,
-// once the family has `min_family_count` questions. Survivors are drawn with
-// weight 1 / (1 + n(family, answer))^2, so rare answers are preferred. When all
-// candidates of a type are rejected the type is skipped for this question
-// (falling back to the least unbalanced candidate if every type is).
+// Balance (as the entropy filtering of EmbodiedQA / CLEVR): answers are counted per family
+// (BalanceState::Keys): EXIST and EXIST:<A>; COUNT and COUNT:<A>; SPATIAL_YESNO, SPATIAL_YESNO:<A>
+// and SPATIAL_YESNO|ref:<seen|hidden> (the answer given the reference's frame-0 visibility);
+// SPATIAL_WHAT and SPATIAL_WHAT|ref:<seen|hidden> counting "nothing" against "something". A
+// candidate is rejected when, once added, its answer would hold more than `max_share_yesno`
+// (yes/no families and the nothing/something ones) or `max_share_open` (COUNT and SPATIAL_WHAT;
+// COUNT:<A> is counted but not capped) of its family, once the family has `min_family_count`
+// questions, and it is the family's strictly leading answer (so ties never block a family).
+// Survivors are drawn with weight 1 / (1 + n(family, answer))^2, so rare answers are preferred.
+// When all candidates of a type are rejected the type is skipped for this question (falling back to
+// the least unbalanced candidate if every type is). The state passed in is that of every earlier
+// scene of the split (dataset_generator.h), so a split of any size is balanced from its first
+// scenes on.
 //
-// Hidden objects: an EXIST question whose answer is "yes" but whose every instance is
-// hidden in the first frame (visible fraction below `seen_threshold`) is the one that
-// needs a push. Drawn by weight alone such questions are rare (a scene has few fully
-// hidden categories), so when an EXIST "yes" is drawn and the pool holds hidden ones, it is
-// replaced with probability `hidden_exist_share` by one of those (drawn by weight). Answer
-// balance is unchanged: a yes is only ever replaced by another (non-rejected) yes.
+// Hard negatives: a SPATIAL_YESNO "no" is one of four kinds (SpatialNegativeKind): A absent,
+// A apart from B (present, under nothing of B's and not on it), A on top of B, A under another
+// object. When a "no" is drawn, with probability `hard_negative_share` (0.75) it is replaced by a
+// drawn "no" whose A is present (kind drawn uniformly among the kinds the scene offers, then the
+// question by weight), so at least about 3 in 4 negatives are not answered by "A is absent".
 //
 // Types rotate over EXIST, COUNT, SPATIAL_YESNO, SPATIAL_WHAT from a random
 // offset, so each scene gets a spread of types. No program is asked twice in
@@ -43,11 +46,16 @@ struct GeneratorOptions {
   double max_share_open = 0.40;
   int min_family_count = 6;
   double hidden_exist_share = 0.5;
+  double hard_negative_share = 0.75;
   double seen_threshold = 0.5;  // questions::kDefaultSeenThreshold (answerability.h)
 };
 
 // True when `a` is present in the scene and no instance shows at least `seen_threshold`.
 bool AllInstancesHidden(const sim::FrameTruth& truth, const std::string& a, double seen_threshold);
+
+// "absent", "apart", "on_top", "under_other" for a SPATIAL_YESNO whose answer is "no" on
+// `truth`; "" for anything else.
+std::string SpatialNegativeKind(const Program& p, const sim::FrameTruth& truth);
 
 // Answer counts per family, the state of the balancer.
 class BalanceState {
@@ -57,8 +65,10 @@ class BalanceState {
   int Total(const std::string& family) const;
   const std::map<std::string, std::map<std::string, int>>& counts() const { return counts_; }
 
-  // Families a question belongs to.
-  static std::vector<std::string> Families(const Program& p);
+  // (family, answer key) pairs a question counts in.
+  static std::vector<std::pair<std::string, std::string>> Keys(const Question& q);
+  // Whether a family is capped at max_share_yesno (two answers) rather than max_share_open.
+  static bool IsBinaryFamily(const std::string& family);
 
  private:
   std::map<std::string, std::map<std::string, int>> counts_;
@@ -66,9 +76,10 @@ class BalanceState {
 };
 
 // All well-posed programs on the scene with their answers (text and template
-// filled with phrasing 0). Sorted deterministically.
+// filled with phrasing 0) and reference_at_frame0. Sorted deterministically.
 std::vector<Question> CandidateQuestions(const sim::FrameTruth& truth,
-                                         const QuestionTemplates& templates);
+                                         const QuestionTemplates& templates,
+                                         double seen_threshold = 0.5);
 
 // Up to `count` questions for the scene (fewer only if the scene has fewer
 // candidates). `balance` is the state from previously generated scenes.

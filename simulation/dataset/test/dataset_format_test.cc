@@ -46,7 +46,11 @@ TEST(DatasetFormatTest, TruthAndQuestionRoundTrip) {
                         "spatial_yesno",
                         1,
                         "Is there a pen below the book?",
-                        "yes"};
+                        "yes",
+                        "hidden"};
+  EXPECT_EQ(QuestionFromJson(ToJson(q)), q);
+  q.reference_at_frame0.clear();  // version 1: no field, read as ""
+  EXPECT_FALSE(ToJson(q).contains("reference_at_frame0"));
   EXPECT_EQ(QuestionFromJson(ToJson(q)), q);
 }
 

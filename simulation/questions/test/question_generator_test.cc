@@ -70,14 +70,23 @@ TEST(QuestionGeneratorTest, BalancedAnswers) {
       if (q.program.type == QuestionType::kCount) ++counts[q.answer];
     }
   }
-  for (const auto& [type, n] : types)
-    EXPECT_GT(n, 100) << type;  // of 1600; skewed scenes make EXIST rare
+  // Of 1600; skewed scenes make EXIST rare. SPATIAL_WHAT is balanced "nothing" against
+  // "something" given the reference's visibility, and these random scenes rarely have one
+  // category under a unique reference: few SPATIAL_WHAT questions survive, but some do.
+  for (const auto& [type, n] : types) EXPECT_GT(n, type == "SPATIAL_WHAT" ? 5 : 100) << type;
   for (const auto& [cat, answers] : exist) {
     const int yes = answers.count("yes") ? answers.at("yes") : 0;
     const int no = answers.count("no") ? answers.at("no") : 0;
     if (yes + no < 20) continue;
     EXPECT_NEAR(static_cast<double>(yes) / (yes + no), 0.5, 0.12) << cat;
   }
+  // EXIST as a whole, not only per category (hard scenes hold most categories: yes dominated).
+  int yes_all = 0, no_all = 0;
+  for (const auto& [cat, answers] : exist) {
+    yes_all += answers.count("yes") ? answers.at("yes") : 0;
+    no_all += answers.count("no") ? answers.at("no") : 0;
+  }
+  EXPECT_NEAR(static_cast<double>(yes_all) / (yes_all + no_all), 0.5, 0.06);
   int total = 0, top = 0;
   for (const auto& [a, n] : counts) total += n, top = std::max(top, n);
   EXPECT_LE(static_cast<double>(top) / total, 0.45);
@@ -124,6 +133,71 @@ TEST(QuestionGeneratorTest, HiddenObjectsAreAskedAbout) {
   // By weight alone about 1 in 6; with the preference about 0.3 (the per-category yes cap
   // limits it: the hidden categories are present in most of these scenes).
   EXPECT_GE(static_cast<double>(hidden_yes) / yes, 0.25);
+}
+
+TEST(QuestionGeneratorTest, NegativeKinds) {
+  sim::FrameTruth t;
+  for (const char* c : {"pen", "book", "key", "clock", "cup"}) {
+    sim::ObjectTruth o;
+    o.id = static_cast<int>(t.objects.size()) + 1;
+    o.category = c;
+    o.alone_pixels = 100;
+    o.visible_fraction = 1.0;
+    t.objects.push_back(o);
+  }
+  // book(2) on pen(1); key(3) under clock(4); cup(5) apart.
+  t.relations = {{2, 1, sim::Relation::kAbove},
+                 {1, 2, sim::Relation::kBelow},
+                 {4, 3, sim::Relation::kAbove},
+                 {3, 4, sim::Relation::kBelow}};
+  auto kind = [&](const char* a, const char* b) {
+    return SpatialNegativeKind({QuestionType::kSpatialYesNo, a, b}, t);
+  };
+  EXPECT_EQ(kind("pen", "book"), "");  // yes
+  EXPECT_EQ(kind("book", "pen"), "on_top");
+  EXPECT_EQ(kind("key", "pen"), "under_other");
+  EXPECT_EQ(kind("cup", "pen"), "apart");
+  EXPECT_EQ(kind("mouse", "pen"), "absent");
+}
+
+// Random scenes: most SPATIAL_YESNO negatives have A present, and neither spatial answer is
+// predicted by whether the reference shows in frame 0.
+TEST(QuestionGeneratorTest, HardNegativesAndVisibilityBalance) {
+  const QuestionTemplates templates = LoadDeployed();
+  const std::vector<std::string> cats = templates.Categories();
+  Rng rng(5);
+  BalanceState balance;
+  int negatives = 0, hard = 0;
+  std::map<std::string, std::map<std::string, int>> yesno, what;  // visibility -> answer -> n
+  for (int scene = 0; scene < 500; ++scene) {
+    Rng scene_rng = rng.Fork(static_cast<uint64_t>(scene));
+    const sim::FrameTruth t = RandomScene(cats, scene_rng);
+    for (const Question& q : GenerateQuestions(t, templates, balance, 4, scene_rng)) {
+      balance.Add(q);
+      if (q.program.type == QuestionType::kSpatialYesNo) {
+        ASSERT_FALSE(q.reference_at_frame0.empty());
+        ++yesno[q.reference_at_frame0][q.answer];
+        if (q.answer == "no") {
+          ++negatives;
+          hard += SpatialNegativeKind(q.program, t) != "absent";
+        }
+      }
+      if (q.program.type == QuestionType::kSpatialWhat) {
+        ++what[q.reference_at_frame0][q.answer == "nothing" ? "nothing" : "something"];
+      }
+    }
+  }
+  ASSERT_GT(negatives, 50);
+  // hard_negative_share 0.75 where the scene offers a hard negative; these scenes do not always.
+  EXPECT_GE(static_cast<double>(hard) / negatives, 0.5);
+  for (auto* groups : {&yesno, &what}) {
+    for (const auto& [vis, answers] : *groups) {
+      int n = 0, top = 0;
+      for (const auto& [a, c] : answers) n += c, top = std::max(top, c);
+      if (n < 30) continue;
+      EXPECT_LE(static_cast<double>(top) / n, 0.6) << vis;
+    }
+  }
 }
 
 TEST(QuestionGeneratorTest, Deterministic) {
