@@ -162,6 +162,8 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
       const float za = depth.width > 0 ? depth.At(u, v) : std::nanf("");
       bool occluded = false;
       others.clear();
+      int cached_b = -1;  // the steps of (a, cached_b): neighbours mostly share one label
+      std::vector<float>* cached_steps = nullptr;
       for (int dv = -radius; dv <= radius; ++dv) {
         const int vv = v + dv;
         if (vv < 0 || vv >= h) continue;
@@ -175,8 +177,11 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
           const bool finite = std::isfinite(za) && std::isfinite(zb);
           if (finite && zb < za - occluding_step_m) occluded = true;
           if (b < a) continue;
-          std::vector<float>& steps = c.steps[{a, b}];
-          if (finite) steps.push_back(zb - za);
+          if (b != cached_b) {
+            cached_steps = &c.steps[{a, b}];
+            cached_b = b;
+          }
+          if (finite) cached_steps->push_back(zb - za);
         }
       }
       for (int b : others) ++c.touching_px[{a, b}];

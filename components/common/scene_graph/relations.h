@@ -42,8 +42,8 @@
 //
 // Measured against the truth's 3-D relations (`mqa eval graph`, README):
 // the truth calls A above B wherever A's solid lies over B's on >= 1 cm^2 of
-// columns, touching or not, so ~16 % of its hard above/below pairs with both
-// objects detected have masks that do not touch: out of this rule's reach.
+// columns, touching or not, so 17 % of its hard above/below pairs with both
+// objects detected (easy: 5 %) have masks that do not touch: out of this rule's reach.
 //
 // Edges use the detections' ids; above/below are listed both ways (a above b
 // and b below a), nearby once with src < dst; all carry the frame's step and
