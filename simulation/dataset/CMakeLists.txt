@@ -13,7 +13,7 @@ mqa_cc_library(NAME mqa_dataset_format SRCS dataset_format.cc HDRS dataset_forma
 mqa_cc_library(NAME mqa_dataset_generator SRCS dataset_generator.cc HDRS dataset_generator.h
   DEPS mqa_dataset_format mqa_question_generator mqa_oracle PRIVATE_DEPS mqa_make_episode_world)
 mqa_cc_library(NAME mqa_dataset_stats SRCS dataset_stats.cc HDRS dataset_stats.h
-  DEPS mqa_dataset_format mqa_oracle_footprint)
+  DEPS mqa_dataset_format mqa_oracle_footprint mqa_question_generator)
 mqa_cc_library(NAME mqa_dataset_command SRCS dataset_command.cc HDRS dataset_command.h
   DEPS mqa_dataset_generator mqa_dataset_stats mqa_question_templates
   PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path)

@@ -11,6 +11,7 @@
 #include "simulation/dataset/dataset_format.h"
 #include "simulation/oracle/footprint.h"
 #include "simulation/questions/answerability.h"
+#include "simulation/questions/question_generator.h"
 
 namespace mqa::dataset {
 using nlohmann::json;
@@ -131,6 +132,7 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
       std::map<std::string, std::map<std::string, int>> majority, by_visibility;
     };
     std::map<std::string, PerType> per;
+    std::map<std::string, int> negative_kinds;  // SPATIAL_YESNO "no": absent, apart, ...
     const double threshold = l.manifest.config.seen_threshold;
     for (const json& e : l.episodes) {
       const questions::Question q = QuestionFromJson(e.at("question"));
@@ -151,6 +153,8 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
       pt.answerable += questions::IsAnswerable(q.program, t0, seen);
       pt.answerable_v1 += questions::IsAnswerableSeenOnly(q.program, t0, seen);
       ++pt.majority[type][q.answer];
+      const std::string kind = questions::SpatialNegativeKind(q.program, t0);
+      if (!kind.empty()) ++negative_kinds[kind];
       ++pt.by_visibility[ReferenceVisibility(q.program, t0, threshold)][q.answer];
     }
     json strict = json::object(), blind = json::object();
@@ -193,6 +197,7 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
     s["format_version"] = l.manifest.version;
     s["answerability"] = strict;
     s["blind_frame0"] = blind;
+    s["spatial_yesno_negative_kinds"] = negative_kinds;
   }
   s["question_types"] = types;
   s["answers"] = answers;
@@ -301,6 +306,9 @@ std::string FormatStats(const json& s) {
       if (v.contains("by_reference_visibility")) out << " " << v["by_reference_visibility"].dump();
       out << "\n";
     }
+  }
+  if (s.contains("spatial_yesno_negative_kinds")) {
+    out << "SPATIAL_YESNO negatives by kind: " << s["spatial_yesno_negative_kinds"].dump() << "\n";
   }
   if (s.contains("blind_baseline")) out << "blind baseline: " << s["blind_baseline"].dump() << "\n";
   return out.str();

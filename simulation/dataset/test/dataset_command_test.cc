@@ -123,6 +123,7 @@ TEST(DatasetCommandTest, StatsShowAndBlindBaseline) {
   EXPECT_EQ(s.at("format_version").get<int>(), 2);
   EXPECT_TRUE(s.at("answerability").contains("all"));
   EXPECT_TRUE(s.at("blind_frame0").contains("all"));
+  EXPECT_TRUE(s.contains("spatial_yesno_negative_kinds"));
   // Train and test scenes never share a seed.
   const auto s0 = ReadJsonFile(train + "/scenes/s000000.json"),
              t0 = ReadJsonFile(test + "/scenes/s000000.json");
