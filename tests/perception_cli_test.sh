@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The learned perception's command lines as a user meets them, on a tiny toy-test
 # dataset (seconds): train a tiny model, evaluate it (JSON and pictures), run it on
-# one image pair, bench it; and the errors: no data, a missing model, a corrupt
+# one image pair, tune its grouping, bench it; and the errors: no data, a missing model, a corrupt
 # model, a depth image of the wrong kind.
 set -uo pipefail
 mqa=${MQA_BIN_DIR:?}/mqa
@@ -50,6 +50,9 @@ expect perceive 0 "detections:" -- "$mqa" perceive --rgb "$frame_dir/rgb_0.png" 
   --depth "$frame_dir/depth_0.png" --model "$work/tiny.pt" --out "$work/perceive"
 check perceive-json grep -q '"mask_runs"' "$work/perceive/detections.json"
 check perceive-overlay test -s "$work/perceive/overlay.png"
+expect tune 0 "best grouping written to $work/tuned.pt" -- "$mqa" tune perception \
+  --data "$work/data" --model "$work/tiny.pt" --out "$work/tuned.pt"
+check tuned-written test -s "$work/tuned.pt"
 expect bench 0 "threads 2: network" -- "$mqa" bench perception --model "$work/tiny.pt" --quick
 
 expect train-no-data 2 "--data is required" -- "$mqa" train perception --seed 1 --out "$work/x.pt"

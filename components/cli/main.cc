@@ -24,9 +24,9 @@
 #include "components/cli/bench_planner_command.h"
 #include "components/cli/episode_command.h"
 #include "components/cli/eval_command.h"
-#include "components/cli/perception_commands.h"
 #include "components/cli/graph_command.h"
 #include "components/cli/parse_command.h"
+#include "components/cli/perception_commands.h"
 #include "components/cli/topic_command.h"
 #include "components/cli/train_planner_command.h"
 #include "components/cli/watch_command.h"
@@ -70,6 +70,7 @@ void Usage() {
       "  eval perception --data DIR --model MODEL   the segmenter against the truth\n"
       "  perceive --rgb FILE --depth FILE --out DIR   detections of one image pair\n"
       "  bench perception [--model MODEL]  segmenter speed (1 and 2 threads)\n"
+      "  tune perception --data VAL --model MODEL   the grouping, on validation frames\n"
       "  train planner --data DIR --encoder E --seed S --out MODEL   train the planner\n"
       "  eval planner --data DIR --model MODEL | --ablation ...   Table III errors\n"
       "  bench planner [--model MODEL]     learned planning step time (1 and 2 threads)\n"
@@ -96,8 +97,13 @@ int Dispatch(const std::vector<std::string>& args) {
   if (cmd == "train" && sub == "perception") {
     return mqa::cli::RunTrainPerceptionCommand(rest_after(2));
   }
-  if (cmd == "eval" && sub == "perception") return mqa::cli::RunEvalPerceptionCommand(rest_after(2));
+  if (cmd == "eval" && sub == "perception") {
+    return mqa::cli::RunEvalPerceptionCommand(rest_after(2));
+  }
   if (cmd == "perceive") return mqa::cli::RunPerceiveCommand(rest);
+  if (cmd == "tune" && sub == "perception") {
+    return mqa::cli::RunTunePerceptionCommand(rest_after(2));
+  }
   if (cmd == "bench" && sub == "perception") {
     return mqa::cli::RunBenchPerceptionCommand(rest_after(2));
   }

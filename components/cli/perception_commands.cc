@@ -404,4 +404,38 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
   }
 }
 
+int RunTunePerceptionCommand(const std::vector<std::string>& args) {
+  CLI::App app{"tune the learned detector's grouping on validation frames", "mqa tune perception"};
+  std::vector<std::string> data;
+  std::string model, out;
+  int threads = 1, limit = 0;
+  app.add_option("--data", data, "validation dataset directories (never the test split)")
+      ->required();
+  app.add_option("--model", model, "model file")->required();
+  app.add_option("--out", out, "write the model with the best grouping here (default: --model)");
+  app.add_option("--threads", threads, "torch threads")->check(CLI::Range(1, 64));
+  app.add_option("--limit", limit, "at most this many frames (0: all)")
+      ->check(CLI::Range(0, 10000000));
+  bool done = false;
+  const int rc = Parse(app, args, done);
+  if (done) return rc;
+  if (out.empty()) out = model;
+  try {
+    const std::vector<eval::GroupingScore> scores =
+        eval::TuneGrouping(SplitDirs(data), model, threads, limit);
+    std::printf("centre_threshold nms_radius min_area  recall_seen precision_seen\n");
+    for (size_t k = 0; k < std::min<size_t>(scores.size(), 10); ++k) {
+      const eval::GroupingScore& g = scores[k];
+      std::printf("%16.2f %10d %8d  %11.3f %14.3f\n", g.grouping.centre_threshold,
+                  g.grouping.nms_radius, g.grouping.min_area_px, g.recall_seen, g.precision_seen);
+    }
+    perception::WriteSegmenterGrouping(model, scores.front().grouping, out);
+    std::printf("best grouping written to %s\n", out.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "mqa tune perception: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace mqa::cli

@@ -184,6 +184,62 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
   return r;
 }
 
+std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
+                                        const std::string& model, int threads, int limit) {
+  perception::SetModelThreads(threads);
+  perception::LearnedDetector detector(model);
+  perception::FrameDatasetOptions fo;
+  fo.max_frames = limit;
+  const std::vector<perception::LabelledFrame> frames =
+      perception::LoadLabelledFrames(val_dirs, fo);
+  if (frames.empty()) throw std::invalid_argument("--data: no frames to tune on");
+  // The network once per frame.
+  std::vector<perception::SegmenterMaps> maps;
+  for (const perception::LabelledFrame& f : frames) {
+    detector.Detect(ToFrame(f));
+    maps.push_back(detector.last_maps());
+  }
+  std::vector<GroupingScore> scores;
+  for (float threshold : {0.1f, 0.15f, 0.2f, 0.3f, 0.4f}) {
+    for (int radius : {2, 3, 4}) {
+      for (int min_area : {10, 25, 50, 80}) {
+        GroupingScore g;
+        g.grouping.centre_threshold = threshold;
+        g.grouping.nms_radius = radius;
+        g.grouping.min_area_px = min_area;
+        int seen = 0, seen_matched = 0, detections = 0, low_vis = 0;
+        for (size_t k = 0; k < frames.size(); ++k) {
+          const perception::LabelledFrame& f = frames[k];
+          const std::vector<perception::GroupedInstance> inst =
+              perception::GroupInstances(maps[k], g.grouping);
+          std::vector<const graph::Mask*> masks;
+          for (const auto& i : inst) masks.push_back(&i.mask);
+          std::vector<int> truth_ids;
+          for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
+          const perception::InstanceMatch m = perception::MatchInstances(
+              masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
+          for (size_t t = 0; t < truth_ids.size(); ++t) {
+            if (m.truth_area[t] == 0 || f.objects[t].visible_fraction < kSeen) continue;
+            ++seen;
+            seen_matched += m.detection_of_truth[t] >= 0;
+          }
+          detections += static_cast<int>(masks.size());
+          for (int t : m.truth_of_detection) {
+            low_vis += t >= 0 && f.objects[t].visible_fraction < kSeen;
+          }
+        }
+        g.recall_seen = Ratio(seen_matched, seen);
+        g.precision_seen = Ratio(seen_matched, detections - low_vis);
+        scores.push_back(g);
+      }
+    }
+  }
+  std::stable_sort(
+      scores.begin(), scores.end(),
+      [](const GroupingScore& a, const GroupingScore& b) { return a.score() > b.score(); });
+  return scores;
+}
+
 std::string FormatPerceptionReport(const PerceptionEvalReport& r) {
   std::ostringstream s;
   char buf[1024];

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "components/perception/core/instance_grouping.h"
+
 namespace mqa::eval {
 
 struct PerceptionEvalOptions {
@@ -57,6 +59,18 @@ struct PerceptionEvalReport {
 // model that cannot be loaded (naming the file).
 PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
                                         const PerceptionEvalOptions& options);
+
+// Tuning of the grouping on validation frames (never the test split): the
+// network runs once per frame, then every combination of centre threshold,
+// NMS radius and minimum area is scored by recall_seen + precision_seen (as
+// above). Returns the candidates, best first.
+struct GroupingScore {
+  perception::GroupingOptions grouping;
+  double recall_seen = 0, precision_seen = 0;
+  double score() const { return recall_seen + precision_seen; }
+};
+std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
+                                        const std::string& model, int threads, int limit);
 
 std::string FormatPerceptionReport(const PerceptionEvalReport& r);
 std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& reports);

@@ -7,9 +7,10 @@
 
 namespace mqa::perception {
 
-LearnedDetector::LearnedDetector(const std::string& model_path, GroupingOptions grouping,
-                                 sim::CameraModel camera)
-    : segmenter_(Segmenter::Load(model_path)), grouping_(grouping), camera_(std::move(camera)) {}
+LearnedDetector::LearnedDetector(const std::string& model_path, sim::CameraModel camera)
+    : segmenter_(Segmenter::Load(model_path)),
+      grouping_(segmenter_->info().grouping),
+      camera_(std::move(camera)) {}
 
 ImageSize LearnedDetector::input_size() const {
   return {segmenter_->info().width, segmenter_->info().height};

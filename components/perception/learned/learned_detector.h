@@ -20,9 +20,13 @@ inline constexpr std::string_view kLearnedBackendName = "learned";
 
 class LearnedDetector final : public Detector {
  public:
-  // Throws std::runtime_error naming the model file when it cannot be loaded.
-  explicit LearnedDetector(const std::string& model_path, GroupingOptions grouping = {},
+  // Throws std::runtime_error naming the model file when it cannot be loaded. The
+  // grouping is the one stored in the model (SegmenterInfo::grouping).
+  explicit LearnedDetector(const std::string& model_path,
                            sim::CameraModel camera = sim::CameraModel::DefaultTopDown());
+  // Another grouping than the model's (for tuning it).
+  void set_grouping(const GroupingOptions& grouping) { grouping_ = grouping; }
+  const GroupingOptions& grouping() const { return grouping_; }
 
   std::string_view backend() const override { return kLearnedBackendName; }
   ImageSize input_size() const override;

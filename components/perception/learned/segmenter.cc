@@ -30,6 +30,9 @@ std::string MetaJson(const SegmenterInfo& info) {
   j["stride"] = info.stride;
   j["base_channels"] = info.base_channels;
   j["input"] = "rgb-height-v1";
+  j["grouping"] = {{"centre_threshold", info.grouping.centre_threshold},
+                   {"nms_radius", info.grouping.nms_radius},
+                   {"min_area_px", info.grouping.min_area_px}};
   return j.dump();
 }
 
@@ -87,6 +90,12 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     info.height = j.at("height").get<int>();
     info.stride = j.at("stride").get<int>();
     info.base_channels = j.at("base_channels").get<int>();
+    if (j.contains("grouping")) {
+      const json& g = j.at("grouping");
+      info.grouping.centre_threshold = g.at("centre_threshold").get<float>();
+      info.grouping.nms_radius = g.at("nms_radius").get<int>();
+      info.grouping.min_area_px = g.at("min_area_px").get<int>();
+    }
     if (info.categories.empty() || info.categories.size() > 250 || info.width <= 0 ||
         info.height <= 0 || info.base_channels <= 0 || info.stride != 2) {
       throw std::runtime_error("invalid segmenter metadata");
@@ -107,6 +116,14 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     if (what.rfind("cannot load model file", 0) == 0) throw;
     throw std::runtime_error("cannot load model file '" + path + "': " + what);
   }
+}
+
+void WriteSegmenterGrouping(const std::string& model_path, const GroupingOptions& grouping,
+                            const std::string& out_path) {
+  SegmenterInfo info;
+  net::SegmenterNet model = LoadSegmenterModel(model_path, &info);
+  info.grouping = grouping;
+  SaveSegmenterModel(model, info, out_path);
 }
 
 struct Segmenter::Impl {

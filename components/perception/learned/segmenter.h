@@ -6,7 +6,8 @@
 //
 // Model file: a torch serialize archive holding the network's parameters and
 // buffers and a "meta" string (JSON: format "mqa-segmenter", version, categories,
-// width, height, stride, base_channels, input encoding).
+// width, height, stride, base_channels, input encoding, and optionally the tuned
+// grouping: centre_threshold, nms_radius, min_area_px).
 
 #include <cstdint>
 #include <memory>
@@ -23,7 +24,14 @@ struct SegmenterInfo {
   int stride = 2;                       // head resolution = input / stride
   int base_channels = 16;
   int64_t parameters = 0;
+  // The grouping the model was tuned with (`mqa tune perception`; defaults otherwise).
+  GroupingOptions grouping;
 };
+
+// Writes `model_path` again with `grouping` in its metadata (weights unchanged) to
+// `out_path` (may be the same file). Throws std::runtime_error naming a file.
+void WriteSegmenterGrouping(const std::string& model_path, const GroupingOptions& grouping,
+                            const std::string& out_path);
 
 // Sets torch's intra-op thread count (and one inter-op thread). Call before the
 // first model runs; every binary running a model calls it explicitly.

@@ -213,6 +213,25 @@ TEST(Segmenter, MissingOrCorruptModelNamesTheFile) {
   }
 }
 
+TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 8);
+  PerceptionTrainOptions o = TinyOptions(TempPath("grouping.pt"));
+  o.epochs = 1;
+  std::ostringstream log;
+  TrainPerception(frames, o, log);
+  EXPECT_EQ(Segmenter::Load(o.out)->info().grouping.min_area_px, GroupingOptions{}.min_area_px);
+  GroupingOptions g;
+  g.centre_threshold = 0.3f;
+  g.nms_radius = 4;
+  g.min_area_px = 50;
+  WriteSegmenterGrouping(o.out, g, TempPath("grouping_tuned.pt"));
+  const SegmenterInfo info = Segmenter::Load(TempPath("grouping_tuned.pt"))->info();
+  EXPECT_FLOAT_EQ(info.grouping.centre_threshold, 0.3f);
+  EXPECT_EQ(info.grouping.nms_radius, 4);
+  EXPECT_EQ(info.grouping.min_area_px, 50);
+  EXPECT_EQ(LearnedDetector(TempPath("grouping_tuned.pt")).grouping().min_area_px, 50);
+}
+
 TEST(LearnedDetector, RefusesFramesOfAnotherSize) {
   const std::vector<LabelledFrame> frames = SyntheticFrames(4, 7);
   PerceptionTrainOptions o = TinyOptions(TempPath("size.pt"));
