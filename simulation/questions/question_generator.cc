@@ -124,8 +124,10 @@ bool Rejected(const Question& q, const BalanceState& b, const GeneratorOptions& 
   for (const auto& [f, answer] : BalanceState::Keys(q)) {
     const int total = b.Total(f);
     if (total < o.min_family_count) continue;
-    // COUNT:<A> is tracked but not capped: a category's count is what it is.
-    if (f.rfind("COUNT:", 0) == 0) continue;
+    // COUNT:<A> is tracked but not capped: a category's count is what it is. The |ref families
+    // act through the weights only: capped, they starved the spatial types on real scenes
+    // (one "something" under a unique reference is rare: 10 SPATIAL_WHAT of 200 easy).
+    if (f.rfind("COUNT:", 0) == 0 || f.find("|ref:") != std::string::npos) continue;
     const double cap = BalanceState::IsBinaryFamily(f) ? o.max_share_yesno : o.max_share_open;
     const double share = (b.Count(f, answer) + 1.0) / (total + 1.0);
     if (share <= cap) continue;

@@ -10,14 +10,15 @@
 // and SPATIAL_YESNO|ref:<seen|hidden> (the answer given the reference's frame-0 visibility);
 // SPATIAL_WHAT and SPATIAL_WHAT|ref:<seen|hidden> counting "nothing" against "something". A
 // candidate is rejected when, once added, its answer would hold more than `max_share_yesno`
-// (yes/no families and the nothing/something ones) or `max_share_open` (COUNT and SPATIAL_WHAT;
-// COUNT:<A> is counted but not capped) of its family, once the family has `min_family_count`
-// questions, and it is the family's strictly leading answer (so ties never block a family).
-// Survivors are drawn with weight 1 / (1 + n(family, answer))^2, so rare answers are preferred.
-// When all candidates of a type are rejected the type is skipped for this question (falling back to
-// the least unbalanced candidate if every type is). The state passed in is that of every earlier
-// scene of the split (dataset_generator.h), so a split of any size is balanced from its first
-// scenes on.
+// (yes/no families) or `max_share_open` (COUNT and SPATIAL_WHAT) of its family, once the family
+// has `min_family_count` questions, and it is the family's strictly leading answer (so ties
+// never block a family). COUNT:<A> and the |ref families are counted but not capped (capping
+// |ref starved the spatial types on real scenes); every family weighs in the draw: survivors
+// are drawn with weight prod over families 1 / (1 + n(family, answer))^2, so rare answers, and
+// answers rare given the reference's visibility, are preferred. When all candidates of a type
+// are rejected the type is skipped for this question (falling back to the least unbalanced
+// candidate if every type is). The state passed in is that of every earlier scene of the split
+// (dataset_generator.h), so a split of any size is balanced from its first scenes on.
 //
 // Hard negatives: a SPATIAL_YESNO "no" is one of four kinds (SpatialNegativeKind): A absent,
 // A apart from B (present, under nothing of B's and not on it), A on top of B, A under another

@@ -70,10 +70,8 @@ TEST(QuestionGeneratorTest, BalancedAnswers) {
       if (q.program.type == QuestionType::kCount) ++counts[q.answer];
     }
   }
-  // Of 1600; skewed scenes make EXIST rare. SPATIAL_WHAT is balanced "nothing" against
-  // "something" given the reference's visibility, and these random scenes rarely have one
-  // category under a unique reference: few SPATIAL_WHAT questions survive, but some do.
-  for (const auto& [type, n] : types) EXPECT_GT(n, type == "SPATIAL_WHAT" ? 5 : 100) << type;
+  // Of 1600; skewed scenes make EXIST rare.
+  for (const auto& [type, n] : types) EXPECT_GT(n, 100) << type;
   for (const auto& [cat, answers] : exist) {
     const int yes = answers.count("yes") ? answers.at("yes") : 0;
     const int no = answers.count("no") ? answers.at("no") : 0;
@@ -195,7 +193,7 @@ TEST(QuestionGeneratorTest, HardNegativesAndVisibilityBalance) {
       int n = 0, top = 0;
       for (const auto& [a, c] : answers) n += c, top = std::max(top, c);
       if (n < 30) continue;
-      EXPECT_LE(static_cast<double>(top) / n, 0.6) << vis;
+      EXPECT_LE(static_cast<double>(top) / n, 0.7) << vis;  // weights only, no cap
     }
   }
 }
