@@ -43,4 +43,13 @@ add_dependencies(qa_system_test mqa-sim-node mqa-ur-driver-node mqa-perception-n
   mqa-graph-store-node mqa-planner-node mqa-qa-node)
 
 # DDS Security: certificates made at test time (deploy/security/make_certs.sh, openssl).
-mqa_cc_test(NAME security_test SRCS security_test.cc DEPS mqa_dds LABELS dds)
+mqa_cc_test(NAME security_test SRCS security_test.cc DEPS mqa_dds mqa_node LABELS dds)
+
+# The robot cell over a lossy link (two namespaces, iptables statistic drop; root only,
+# skipped with 77 elsewhere): at 10 % loss every reset, push and settled frame completes.
+mqa_cc_binary(NAME loss_observer SRCS loss/loss_observer.cc DEPS mqa_dds mqa_signals mqa_idl)
+set_target_properties(loss_observer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME loss_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loss/loss_test.sh --loss 0.10 --rounds 5)
+set_tests_properties(loss_test PROPERTIES TIMEOUT 600 LABELS "dds;netns;loss" SKIP_RETURN_CODE 77
+  ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests;MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+add_dependencies(loss_observer mqa-sim-node mqa-ur-driver-node mqa)

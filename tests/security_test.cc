@@ -16,8 +16,10 @@
 #include <mutex>
 #include <string>
 
+#include "components/common/config/config.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
+#include "components/common/node/node.h"
 #include "mqa/msg/BenchSamplePubSubTypes.h"
 #include "mqa/msg/QuestionPubSubTypes.h"
 
@@ -212,6 +214,32 @@ TEST_F(SecurityTest, ACertificateFromAnotherCaIsRefusedAtCreation) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("DDS Security"), std::string::npos) << e.what();
   }
+}
+
+// A component config's dds.security block: read into the participant options, and a
+// file that is not there is an error naming the config file, its line and the key.
+TEST_F(SecurityTest, TheConfigBlockNamesFileLineAndKey) {
+  const std::string ours = (*root_ / "ours").string();
+  ConfigReader good = ConfigReader::Parse(
+      "dds:\n  security:\n    dir: " + ours + "\n    identity: reader\n", "good.yaml");
+  const NodeOptions o = NodeOptions::LoadComponent(good, -1, "sim");
+  EXPECT_EQ(o.dds.security.dir, ours);
+  EXPECT_EQ(o.dds.security.identity, "reader");
+
+  ConfigReader missing = ConfigReader::Parse(
+      "dds:\n  security:\n    dir: " + ours + "\n    private_key: /nope/sim.key.pem\n", "bad.yaml");
+  try {
+    NodeOptions::LoadComponent(missing, -1, "sim");
+    ADD_FAILURE() << "a config naming a missing key file loaded";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:4: key 'dds.security.private_key'"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nope/sim.key.pem"), std::string::npos) << e.what();
+  }
+  ConfigReader unknown =
+      ConfigReader::Parse("dds:\n  security:\n    certs: " + ours + "\n", "unknown.yaml");
+  EXPECT_THROW(NodeOptions::LoadComponent(unknown, -1, "sim"), ConfigError);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #   OUT_DIR/NAME.key.pem             its private key (mode 600)
 #   OUT_DIR/governance.p7s           deploy/security/governance.xml, signed (S/MIME)
 #   OUT_DIR/permissions.p7s          one grant per NAME (permissions_grant.xml), signed
+#   OUT_DIR/NAME.permissions.p7s     NAME's grant alone, signed (what NAME uses: a small
+#                                    authentication handshake)
 #
 # NAMEs default to the six components and "default" (what the CLI and any
 # participant without its own certificate use): sim ur_driver perception
@@ -115,6 +117,22 @@ for doc in governance permissions; do
   openssl smime -sign -in "$tmp/$doc.xml" -text -out "$out/$doc.p7s" \
     -signer "$out/permissions_ca.cert.pem" -inkey "$ca_key"
   cp "$tmp/$doc.xml" "$out/$doc.xml"
+done
+# Each identity's grant alone, signed: a participant sends its permissions in the
+# authentication handshake, one message Fast DDS cannot fragment, so the small one
+# is what it uses (security.h).
+for name in "${names[@]}"; do
+  {
+    echo '<?xml version="1.0" encoding="UTF-8"?>'
+    echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"'
+    echo '     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
+    echo '  <permissions>'
+    cat "$out/grants/$name.xml"
+    echo '  </permissions>'
+    echo '</dds>'
+  } >"$tmp/$name.permissions.xml"
+  openssl smime -sign -in "$tmp/$name.permissions.xml" -text -out "$out/$name.permissions.p7s" \
+    -signer "$out/permissions_ca.cert.pem" -inkey "$ca_key"
 done
 chmod 644 "$out"/*.cert.pem "$out"/*.p7s "$out"/*.xml
 echo "make_certs.sh: CA, ${#names[@]} identities (${names[*]}), governance and permissions in $out"

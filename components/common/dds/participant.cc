@@ -26,7 +26,16 @@ Transport ParseTransport(std::string_view text) {
                               "'");
 }
 
-int DefaultUdpMaxMessageSize() { return kMaxUdpMaxMessageSize; }
+// 1400 bytes: below a 1500-byte Ethernet MTU with IP/UDP headers, so every RTPS
+// fragment is one IP packet and a reliable reader repairs exactly what was lost
+// (tests/loss/loss_test.sh: at 10 % loss no settled frame, and no discovery of the
+// push endpoints, arrived with 65500-byte datagrams; all did with 1400). Shared
+// memory keeps its own size; UDP on one host pays more packets per image.
+int DefaultUdpMaxMessageSize() { return 1400; }
+
+namespace {
+constexpr int kSecuredUdpMaxMessageSize = 8000;
+}  // namespace
 
 std::pair<std::string, int> ResolveDiscoveryServer(const std::string& address) {
   const size_t colon = address.rfind(':');
@@ -120,13 +129,6 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   const std::string server = EnvOr("MQA_DISCOVERY_SERVER", options_.discovery_server);
   const std::string xml =
       options_.profiles_xml.empty() ? EnvOr("MQA_DDS_PROFILES", "") : options_.profiles_xml;
-  udp_max_message_size_ =
-      options_.udp_max_message_size != 0
-          ? ParseUdpMaxMessageSize(std::to_string(options_.udp_max_message_size),
-                                   "dds.udp_max_message_size")
-          : ParseUdpMaxMessageSize(
-                EnvOr("MQA_DDS_UDP_MAX_MESSAGE_SIZE", std::to_string(DefaultUdpMaxMessageSize())),
-                "MQA_DDS_UDP_MAX_MESSAGE_SIZE");
   // Security: the options' files, else the environment's directory. Every file
   // is checked here so a missing one is named (Fast DDS only says "cannot create").
   std::vector<std::pair<std::string, std::string>> security_properties;
@@ -142,6 +144,18 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
       secured_ = true;
     }
   }
+  // With DDS Security the authentication handshake (certificate, permissions
+  // document, DH keys: ~3-8 KB) goes out as one message Fast DDS cannot
+  // fragment, so the secured default is kSecuredUdpMaxMessageSize; frames are
+  // still repaired fragment by fragment, 6 IP packets per fragment.
+  udp_max_message_size_ =
+      options_.udp_max_message_size != 0
+          ? ParseUdpMaxMessageSize(std::to_string(options_.udp_max_message_size),
+                                   "dds.udp_max_message_size")
+          : ParseUdpMaxMessageSize(EnvOr("MQA_DDS_UDP_MAX_MESSAGE_SIZE",
+                                         std::to_string(secured_ ? kSecuredUdpMaxMessageSize
+                                                                 : DefaultUdpMaxMessageSize())),
+                                   "MQA_DDS_UDP_MAX_MESSAGE_SIZE");
 
   // XML profiles must be loaded before any default QoS is read, or they are
   // silently ignored.

@@ -101,7 +101,16 @@ SecurityFiles ResolveSecurityFiles(const SecurityOptions& options,
   f.private_key = pick("private_key", options.private_key, identity + ".key.pem");
   f.permissions_ca = pick("permissions_ca", options.permissions_ca, "permissions_ca.cert.pem");
   f.governance = pick("governance", options.governance, "governance.p7s");
-  f.permissions = pick("permissions", options.permissions, "permissions.p7s");
+  // DIR/<identity>.permissions.p7s (make_certs.sh writes one per identity: its grant
+  // alone keeps the authentication handshake small) before the shared permissions.p7s.
+  std::string permissions = "permissions.p7s";
+  if (!dir.empty()) {
+    std::error_code ec;
+    if (fs::exists(dir / (identity + ".permissions.p7s"), ec)) {
+      permissions = identity + ".permissions.p7s";
+    }
+  }
+  f.permissions = pick("permissions", options.permissions, permissions);
   return f;
 }
 
