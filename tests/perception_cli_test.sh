@@ -44,7 +44,7 @@ expect eval 0 "category accuracy" -- "$mqa" eval perception --data "$work/data" 
   --model "$work/tiny.pt" --json "$work/eval.json" --out "$work/eval" --overlays 2 --quiet
 check eval-json grep -q '"recall_seen"' "$work/eval.json"
 check eval-confusion test -s "$work/eval/confusion_easy.png"
-check eval-overlay compgen -G "$work/eval/overlay_000_*.png"
+check eval-overlay compgen -G "$work/eval/overlay_easy_000_*.png"
 frame_dir=$(ls -d "$work"/data/episodes/*/ | head -1)
 expect perceive 0 "detections:" -- "$mqa" perceive --rgb "$frame_dir/rgb_0.png" \
   --depth "$frame_dir/depth_0.png" --model "$work/tiny.pt" --out "$work/perceive"

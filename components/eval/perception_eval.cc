@@ -160,8 +160,8 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
     }
     if (!o.out_dir.empty() && static_cast<int>(fi) < o.overlays) {
       char name[128];
-      std::snprintf(name, sizeof(name), "/overlay_%03zu_%s_step%d.png", fi, f.episode_id.c_str(),
-                    f.step);
+      std::snprintf(name, sizeof(name), "/overlay_%s_%03zu_%s_step%d.png", r.difficulty.c_str(), fi,
+                    f.episode_id.c_str(), f.step);
       cv::imwrite(o.out_dir + name, perception::DrawDetections(f.rgb, d.detections));
     }
     if (o.progress && (fi + 1) % 50 == 0) {
