@@ -5,23 +5,7 @@ set -uo pipefail
 mqa=${MQA_BIN_DIR:?}/mqa
 peer=${MQA_TEST_BIN_DIR:?}/dds_peer
 export MQA_DOMAIN_ID=77
-passed=0 failed=0
-
-# expect NAME CODE PATTERN -- COMMAND...: exit code CODE and PATTERN in its output.
-expect() {
-  local name=$1 code=$2 pattern=$3
-  shift 4
-  local out rc
-  out=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" -eq "$code" ] && grep -q -- "$pattern" <<<"$out"; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAIL $name: exit $rc (want $code), output:"
-    echo "$out" | head -20
-  fi
-}
+source "$(dirname "$0")/expect.sh"
 
 expect empty-question 2 "the question is empty" -- "$mqa" ask ""
 expect blank-question 2 "the question is empty" -- "$mqa" ask "   "

@@ -7,29 +7,7 @@ set -uo pipefail
 mqa=${MQA_BIN_DIR:?}/mqa
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-
-# expect NAME CODE PATTERN -- COMMAND...: exit code CODE and PATTERN in its output.
-expect() {
-  local name=$1 code=$2 pattern=$3
-  shift 4
-  local out rc
-  out=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" -eq "$code" ] && grep -q -- "$pattern" <<<"$out"; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAIL $name: exit $rc (want $code), output:"
-    echo "$out" | tail -20
-  fi
-}
-# check NAME CONDITION...: the condition holds.
-check() {
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL $name"; fi
-}
+source "$(dirname "$0")/expect.sh"
 
 expect dataset 0 "episodes in" -- "$mqa" dataset generate --backend toy-test --split train \
   --difficulty easy --scenes 3 --questions-per-scene 1 --seed 5 --out "$work/data" --no-progress
