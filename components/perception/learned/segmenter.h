@@ -46,7 +46,8 @@ class Segmenter {
 
   const SegmenterInfo& info() const;
   // rgb: width * height * 3 bytes; depth: width * height metres (NaN / <= 0: none).
-  // Fills every map of `maps` (resized as needed, so repeated calls do not allocate).
+  // Fills every map of `maps` (resized only when the size changes; the network's own
+  // tensors are allocated per call by torch).
   void Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps);
 
  private:
