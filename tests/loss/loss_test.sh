@@ -35,6 +35,8 @@ skip() { echo "loss_test: SKIPPED: $*"; exit 77; }
 if [ "$table" = false ] && [ "${MQA_LOSS_TEST:-0}" != 1 ]; then
   skip "known failure (push results lost at 10 % loss); MQA_LOSS_TEST=1 runs it"
 fi
+# Lossy links need RTPS fragments of one IP packet each (the default is 65500).
+export MQA_DDS_UDP_MAX_MESSAGE_SIZE=${MQA_DDS_UDP_MAX_MESSAGE_SIZE:-1400}
 [ "$(id -u)" = 0 ] || skip "needs root"
 command -v ip >/dev/null || skip "needs ip (iproute2)"
 command -v iptables >/dev/null || skip "needs iptables (apt-get install iptables)"

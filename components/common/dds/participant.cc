@@ -26,12 +26,13 @@ Transport ParseTransport(std::string_view text) {
                               "'");
 }
 
-// 1400 bytes: below a 1500-byte Ethernet MTU with IP/UDP headers, so every RTPS
-// fragment is one IP packet and a reliable reader repairs exactly what was lost
-// (tests/loss/loss_test.sh: at 10 % loss no settled frame, and no discovery of the
-// push endpoints, arrived with 65500-byte datagrams; all did with 1400). Shared
-// memory keeps its own size; UDP on one host pays more packets per image.
-int DefaultUdpMaxMessageSize() { return 1400; }
+// 65500 bytes (Fast DDS's own default). 1400 (below a 1500-byte Ethernet MTU, so every
+// RTPS fragment is one IP packet and a reliable reader repairs exactly what a lossy link
+// dropped; tests/loss/loss_test.sh sets it) made the six-process system test on one host
+// lose its first frame or graph in 2 of 6 runs on 2 loaded cores, and 0 of 5 with 65500,
+// so it is opt-in: dds.udp_max_message_size or MQA_DDS_UDP_MAX_MESSAGE_SIZE=1400 for
+// deployments over lossy links.
+int DefaultUdpMaxMessageSize() { return 65500; }
 
 namespace {
 constexpr int kSecuredUdpMaxMessageSize = 8000;
