@@ -2,6 +2,8 @@
 # linked when their library exists in this build (see CONTRIBUTING.md).
 
 mqa_cc_library(NAME mqa_cli_args SRCS cli_args.cc HDRS cli_args.h)
+# The CLI11 front-ends' one parse step (header only; CLI11 is header only too).
+mqa_cc_library(NAME mqa_cli11_parse HDRS cli11_parse.h)
 mqa_cc_library(NAME mqa_mailbox HDRS mailbox.h DEPS Threads::Threads)
 mqa_cc_library(NAME mqa_wire_format SRCS wire_format.cc HDRS wire_format.h
   DEPS mqa_idl nlohmann_json::nlohmann_json)

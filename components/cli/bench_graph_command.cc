@@ -1,5 +1,7 @@
 #include "components/cli/bench_graph_command.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -74,12 +76,7 @@ int RunBenchGraphCommand(const std::vector<std::string>& args) {
   app.add_option("--repetitions", repetitions, "repetitions (default 5, quick 3)")
       ->check(CLI::Range(1, 1000));
   app.add_option("--bench", bench, "the graph_store_bench binary");
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   try {
     const std::string path = FindBench(bench);
     if (access(path.c_str(), X_OK) != 0) {

@@ -1,5 +1,7 @@
 #include "components/cli/bench_planner_command.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -37,12 +39,7 @@ int RunBenchPlannerCommand(const std::vector<std::string>& args) {
   app.add_option("--episode-steps", episode_steps, "steps before a new question")
       ->check(CLI::Range(1, 32));
   app.add_flag("--json", json, "JSON on stdout");
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   try {
     std::optional<pl::PlannerModel> model;
     std::string source;

@@ -1,5 +1,7 @@
 #include "components/cli/eval_command.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -83,13 +85,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask"}));
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
 
-  // CLI11 wants argv order reversed in a vector.
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (gr->parsed()) {
     go.graph.alignment = graph_store::ParseAlignmentMode(graph_alignment);
     go.graph.relations.mode = graph::ParseRelationMode(graph_relations);

@@ -1,5 +1,7 @@
 #include "components/cli/eval_planner_command.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -26,12 +28,7 @@ int RunEvalPlannerCommand(const std::vector<std::string>& args) {
   app.add_option("--threads", threads, "torch threads")->check(CLI::Range(1, 256));
   app.add_flag("--json", json, "JSON on stdout instead of the table");
   app.add_flag("--quiet", quiet, "no progress on stderr");
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   auto progress = [&](const std::string& what) {
     return [&, what](int done, int total) {
       if (!quiet)

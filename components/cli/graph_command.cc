@@ -1,5 +1,7 @@
 #include "components/cli/graph_command.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
@@ -120,12 +122,7 @@ int RunGraphCommand(const std::vector<std::string>& args) {
   // Extras are reported as `unknown option '--x'` (the wording of the other commands).
   app.allow_extras();
   episodes->allow_extras();
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   for (const CLI::App* a : std::vector<const CLI::App*>{&app, episodes}) {
     const std::vector<std::string> extra = a->remaining();
     if (extra.empty()) continue;

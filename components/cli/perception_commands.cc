@@ -1,5 +1,7 @@
 #include "components/cli/perception_commands.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -35,19 +37,6 @@ namespace mqa::cli {
 namespace {
 
 using nlohmann::json;
-
-// CLI11 parse with our exit codes: 0 for --help, 2 for a usage error.
-int Parse(CLI::App& app, const std::vector<std::string>& args, bool& done) {
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    done = true;
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  done = false;
-  return 0;
-}
 
 std::vector<std::string> SplitDirs(const std::vector<std::string>& values) {
   std::vector<std::string> dirs;
@@ -100,9 +89,7 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--max-frames", max_frames, "at most this many frames (0: all)")
       ->check(CLI::Range(0, 10000000));
   app.add_flag("--no-resume", no_resume, "ignore an existing checkpoint");
-  bool done = false;
-  const int rc = Parse(app, args, done);
-  if (done) return rc;
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.resume = !no_resume;
   try {
     const std::vector<std::string> dirs = SplitDirs(data);
@@ -144,9 +131,7 @@ int RunEvalPerceptionCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(0, 100000));
   app.add_option("--json", json_path, "write the figures as JSON to this file");
   app.add_flag("--quiet", quiet, "no progress on stderr");
-  bool done = false;
-  const int rc = Parse(app, args, done);
-  if (done) return rc;
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.progress = !quiet;
   if (o.overlays == 0 && !o.out_dir.empty()) o.overlays = 12;
   try {
@@ -179,9 +164,7 @@ int RunPerceiveCommand(const std::vector<std::string>& args) {
   app.add_option("--model", model, "model file (default deploy/models/perception.pt)");
   app.add_option("--threads", threads, "torch threads")->check(CLI::Range(1, 64));
   app.add_option("--out", out_dir, "output directory (detections.json, overlay.png)")->required();
-  bool done = false;
-  const int rc = Parse(app, args, done);
-  if (done) return rc;
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   try {
     perception::SetModelThreads(threads);
     perception::LearnedDetector detector(model);
@@ -324,9 +307,7 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
   app.add_flag("--dds", over_dds,
                "also image in -> detections out over DDS (an in-process node, 1 and 2 threads)");
   app.add_option("--domain-id", domain, "DDS domain of --dds")->check(CLI::Range(0, 232));
-  bool done = false;
-  const int rc = Parse(app, args, done);
-  if (done) return rc;
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (quick) frames = 5;
   try {
     perception::LearnedDetector detector(model);
@@ -336,15 +317,7 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
       perception::FrameDatasetOptions fo;
       fo.max_frames = 10;
       for (const auto& f : perception::LoadLabelledFrames({data}, fo)) {
-        perception::RgbdFrame frame;
-        frame.color_width = f.rgb.cols;
-        frame.color_height = f.rgb.rows;
-        frame.rgb.assign(f.rgb.datastart, f.rgb.dataend);
-        frame.depth.width = f.depth.cols;
-        frame.depth.height = f.depth.rows;
-        frame.depth.data.assign(reinterpret_cast<const float*>(f.depth.datastart),
-                                reinterpret_cast<const float*>(f.depth.dataend));
-        inputs.push_back(std::move(frame));
+        inputs.push_back(perception::ToRgbdFrame(f));
       }
     }
     if (inputs.empty()) {
@@ -416,9 +389,7 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--threads", threads, "torch threads")->check(CLI::Range(1, 64));
   app.add_option("--limit", limit, "at most this many frames (0: all)")
       ->check(CLI::Range(0, 10000000));
-  bool done = false;
-  const int rc = Parse(app, args, done);
-  if (done) return rc;
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (out.empty()) out = model;
   try {
     const std::vector<eval::GroupingScore> scores =

@@ -1,5 +1,7 @@
 #include "components/cli/train_planner_command.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -50,12 +52,7 @@ int RunTrainPlannerCommand(const std::vector<std::string>& args) {
       ->capture_default_str();
   app.add_flag("--no-augment", no_augment, "no random flips");
   app.add_flag("--no-resume", no_resume, "ignore an existing MODEL.ckpt (it is overwritten)");
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.data_dirs = data;
   o.augment = !no_augment;
   o.resume = !no_resume;

@@ -1,5 +1,7 @@
 #include "components/cli/watch_command.h"
 
+#include "components/cli/cli11_parse.h"
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -41,12 +43,7 @@ int RunWatchCommand(const std::vector<std::string>& args) {
   app.add_option("--episode", episode, "only this episode (default: every one)");
   app.add_option("--timeout", timeout_s, "stop after this many seconds (0: at SIGINT/SIGTERM)")
       ->check(CLI::Range(0.0, 86400.0));
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   std::filesystem::create_directories(out);
   BlockTerminationSignals();  // before DDS starts its threads
 
