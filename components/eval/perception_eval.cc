@@ -29,23 +29,6 @@ constexpr double kSeen = 0.5;
 
 double Ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
-perception::RgbdFrame ToFrame(const perception::LabelledFrame& f) {
-  perception::RgbdFrame frame;
-  frame.episode_id = f.episode_id;
-  frame.step = f.step;
-  frame.color_width = f.rgb.cols;
-  frame.color_height = f.rgb.rows;
-  frame.rgb.assign(f.rgb.datastart, f.rgb.dataend);
-  frame.depth.width = f.depth.cols;
-  frame.depth.height = f.depth.rows;
-  frame.depth.data.resize(f.depth.total());
-  const float* d = f.depth.ptr<float>();
-  for (size_t i = 0; i < frame.depth.data.size(); ++i) {
-    frame.depth.data[i] = d[i] > 0 ? d[i] : std::nanf("");
-  }
-  return frame;
-}
-
 void WriteConfusion(const PerceptionEvalReport& r, const std::string& path) {
   const int n = static_cast<int>(r.categories.size());
   const int cell = 28, left = 110, top = 110;
@@ -112,7 +95,7 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
   std::vector<double> times_ms;
   for (size_t fi = 0; fi < frames.size(); ++fi) {
     const perception::LabelledFrame& f = frames[fi];
-    const perception::RgbdFrame frame = ToFrame(f);
+    const perception::RgbdFrame frame = perception::ToRgbdFrame(f);
     const auto t0 = std::chrono::steady_clock::now();
     const graph::FrameDetections d = detector.Detect(frame);
     times_ms.push_back(
@@ -196,7 +179,7 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   // The network once per frame.
   std::vector<perception::SegmenterMaps> maps;
   for (const perception::LabelledFrame& f : frames) {
-    detector.Detect(ToFrame(f));
+    detector.Detect(perception::ToRgbdFrame(f));
     maps.push_back(detector.last_maps());
   }
   std::vector<GroupingScore> scores;

@@ -3,7 +3,7 @@
 # segmenter_net.cc and perception_trainer.cc; the headers others include
 # (segmenter.h, learned_detector.h, perception_trainer.h) have no torch type.
 mqa_cc_library(NAME mqa_frame_dataset SRCS frame_dataset.cc HDRS frame_dataset.h
-  DEPS mqa::opencv PRIVATE_DEPS mqa_dataset_format mqa_random nlohmann_json::nlohmann_json)
+  DEPS mqa::opencv mqa_detector PRIVATE_DEPS mqa_dataset_format mqa_random nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_segmenter_input SRCS segmenter_input.cc HDRS segmenter_input.h)
 mqa_cc_library(NAME mqa_segmenter SRCS segmenter.cc segmenter_net.cc
   HDRS segmenter.h segmenter_io.h segmenter_net.h

@@ -1,6 +1,7 @@
 #include "components/perception/learned/frame_dataset.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -67,6 +68,23 @@ std::vector<LabelledFrame> LoadLabelledFrames(const std::vector<std::string>& di
     }
   }
   return frames;
+}
+
+RgbdFrame ToRgbdFrame(const LabelledFrame& f) {
+  RgbdFrame frame;
+  frame.episode_id = f.episode_id;
+  frame.step = f.step;
+  frame.color_width = f.rgb.cols;
+  frame.color_height = f.rgb.rows;
+  frame.rgb.assign(f.rgb.datastart, f.rgb.dataend);
+  frame.depth.width = f.depth.cols;
+  frame.depth.height = f.depth.rows;
+  frame.depth.data.resize(f.depth.total());
+  const float* d = f.depth.ptr<float>();
+  for (size_t i = 0; i < frame.depth.data.size(); ++i) {
+    frame.depth.data[i] = d[i] > 0 ? d[i] : std::nanf("");
+  }
+  return frame;
 }
 
 std::vector<std::string> CategoriesOf(const std::vector<LabelledFrame>& frames) {

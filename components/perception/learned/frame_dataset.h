@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "components/perception/core/detector.h"
+
 namespace mqa::perception {
 
 struct ObjectLabel {
@@ -40,6 +42,9 @@ struct FrameDatasetOptions {
 // dataset, and std::runtime_error naming the file when a frame cannot be read.
 std::vector<LabelledFrame> LoadLabelledFrames(const std::vector<std::string>& dirs,
                                               const FrameDatasetOptions& options = {});
+
+// The frame as a detector takes it (rgb8 + 32FC1; a depth of 0, no return, becomes NaN).
+RgbdFrame ToRgbdFrame(const LabelledFrame& frame);
 
 // The sorted union of the categories in `frames`.
 std::vector<std::string> CategoriesOf(const std::vector<LabelledFrame>& frames);
