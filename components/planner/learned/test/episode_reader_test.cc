@@ -18,21 +18,9 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 std::string Tmp(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/planner_episodes_test/" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return testing::FreshDir("planner_episodes_test", name);
 }
-
-template <typename E, typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using testing::ErrorOf;
 
 TEST(EpisodeReaderTest, ReadsTheToyTestDatasetOfTheGenerator) {
   const std::string dir = Tmp("toy") + "/data";

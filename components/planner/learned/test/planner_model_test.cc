@@ -18,22 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string Tmp(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/planner_model_test/" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-template <typename E, typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+std::string Tmp(const std::string& name) { return testing::FreshDir("planner_model_test", name); }
+using testing::ErrorOf;
 
 PlannerModelConfig Small(const std::string& encoder) {
   PlannerModelConfig c;

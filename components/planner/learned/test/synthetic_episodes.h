@@ -3,6 +3,8 @@
 // planner's tests: a bright raised square at the cell the oracle pushes, pushed along +u for a
 // question about a key and -u for one about a pen; the last frame is empty and the oracle stops.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,6 +15,25 @@
 #include "components/common/random/random.h"
 
 namespace mqa::planner::learned::testing {
+
+// A fresh, empty directory TempDir()/<test>/<name>.
+inline std::string FreshDir(const std::string& test, const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/" + test + "/" + name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// The message of the E that f() throws, or "(no exception)".
+template <typename E, typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
 
 inline void WriteFrame(const std::filesystem::path& dir, int k, int gx, int gy, bool square) {
   cv::Mat bgr(224, 224, CV_8UC3, cv::Scalar(60, 60, 60));
