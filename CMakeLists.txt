@@ -24,6 +24,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(MqaTargets)
 include(MqaDependencies)
+include(MqaIdl)
 
 if(MQA_BUILD_TESTS)
   enable_testing()

@@ -20,7 +20,7 @@ find_package(PkgConfig REQUIRED)
 if(MQA_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
-find_package(benchmark QUIET)
+find_package(benchmark REQUIRED)
 
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

@@ -1,5 +1,5 @@
 # Cross-cutting tests: multi-process DDS, two hosts in network namespaces,
-# formatting, and the Simbody NDEBUG guard.
+# formatting, the include layers, and the Simbody NDEBUG guard.
 
 mqa_cc_binary(NAME dds_peer SRCS dds_peer.cc DEPS mqa_dds mqa_dds_conversions mqa_signals)
 set_target_properties(dds_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -10,6 +10,14 @@ mqa_cc_test(NAME dds_multiprocess_test SRCS dds_multiprocess_test.cc
 add_dependencies(dds_multiprocess_test dds_peer)
 set_property(TEST dds_multiprocess_test APPEND PROPERTY ENVIRONMENT
   "MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
+
+# The layer rule of CONTRIBUTING.md on every #include (reads the source tree, builds nothing).
+mqa_cc_test(NAME include_layers_test SRCS include_layers_test.cc)
+
+# The IDL CMake function as a new component calls it (its own IDL in its own folder).
+add_test(NAME idl_library_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/idl_library_test.sh)
+set_tests_properties(idl_library_test PROPERTIES TIMEOUT 300
+  ENVIRONMENT "MQA_TEST_TMP=${CMAKE_BINARY_DIR}/tests/tmp")
 
 mqa_simbody_sources(simbody_ndebug_test.cc)
 mqa_cc_test(NAME simbody_ndebug_test SRCS simbody_ndebug_test.cc DEPS mqa::simbody)

@@ -1,5 +1,5 @@
-# The `mqa` command line: one binary, subcommands. Module-owned subcommands are
-# linked when their library exists in this build (see CONTRIBUTING.md).
+# The `mqa` command line: one binary, every subcommand's front-end (libraries below expose
+# functions, never a command line; CONTRIBUTING.md, "Layers").
 
 mqa_cc_library(NAME mqa_cli_args SRCS cli_args.cc HDRS cli_args.h)
 # The CLI11 front-ends' one parse step (header only; CLI11 is header only too).
@@ -21,7 +21,7 @@ mqa_cc_library(NAME mqa_bench_graph_command SRCS bench_graph_command.cc HDRS ben
 mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_command.h
   DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
-  DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json)
+  DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json PRIVATE_DEPS mqa_percentile)
 
 # `mqa parse`: the QA service's question parser (components/qa/core), no DDS.
 mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
@@ -34,15 +34,34 @@ mqa_cc_library(NAME mqa_watch_command SRCS watch_command.cc HDRS watch_command.h
 mqa_cc_binary(NAME mqa SRCS main.cc
   DEPS mqa_topic_command mqa_ask_command mqa_episode_command mqa_bench_dds_command
   mqa_parse_command mqa_eval_command mqa_graph_command mqa_bench_graph_command mqa_watch_command)
-foreach(pair launch:MQA_HAVE_LAUNCH snapshot:MQA_HAVE_SNAPSHOT push:MQA_HAVE_PUSH
-             bench_sim:MQA_HAVE_BENCH_SIM dataset:MQA_HAVE_DATASET)
-  string(REPLACE ":" ";" pair ${pair})
-  list(GET pair 0 name)
-  list(GET pair 1 define)
-  # Resolved at generate time so the subcommand libraries may be declared later.
-  target_link_libraries(mqa PRIVATE $<TARGET_NAME_IF_EXISTS:mqa_${name}_command>)
-  target_compile_definitions(mqa PRIVATE $<$<TARGET_EXISTS:mqa_${name}_command>:${define}>)
-endforeach()
+target_link_libraries(mqa PRIVATE mqa_launch_command mqa_snapshot_command mqa_push_command
+  mqa_bench_sim_command mqa_dataset_command)
+
+# The simulation's front-ends: `mqa sim snapshot|push`, `mqa bench sim`, `mqa dataset`.
+mqa_cc_library(NAME mqa_snapshot_command SRCS snapshot_command.cc HDRS snapshot_command.h
+  DEPS mqa_renderer mqa_object_geometry
+  PRIVATE_DEPS mqa_catalogue mqa_world mqa_ground_truth_calculator mqa_ground_truth_json mqa_pose_json
+    mqa_random mqa::opencv)
+mqa_cc_test(NAME snapshot_command_test SRCS test/snapshot_command_test.cc
+  DEPS mqa_snapshot_command nlohmann_json::nlohmann_json)
+mqa_cc_library(NAME mqa_push_command SRCS push_command.cc HDRS push_command.h
+  DEPS mqa_world_push mqa_cli_args mqa::opencv nlohmann_json::nlohmann_json)
+mqa_cc_test(NAME push_command_test SRCS test/push_command_test.cc DEPS mqa_push_command)
+mqa_cc_library(NAME mqa_bench_sim_command SRCS bench_sim_command.cc HDRS bench_sim_command.h
+  PRIVATE_DEPS mqa_percentile mqa_world mqa_render_bench mqa_push_bench nlohmann_json::nlohmann_json)
+mqa_cc_test(NAME bench_sim_command_test SRCS test/bench_sim_command_test.cc
+  DEPS mqa_bench_sim_command nlohmann_json::nlohmann_json)
+mqa_cc_library(NAME mqa_dataset_command SRCS dataset_command.cc HDRS dataset_command.h
+  DEPS mqa_dataset_generator mqa_dataset_stats mqa_question_templates
+  PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path)
+mqa_cc_test(NAME dataset_command_test SRCS test/dataset_command_test.cc
+  DEPS mqa_dataset_command mqa_dataset_format)
+if(MQA_BUILD_TESTS)
+  add_dependencies(dataset_command_test mqa)  # kills and resumes `mqa dataset generate`
+endif()
+mqa_cc_test(NAME sim_dataset_test SRCS test/sim_dataset_test.cc
+  DEPS mqa_dataset_command mqa_dataset_format mqa_world mqa_renderer mqa_ground_truth_calculator
+    mqa::opencv)
 
 # `mqa train|eval|bench planner`: the learned planner (components/planner/learned).
 mqa_cc_library(NAME mqa_train_planner_command SRCS train_planner_command.cc
@@ -51,7 +70,7 @@ mqa_cc_library(NAME mqa_eval_planner_command SRCS eval_planner_command.cc
   HDRS eval_planner_command.h PRIVATE_DEPS mqa_planner_eval)
 mqa_cc_library(NAME mqa_bench_planner_command SRCS bench_planner_command.cc
   HDRS bench_planner_command.h
-  PRIVATE_DEPS mqa_planner_model mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS mqa_percentile mqa_planner_model mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_train_planner_command mqa_bench_planner_command)
 
 mqa_cc_test(NAME cli_args_test SRCS test/cli_args_test.cc DEPS mqa_cli_args)
@@ -63,7 +82,7 @@ mqa_cc_test(NAME wire_format_test SRCS test/wire_format_test.cc DEPS mqa_wire_fo
 
 # `mqa train|eval|bench perception`, `mqa perceive`: the learned perception (CLI11).
 mqa_cc_library(NAME mqa_perception_commands SRCS perception_commands.cc HDRS perception_commands.h
-  PRIVATE_DEPS mqa_perception_trainer mqa_perception_eval mqa_learned_detector mqa_segmenter
+  PRIVATE_DEPS mqa_percentile mqa_perception_trainer mqa_perception_eval mqa_learned_detector mqa_segmenter
   mqa_frame_dataset mqa_instance_grouping mqa_detection_picture mqa_deploy_path mqa::opencv
   mqa_perception_node mqa_dds mqa_dds_conversions mqa_mask_rle nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_perception_commands)

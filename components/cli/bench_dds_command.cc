@@ -18,6 +18,7 @@
 #include "components/cli/cli_args.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
+#include "components/common/stats/percentile.h"
 #include "mqa/msg/BenchSamplePubSubTypes.h"
 
 extern char** environ;
@@ -51,13 +52,6 @@ struct Result {
   size_t received = 0;
   double p50_us = 0, p90_us = 0, p99_us = 0;
 };
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
-  return v[i];
-}
 
 dds::ParticipantOptions BenchParticipant(const std::string& name, const Scenario& s, int domain) {
   dds::ParticipantOptions o;
@@ -213,9 +207,9 @@ Result RunScenario(const Scenario& s, size_t samples, int domain) {
   close(fds[0]);
   waitpid(child, nullptr, 0);
   result.received = lat.size();
-  result.p50_us = Percentile(lat, 0.50);
-  result.p90_us = Percentile(lat, 0.90);
-  result.p99_us = Percentile(lat, 0.99);
+  result.p50_us = stats::Percentile(lat, 0.50);
+  result.p90_us = stats::Percentile(lat, 0.90);
+  result.p99_us = stats::Percentile(lat, 0.99);
   return result;
 }
 
@@ -230,7 +224,7 @@ double MemcpyMedianUs(size_t bytes) {
     a[i % bytes] = b[(i * 7) % bytes];  // keep the copy observable
     t.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
-  return Percentile(t, 0.5);
+  return stats::Percentile(t, 0.5);
 }
 
 // One half of a two-host benchmark (--tx-only on one host, --rx-only on the
@@ -278,17 +272,17 @@ int RunHalf(const CliArgs& args, int domain) {
     j["received"] = r.latencies_us.size();
     j["delivered"] = delivered;
     j["end_marker"] = r.sent_by_peer > 0;
-    j["p50_us"] = Percentile(r.latencies_us, 0.50);
-    j["p90_us"] = Percentile(r.latencies_us, 0.90);
-    j["p99_us"] = Percentile(r.latencies_us, 0.99);
+    j["p50_us"] = stats::Percentile(r.latencies_us, 0.50);
+    j["p90_us"] = stats::Percentile(r.latencies_us, 0.90);
+    j["p99_us"] = stats::Percentile(r.latencies_us, 0.99);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s: received %zu of %llu%s (%.1f %%), p50 %.1f us, p90 %.1f us, p99 %.1f us\n",
                 s.name.c_str(), r.latencies_us.size(),
                 static_cast<unsigned long long>(r.sent_by_peer),
                 r.sent_by_peer > 0 ? "" : " (no end marker: count unknown)", 100.0 * delivered,
-                Percentile(r.latencies_us, 0.50), Percentile(r.latencies_us, 0.90),
-                Percentile(r.latencies_us, 0.99));
+                stats::Percentile(r.latencies_us, 0.50), stats::Percentile(r.latencies_us, 0.90),
+                stats::Percentile(r.latencies_us, 0.99));
   }
   return r.latencies_us.empty() ? 1 : 0;
 }

@@ -13,18 +13,14 @@
 
 #include "components/common/config/deploy_path.h"
 #include "components/common/random/random.h"
+#include "components/common/stats/percentile.h"
 #include "components/planner/learned/planner_model.h"
 
 namespace mqa::cli {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using stats::Median;
 
 }  // namespace
 

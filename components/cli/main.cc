@@ -22,29 +22,19 @@
 #include "components/cli/bench_dds_command.h"
 #include "components/cli/bench_graph_command.h"
 #include "components/cli/bench_planner_command.h"
+#include "components/cli/bench_sim_command.h"
+#include "components/cli/dataset_command.h"
 #include "components/cli/episode_command.h"
 #include "components/cli/eval_command.h"
 #include "components/cli/graph_command.h"
 #include "components/cli/parse_command.h"
 #include "components/cli/perception_commands.h"
+#include "components/cli/push_command.h"
+#include "components/cli/snapshot_command.h"
 #include "components/cli/topic_command.h"
 #include "components/cli/train_planner_command.h"
 #include "components/cli/watch_command.h"
-#ifdef MQA_HAVE_LAUNCH
 #include "components/launch/launch_command.h"
-#endif
-#ifdef MQA_HAVE_SNAPSHOT
-#include "simulation/render/snapshot_command.h"
-#endif
-#ifdef MQA_HAVE_PUSH
-#include "simulation/robot/push_command.h"
-#endif
-#ifdef MQA_HAVE_BENCH_SIM
-#include "simulation/world/bench_sim_command.h"
-#endif
-#ifdef MQA_HAVE_DATASET
-#include "simulation/dataset/dataset_command.h"
-#endif
 
 namespace {
 
@@ -75,11 +65,6 @@ void Usage() {
       "  eval planner --data DIR --model MODEL | --ablation ...   Table III errors\n"
       "  bench planner [--model MODEL]     learned planning step time (1 and 2 threads)\n"
       "  watch --out DIR                   a picture per step while the system runs\n");
-}
-
-[[maybe_unused]] int NotBuilt(const std::string& what) {
-  std::fprintf(stderr, "mqa %s: not part of this build\n", what.c_str());
-  return 2;
 }
 
 int Dispatch(const std::vector<std::string>& args) {
@@ -113,41 +98,21 @@ int Dispatch(const std::vector<std::string>& args) {
   if (cmd == "reset") return mqa::cli::RunResetCommand(rest);
   if (cmd == "push") return mqa::cli::RunDdsPushCommand(rest);
   if (cmd == "launch") {
-#ifdef MQA_HAVE_LAUNCH
     return mqa::cli::RunLaunchCommand(rest);
-#else
-    return NotBuilt("launch");
-#endif
   }
   if (cmd == "bench" && sub == "dds") return mqa::cli::RunBenchDdsCommand(rest_after(2));
   if (cmd == "bench" && sub == "graph") return mqa::cli::RunBenchGraphCommand(rest_after(2));
   if (cmd == "bench" && sub == "sim") {
-#ifdef MQA_HAVE_BENCH_SIM
     return mqa::cli::RunBenchSimCommand(rest_after(2));
-#else
-    return NotBuilt("bench sim");
-#endif
   }
   if (cmd == "sim" && sub == "snapshot") {
-#ifdef MQA_HAVE_SNAPSHOT
     return mqa::cli::RunSnapshotCommand(rest_after(2));
-#else
-    return NotBuilt("sim snapshot");
-#endif
   }
   if (cmd == "sim" && sub == "push") {
-#ifdef MQA_HAVE_PUSH
     return mqa::cli::RunPushCommand(rest_after(2));
-#else
-    return NotBuilt("sim push");
-#endif
   }
   if (cmd == "dataset") {
-#ifdef MQA_HAVE_DATASET
     return mqa::cli::RunDatasetCommand(rest);
-#else
-    return NotBuilt("dataset");
-#endif
   }
   std::fprintf(stderr, "mqa: unknown command '%s'\n",
                (cmd + (sub.empty() ? "" : " " + sub)).c_str());

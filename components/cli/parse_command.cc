@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "components/cli/cli_args.h"
+#include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
 #include "components/qa/core/question_parser.h"
-#include "simulation/catalogue/catalogue.h"
 
 namespace mqa::cli {
 

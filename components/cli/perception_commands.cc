@@ -23,6 +23,7 @@
 #include "components/common/dds/subscriber.h"
 #include "components/common/dds/topics.h"
 #include "components/common/scene_graph/mask_rle.h"
+#include "components/common/stats/percentile.h"
 #include "components/eval/perception_eval.h"
 #include "components/perception/core/detection_picture.h"
 #include "components/perception/core/instance_grouping.h"
@@ -56,11 +57,7 @@ std::vector<std::string> SplitDirs(const std::vector<std::string>& values) {
 
 std::string DefaultModel() { return mqa::DeployPath("models/perception.pt"); }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+using stats::Median;
 
 }  // namespace
 

@@ -1,6 +1,15 @@
+# Ground floor (pure C++, no DDS, no simulation): see CONTRIBUTING.md, "Layers".
 add_subdirectory(random)
 add_subdirectory(config)
+add_subdirectory(plot)
+add_subdirectory(setup)
+add_subdirectory(stats)
+add_subdirectory(geometry)
+add_subdirectory(camera)
+add_subdirectory(robot)
+add_subdirectory(catalogue)
+add_subdirectory(questions)
+add_subdirectory(scene_graph)
+# The DDS layer, above the ground floor and below the nodes.
 add_subdirectory(dds)
 add_subdirectory(node)
-add_subdirectory(scene_graph)
-add_subdirectory(plot)

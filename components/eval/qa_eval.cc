@@ -8,12 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
 #include "components/perception/backends/backend_registry.h"
 #include "components/planner/core/graph_planner.h"
 #include "components/qa/core/answerer.h"
 #include "components/qa/core/question_parser.h"
-#include "simulation/catalogue/catalogue.h"
 #include "simulation/dataset/dataset_format.h"
 #include "simulation/dataset/make_episode_world.h"
 #include "simulation/oracle/oracle.h"

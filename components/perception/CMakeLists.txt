@@ -9,6 +9,6 @@ mqa_cc_binary(NAME mqa-perception-node SRCS main.cc DEPS mqa_perception_node)
 mqa_cc_test(NAME perception_node_test SRCS test/perception_node_test.cc
   DEPS mqa_perception_node mqa_mask_rle mqa_dds_conversions mqa_perception_trainer mqa::opencv
   LABELS dds)
-if(TARGET perception_node_test)
+if(MQA_BUILD_TESTS)
   add_dependencies(perception_node_test mqa-perception-node)
 endif()

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
+#include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
 #include "components/common/dds/scene_graph_wire.h"
-#include "simulation/catalogue/catalogue.h"
 
 namespace mqa::qa {
 

@@ -150,73 +150,7 @@ std::string ConfigDifference(const GenerateConfig& a, const GenerateConfig& b) {
   return "";
 }
 
-namespace {
-const char* RelationName(sim::Relation r) {
-  switch (r) {
-    case sim::Relation::kAbove:
-      return "above";
-    case sim::Relation::kBelow:
-      return "below";
-    case sim::Relation::kNearby:
-      return "nearby";
-  }
-  return "nearby";
-}
-sim::Relation ParseRelation(const std::string& s) {
-  if (s == "above") return sim::Relation::kAbove;
-  if (s == "below") return sim::Relation::kBelow;
-  if (s == "nearby") return sim::Relation::kNearby;
-  throw std::runtime_error("unknown relation '" + s + "'");
-}
-}  // namespace
-
-json ToJson(const sim::FrameTruth& t) {
-  json objects = json::array();
-  for (const sim::ObjectTruth& o : t.objects) {
-    const Eigen::Vector3d p = o.X_WO.translation();
-    const Eigen::Quaterniond q(o.X_WO.rotation());
-    objects.push_back({{"id", o.id},
-                       {"category", o.category},
-                       {"p_WO", {p.x(), p.y(), p.z()}},
-                       {"q_WO", {q.w(), q.x(), q.y(), q.z()}},
-                       {"visible_pixels", o.visible_pixels},
-                       {"alone_pixels", o.alone_pixels},
-                       {"visible_fraction", o.visible_fraction},
-                       {"bbox", {o.bbox_x, o.bbox_y, o.bbox_w, o.bbox_h}},
-                       {"occluders", o.occluders}});
-  }
-  json relations = json::array();
-  for (const sim::RelationTruth& r : t.relations) {
-    relations.push_back({r.src, r.dst, RelationName(r.relation)});
-  }
-  return {{"objects", objects}, {"relations", relations}};
-}
-
-sim::FrameTruth FrameTruthFromJson(const json& j) {
-  sim::FrameTruth t;
-  for (const json& o : j.at("objects")) {
-    sim::ObjectTruth x;
-    x.id = o.at("id").get<int>();
-    x.category = o.at("category").get<std::string>();
-    const auto p = o.at("p_WO").get<std::vector<double>>();
-    const auto q = o.at("q_WO").get<std::vector<double>>();
-    if (p.size() != 3 || q.size() != 4) throw std::runtime_error("bad pose of object");
-    x.X_WO = Eigen::Translation3d(p[0], p[1], p[2]) * Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    x.visible_pixels = o.at("visible_pixels").get<int>();
-    x.alone_pixels = o.at("alone_pixels").get<int>();
-    x.visible_fraction = o.at("visible_fraction").get<double>();
-    const auto b = o.at("bbox").get<std::vector<int>>();
-    if (b.size() != 4) throw std::runtime_error("bad bbox");
-    x.bbox_x = b[0], x.bbox_y = b[1], x.bbox_w = b[2], x.bbox_h = b[3];
-    x.occluders = o.at("occluders").get<std::vector<int>>();
-    t.objects.push_back(x);
-  }
-  for (const json& r : j.at("relations")) {
-    t.relations.push_back(
-        {r.at(0).get<int>(), r.at(1).get<int>(), ParseRelation(r.at(2).get<std::string>())});
-  }
-  return t;
-}
+json ToJson(const sim::FrameTruth& t) { return sim::FrameTruthToJson(t); }
 
 json ToJson(const questions::Question& q) {
   json args = json::array({q.program.a});

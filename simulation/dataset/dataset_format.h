@@ -10,15 +10,17 @@
 
 #include "simulation/dataset/episode_world.h"
 #include "simulation/ground_truth/ground_truth.h"
+#include "simulation/ground_truth/ground_truth_json.h"
 #include "simulation/oracle/oracle.h"
 #include "simulation/questions/answerability.h"
 #include "simulation/questions/question.h"
 
 namespace mqa::dataset {
 
-// Version written; readers accept kOldestReadableVersion..kFormatVersion (version 2 only adds
-// fields, FORMAT.md).
-inline constexpr int kFormatVersion = 2;
+// Version written; readers accept kOldestReadableVersion..kFormatVersion (FORMAT.md: version 2
+// only adds fields; version 3 writes a frame's object poses as "X_WO" {"p", "q_wxyz"}, the one
+// pose spelling, and adds "occluder_pixels").
+inline constexpr int kFormatVersion = 3;
 inline constexpr int kOldestReadableVersion = 1;
 
 enum class Split { kTrain = 0, kVal = 1, kTest = 2 };
@@ -53,7 +55,7 @@ struct GenerateConfig {
 
 // manifest.json
 struct Manifest {
-  int version = kFormatVersion;  // as read (1 or 2); written as kFormatVersion
+  int version = kFormatVersion;  // as read (1..3); written as kFormatVersion
   GenerateConfig config;
   bool complete = false;
   std::vector<std::string> episodes;  // sorted ids, when complete
@@ -66,8 +68,9 @@ Manifest ReadManifest(const std::string& dir);
 std::string ConfigDifference(const GenerateConfig& a, const GenerateConfig& b);
 
 // Ground truth <-> JSON (poses as p_WO [m] and q_WO [w, x, y, z]).
+// frames[].truth: the one frame-truth codec (simulation/ground_truth/ground_truth_json.h).
 nlohmann::json ToJson(const sim::FrameTruth& t);
-sim::FrameTruth FrameTruthFromJson(const nlohmann::json& j);
+using sim::FrameTruthFromJson;
 nlohmann::json ToJson(const questions::Question& q);
 // frames[].observed (version 2): {"relations": [[lower, upper, how]], "undersides":
 // [[object, [ids], how]], "tops": [[object, [ids]]]}, how "stacked" | "revealed".

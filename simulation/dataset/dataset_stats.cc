@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/common/stats/percentile.h"
 #include "simulation/dataset/dataset_format.h"
 #include "simulation/oracle/footprint.h"
 #include "simulation/questions/answerability.h"
@@ -18,13 +19,8 @@ using nlohmann::json;
 
 namespace {
 
-double Quantile(std::vector<int> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos));
-  const size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+double Quantile(const std::vector<int>& v, double q) {
+  return stats::Percentile(std::vector<double>(v.begin(), v.end()), q);
 }
 
 json Steps(const std::vector<int>& v) {

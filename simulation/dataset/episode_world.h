@@ -11,14 +11,14 @@
 #include <string_view>
 #include <vector>
 
+#include "components/common/setup/difficulty.h"
 #include "simulation/oracle/oracle.h"
 
 namespace mqa::dataset {
 
-enum class Difficulty { kEasy, kHard };
-std::string_view DifficultyName(Difficulty d);
-// Throws std::invalid_argument naming the value.
-Difficulty ParseDifficulty(std::string_view name);
+using mqa::Difficulty;  // components/common/setup/difficulty.h
+using mqa::DifficultyName;
+using mqa::ParseDifficulty;
 
 struct Frame {
   cv::Mat rgb;      // CV_8UC3, RGB order, 224 x 224

@@ -4,8 +4,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "components/common/camera/camera_model.h"
 #include "simulation/oracle/footprint.h"
-#include "simulation/render/camera_model.h"
 
 namespace mqa::dataset {
 
@@ -21,8 +21,7 @@ SimEpisodeWorld::SimEpisodeWorld(const SimEpisodeWorldOptions& options)
 SimEpisodeWorld::~SimEpisodeWorld() = default;
 
 void SimEpisodeWorld::Reset(uint64_t seed, Difficulty difficulty) {
-  last_reset_ = world_->Reset(
-      seed, difficulty == Difficulty::kEasy ? sim::Difficulty::kEasy : sim::Difficulty::kHard);
+  last_reset_ = world_->Reset(seed, difficulty);
   pusher_->SyncScene();
   plan_depth_valid_ = false;
   has_saved_ = false;

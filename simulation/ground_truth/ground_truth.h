@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "components/common/scene_graph/relation.h"
+
 namespace mqa::sim {
 
 struct ObjectTruth {
@@ -27,7 +29,7 @@ struct ObjectTruth {
   std::vector<int> occluder_pixels;
 };
 
-enum class Relation { kAbove, kBelow, kNearby };
+using graph::Relation;  // components/common/scene_graph/relation.h
 
 // src `relation` dst, true in 3-D (not image heuristics). Above/below come in
 // pairs (a above b and b below a); nearby is listed both ways.

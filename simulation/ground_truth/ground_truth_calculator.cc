@@ -388,16 +388,4 @@ FrameTruth GroundTruthCalculator::RenderAndCalc(Renderer* renderer,
   return Calc(objects, X_WO, frame->ids, *silhouettes);
 }
 
-const char* RelationName(Relation relation) {
-  switch (relation) {
-    case Relation::kAbove:
-      return "above";
-    case Relation::kBelow:
-      return "below";
-    case Relation::kNearby:
-      return "nearby";
-  }
-  return "unknown";
-}
-
 }  // namespace mqa::sim

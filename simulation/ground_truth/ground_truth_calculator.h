@@ -24,10 +24,10 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "components/common/camera/image.h"
+#include "components/common/catalogue/object_geometry.h"
 #include "simulation/ground_truth/ground_truth.h"
-#include "simulation/render/image.h"
 #include "simulation/render/renderer.h"
-#include "simulation/scene/object_geometry.h"
 
 namespace mqa::sim {
 
@@ -65,8 +65,5 @@ class GroundTruthCalculator {
  private:
   GroundTruthOptions options_;
 };
-
-// "above", "below", "nearby".
-const char* RelationName(Relation relation);
 
 }  // namespace mqa::sim

@@ -7,18 +7,20 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "simulation/scene/object_geometry.h"
+#include "components/common/catalogue/object_geometry.h"
+#include "components/common/setup/setup.h"
 
 namespace mqa::oracle {
 
-inline constexpr int kGridCells = 28;    // per side
-inline constexpr int kCellPx = 8;        // cell (gx, gy) is pixel (8 gx + 4, 8 gy + 4)
-inline constexpr double kPushPx = 56.0;  // push length at the bin floor
-inline constexpr int kImagePx = 224;
-inline constexpr double kFocalPx = 373.33;
-inline constexpr double kCentrePx = 111.5;
-inline constexpr double kCameraHeightM = 1.0;
-inline constexpr double kBinHalfM = 0.25;
+// The bench geometry (components/common/setup/setup.h) under the oracle's names.
+inline constexpr int kGridCells = setup::kPushGridCells;  // per side
+inline constexpr int kCellPx = setup::kPushCellPx;  // cell (gx, gy) is pixel (8 gx + 4, 8 gy + 4)
+inline constexpr double kPushPx = setup::kPushLengthPx;  // push length at the bin floor
+inline constexpr int kImagePx = setup::kImagePx;
+inline constexpr double kFocalPx = setup::kFocalPx;
+inline constexpr double kCentrePx = setup::kCentrePx;
+inline constexpr double kCameraHeightM = setup::kCameraHeightM;
+inline constexpr double kBinHalfM = setup::kBinInnerHalfM;
 
 // Unit vector of direction d (0..7) in image (u, v).
 Eigen::Vector2d DirectionPx(int direction);

@@ -20,8 +20,9 @@
 #include <string>
 #include <vector>
 
+#include "components/common/catalogue/object_geometry.h"
+#include "components/common/robot/joint_trajectory.h"
 #include "simulation/physics/sphere_contact.h"
-#include "simulation/scene/object_geometry.h"
 
 namespace mqa::sim {
 
@@ -48,12 +49,9 @@ struct SettleStats {
   int awake_bodies = 0;  // at the end
 };
 
-// A tool waypoint: tip position p_WT (m, in W) at time t_s (s). Between waypoints the tip
-// moves linearly; times must increase.
-struct ToolWaypoint {
-  double t_s = 0;
-  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
-};
+// A tool waypoint (components/common/robot/joint_trajectory.h): tip position p_WT (m, in W)
+// at time t_s (s). Between waypoints the tip moves linearly; times must increase.
+using robot::ToolWaypoint;
 
 struct PhysicsState {
   double time_s = 0;

@@ -27,7 +27,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "simulation/scene/object_geometry.h"
+#include "components/common/catalogue/object_geometry.h"
+#include "components/common/setup/setup.h"
 
 namespace mqa::sim {
 
@@ -45,9 +46,10 @@ struct ContactParams {
 };
 
 struct BinGeometry {
-  double half_x_m = 0.25;
-  double half_y_m = 0.25;
-  double wall_height_m = 0.12;  // for export and rendering; physics walls are unlimited
+  double half_x_m = setup::kBinInnerHalfM;
+  double half_y_m = setup::kBinInnerHalfM;
+  double wall_height_m =
+      setup::kBinWallHeightM;  // for export and rendering; physics walls are unlimited
 };
 
 struct BodyMotion {

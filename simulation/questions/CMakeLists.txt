@@ -1,5 +1,7 @@
-# Questions as programs, templates as data (deploy/question_templates.yaml).
-mqa_cc_library(NAME mqa_question SRCS question.cc HDRS question.h DEPS Eigen3::Eigen)
+# Generated questions and their truth answers (the program is components/common/questions);
+# templates as data (deploy/question_templates.yaml).
+mqa_cc_library(NAME mqa_question SRCS question.cc HDRS question.h
+  DEPS mqa_question_program Eigen3::Eigen)
 mqa_cc_library(NAME mqa_question_templates SRCS question_templates.cc HDRS question_templates.h
   DEPS mqa_question PRIVATE_DEPS yaml-cpp)
 mqa_cc_library(NAME mqa_answerability SRCS answerability.cc HDRS answerability.h DEPS mqa_question)

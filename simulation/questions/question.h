@@ -1,13 +1,7 @@
 #pragma once
-// A question is a small program over the scene: a type and its object
-// arguments (catalogue category names). Its ground-truth answer is computed
-// from the WHOLE scene (hidden objects count), never from what is visible.
-//
-// Programs:
-//   EXIST(A)            "Is there a <A> in the bin?"        -> "yes" | "no"
-//   COUNT(A)            "How many <A>s are in the bin?"     -> "0", "1", ...
-//   SPATIAL_YESNO(A, B) "Is there a <A> under the <B>?"     -> "yes" | "no"
-//   SPATIAL_WHAT(A)     "What is under the <A>?"            -> category | "nothing"
+// A generated question (components/common/questions/program.h is its program)
+// and its ground-truth answer, computed from the WHOLE scene (hidden objects
+// count), never from what is visible.
 //
 // "Under" is the 3-D ground-truth relation: x is under y when the truth lists
 // (x kBelow y) or (y kAbove x). SPATIAL questions name their B (resp. A) with
@@ -19,36 +13,10 @@
 #include <string_view>
 #include <vector>
 
+#include "components/common/questions/program.h"
 #include "simulation/ground_truth/ground_truth.h"
 
 namespace mqa::questions {
-
-enum class QuestionType { kExist, kCount, kSpatialYesNo, kSpatialWhat };
-
-inline constexpr QuestionType kAllQuestionTypes[] = {QuestionType::kExist, QuestionType::kCount,
-                                                     QuestionType::kSpatialYesNo,
-                                                     QuestionType::kSpatialWhat};
-
-// "EXIST", "COUNT", "SPATIAL_YESNO", "SPATIAL_WHAT" (as in idl/mqa/msg/Answer.idl).
-std::string_view TypeName(QuestionType type);
-// Throws std::invalid_argument naming the bad value.
-QuestionType ParseTypeName(std::string_view name);
-// Number of object arguments: 2 for SPATIAL_YESNO, 1 otherwise.
-int ArgumentCount(QuestionType type);
-
-struct Program {
-  QuestionType type = QuestionType::kExist;
-  std::string a;  // first object argument (category)
-  std::string b;  // second argument, SPATIAL_YESNO only ("the <B>"); empty otherwise
-
-  // "EXIST(pen)", "SPATIAL_YESNO(pen,notebook)": the key of the blind baseline.
-  std::string Key() const;
-  bool operator==(const Program&) const = default;
-};
-
-inline constexpr std::string_view kAnswerYes = "yes";
-inline constexpr std::string_view kAnswerNo = "no";
-inline constexpr std::string_view kAnswerNothing = "nothing";
 
 struct Question {
   Program program;

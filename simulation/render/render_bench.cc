@@ -3,17 +3,9 @@
 #include <algorithm>
 #include <chrono>
 
+#include "components/common/stats/percentile.h"
+
 namespace mqa::sim {
-namespace {
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
-  return v[i];
-}
-
-}  // namespace
 
 RenderBenchResult BenchRender(const std::vector<ObjectGeometry>& objects,
                               const std::vector<Eigen::Isometry3d>& X_WO, int frames,
@@ -44,9 +36,9 @@ RenderBenchResult BenchRender(const std::vector<ObjectGeometry>& objects,
   }
   RenderBenchResult result;
   result.frames = frames;
-  result.median_ms = Percentile(times, 0.5);
-  result.p90_ms = Percentile(times, 0.9);
-  result.silhouettes_median_ms = Percentile(silhouette_times, 0.5);
+  result.median_ms = stats::Percentile(times, 0.5);
+  result.p90_ms = stats::Percentile(times, 0.9);
+  result.silhouettes_median_ms = stats::Percentile(silhouette_times, 0.5);
   result.object_pixels.assign(objects.size(), 0);
   for (const auto id : frame.ids.data) {
     for (std::size_t k = 0; k < objects.size(); ++k) {

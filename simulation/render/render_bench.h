@@ -6,8 +6,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "components/common/catalogue/object_geometry.h"
 #include "simulation/render/renderer.h"
-#include "simulation/scene/object_geometry.h"
 
 namespace mqa::sim {
 

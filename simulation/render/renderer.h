@@ -21,9 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "simulation/render/camera_model.h"
-#include "simulation/render/image.h"
-#include "simulation/scene/object_geometry.h"
+#include "components/common/camera/camera_model.h"
+#include "components/common/camera/image.h"
+#include "components/common/catalogue/object_geometry.h"
+#include "components/common/setup/setup.h"
 
 namespace mqa::sim {
 
@@ -31,8 +32,8 @@ namespace mqa::sim {
 // at z = 0, walls 0.12 m high, standing on a table. Instance id 0.
 struct BinAppearance {
   bool draw = true;
-  double inner_half_m = 0.25;
-  double wall_height_m = 0.12;
+  double inner_half_m = setup::kBinInnerHalfM;
+  double wall_height_m = setup::kBinWallHeightM;
   double wall_thickness_m = 0.012;
   Rgb floor_color{0.30f, 0.33f, 0.38f};
   Rgb wall_color{0.42f, 0.46f, 0.52f};

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "simulation/render/image.h"
-#include "simulation/robot/joint_trajectory.h"
-#include "simulation/robot/push_planner.h"
+#include "components/common/camera/image.h"
+#include "components/common/robot/joint_trajectory.h"
+#include "components/common/robot/push_planner.h"
 
 namespace mqa::robot {
 

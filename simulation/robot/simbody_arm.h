@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "simulation/robot/arm_model.h"
+#include "components/common/robot/arm_model.h"
 
 namespace mqa::robot {
 

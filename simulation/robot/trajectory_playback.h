@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "simulation/robot/arm_model.h"
-#include "simulation/robot/joint_trajectory.h"
+#include "components/common/robot/arm_model.h"
+#include "components/common/robot/joint_trajectory.h"
 #include "simulation/robot/simbody_arm.h"
 
 namespace mqa::robot {

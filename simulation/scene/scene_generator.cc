@@ -5,16 +5,6 @@
 
 namespace mqa::sim {
 
-Difficulty ParseDifficulty(std::string_view name) {
-  if (name == "easy") return Difficulty::kEasy;
-  if (name == "hard") return Difficulty::kHard;
-  throw std::invalid_argument("difficulty: unknown '" + std::string(name) + "' (easy, hard)");
-}
-
-std::string DifficultyName(Difficulty difficulty) {
-  return difficulty == Difficulty::kEasy ? "easy" : "hard";
-}
-
 Scene GenerateScene(const Catalogue& catalogue, uint64_t seed, Difficulty difficulty,
                     const SceneOptions& options) {
   if (catalogue.categories().empty()) throw std::invalid_argument("catalogue: empty");

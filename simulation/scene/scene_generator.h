@@ -16,21 +16,21 @@
 #include <string_view>
 #include <vector>
 
-#include "simulation/catalogue/catalogue.h"
-#include "simulation/scene/object_geometry.h"
+#include "components/common/catalogue/catalogue.h"
+#include "components/common/catalogue/object_geometry.h"
+#include "components/common/setup/difficulty.h"
+#include "components/common/setup/setup.h"
 
 namespace mqa::sim {
 
-enum class Difficulty { kEasy, kHard };
-
-// "easy" | "hard"; throws std::invalid_argument("difficulty: unknown 'x' (easy, hard)").
-Difficulty ParseDifficulty(std::string_view name);
-std::string DifficultyName(Difficulty difficulty);
+using mqa::Difficulty;  // components/common/setup/difficulty.h
+using mqa::DifficultyName;
+using mqa::ParseDifficulty;
 
 struct SceneOptions {
   int easy_min = 8, easy_max = 14;
   int hard_min = 20, hard_max = 30;
-  double bin_half_m = 0.25;
+  double bin_half_m = setup::kBinInnerHalfM;
 };
 
 struct Scene {

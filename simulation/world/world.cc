@@ -1,5 +1,7 @@
 #include "simulation/world/world.h"
 
+#include "components/common/geometry/pose_json.h"
+
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -14,10 +16,7 @@ using nlohmann::json;
 
 json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-json Pose(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.linear());
-  return json{{"p", Vec(X.translation())}, {"q_wxyz", json::array({q.w(), q.x(), q.y(), q.z()})}};
-}
+json Pose(const Eigen::Isometry3d& X) { return PoseToJson(X); }
 
 [[noreturn]] void Fail(const std::string& where, const std::string& what) {
   throw std::invalid_argument("scene json: " + where + ": " + what);
@@ -43,15 +42,11 @@ Eigen::Vector3d ReadVec(const json& j, const std::string& where) {
 }
 
 Eigen::Isometry3d ReadPose(const json& j, const std::string& where) {
-  const json& q = Field(j, "q_wxyz", where);
-  if (!q.is_array() || q.size() != 4) Fail(where + ": q_wxyz", "must be 4 numbers");
-  Eigen::Quaterniond quat(Number(q[0], where), Number(q[1], where), Number(q[2], where),
-                          Number(q[3], where));
-  if (std::abs(quat.norm() - 1.0) > 1e-6) Fail(where + ": q_wxyz", "not a unit quaternion");
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = quat.normalized().toRotationMatrix();
-  X.translation() = ReadVec(Field(j, "p", where), where + ": p");
-  return X;
+  try {
+    return PoseFromJson(j, where);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("scene json: ") + e.what());
+  }
 }
 
 }  // namespace

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "simulation/catalogue/catalogue.h"
+#include "components/common/catalogue/catalogue.h"
+#include "components/common/catalogue/object_geometry.h"
 #include "simulation/physics/physics_world.h"
-#include "simulation/scene/object_geometry.h"
 #include "simulation/scene/scene_generator.h"
 
 namespace mqa::sim {

@@ -2,8 +2,8 @@
 // Wire <-> core conversion of joint trajectories, shared by the UR driver
 // (which sends them) and the sim (which plays them).
 
+#include "components/common/robot/joint_trajectory.h"
 #include "mqa/msg/JointTrajectory.h"
-#include "simulation/robot/joint_trajectory.h"
 
 namespace mqa::dds {
 

@@ -1,6 +1,7 @@
 # Scene-graph library (pure C++, no DDS): core types, JSON/DOT, mask RLE, one frame's relations.
+mqa_cc_library(NAME mqa_relation SRCS relation.cc HDRS relation.h)
 mqa_cc_library(NAME mqa_scene_graph SRCS scene_graph.cc HDRS scene_graph.h detection.h
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  DEPS mqa_relation PRIVATE_DEPS nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_mask_rle SRCS mask_rle.cc HDRS mask_rle.h DEPS mqa_scene_graph)
 mqa_cc_library(NAME mqa_relations SRCS relations.cc HDRS relations.h DEPS mqa_scene_graph)
 

@@ -15,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include "components/common/scene_graph/relation.h"
+
 namespace mqa::graph {
 
 // An axis-aligned box in image pixels (x right, y down), [x, x + w) x [y, y + h).
@@ -30,11 +32,6 @@ struct Vec3 {
   double x = 0, y = 0, z = 0;
   bool operator==(const Vec3&) const = default;
 };
-
-enum class Relation { kAbove, kBelow, kNearby };
-// "above", "below", "nearby"; ParseRelation throws std::invalid_argument.
-std::string_view RelationName(Relation relation);
-Relation ParseRelation(std::string_view name);
 
 // How an edge is known (idl EDGE_*).
 enum class EdgeSource { kObservedNow, kObservedEarlier, kInferred };

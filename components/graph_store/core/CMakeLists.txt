@@ -16,8 +16,6 @@ mqa_cc_test(NAME graph_assignment_test SRCS test/assignment_test.cc
 mqa_cc_test(NAME dynamic_graph_test SRCS test/dynamic_graph_test.cc DEPS mqa_dynamic_graph)
 mqa_cc_test(NAME graph_db_test SRCS test/graph_db_test.cc DEPS mqa_graph_db)
 
-# Timing (not a test), when Google Benchmark is installed.
-if(TARGET benchmark::benchmark)
-  mqa_cc_binary(NAME graph_store_bench SRCS bench/graph_bench.cc
-    DEPS mqa_dynamic_graph mqa_graph_db mqa_random benchmark::benchmark)
-endif()
+# Timing (Google Benchmark; not a test).
+mqa_cc_binary(NAME graph_store_bench SRCS bench/graph_bench.cc
+  DEPS mqa_dynamic_graph mqa_graph_db mqa_random benchmark::benchmark)

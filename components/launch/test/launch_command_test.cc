@@ -1,4 +1,4 @@
-// `mqa launch` end to end: RunLaunchCommand in process for usage and dry runs, the mqa-launch
+// `mqa launch` end to end: RunLaunchCommand in process for usage and dry runs, `mqa launch`
 // binary as a subprocess (from MQA_BIN_DIR) for signals and exit codes.
 #include "components/launch/launch_command.h"
 
@@ -52,11 +52,11 @@ std::string BinDir() {
   return dir ? dir : "";
 }
 
-// mqa-launch ARGS as a child with stdout and stderr on one pipe.
+// `mqa launch ARGS` as a child with stdout and stderr on one pipe.
 class LaunchProcess {
  public:
   explicit LaunchProcess(const std::vector<std::string>& args) {
-    std::vector<std::string> words = {BinDir() + "/mqa-launch"};
+    std::vector<std::string> words = {BinDir() + "/mqa", "launch"};
     words.insert(words.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& w : words) argv.push_back(w.data());
@@ -119,7 +119,7 @@ class LaunchProcess {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         deadline_ - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
-      ADD_FAILURE() << "mqa-launch hung; output so far:\n" << output_;
+      ADD_FAILURE() << "mqa launch hung; output so far:\n" << output_;
       return false;
     }
     pollfd p{fd_, POLLIN, 0};

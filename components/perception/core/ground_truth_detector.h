@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "components/common/camera/camera_model.h"
 #include "components/perception/core/detector.h"
-#include "simulation/render/camera_model.h"
 
 namespace mqa::perception {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <string_view>
 
+#include "components/common/camera/camera_model.h"
 #include "components/perception/core/detector.h"
 #include "components/perception/core/instance_grouping.h"
 #include "components/perception/learned/segmenter.h"
-#include "simulation/render/camera_model.h"
 
 namespace mqa::perception {
 

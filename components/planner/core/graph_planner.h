@@ -27,9 +27,9 @@
 #include <string>
 #include <utility>
 
+#include "components/common/questions/program.h"
 #include "components/common/scene_graph/scene_graph.h"
 #include "components/planner/core/push_geometry.h"
-#include "simulation/questions/question.h"
 
 namespace mqa::planner {
 

@@ -30,8 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "components/common/questions/program.h"
 #include "components/common/scene_graph/scene_graph.h"
-#include "simulation/questions/question.h"
 
 namespace mqa::qa {
 

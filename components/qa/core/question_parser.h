@@ -28,8 +28,8 @@
 #include <string>
 #include <string_view>
 
+#include "components/common/questions/program.h"
 #include "components/qa/core/question_vocabulary.h"
-#include "simulation/questions/question.h"
 
 namespace mqa::qa {
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/common/catalogue/catalogue.h"
 #include "components/common/config/config.h"
-#include "simulation/catalogue/catalogue.h"
 
 namespace mqa::qa {
 

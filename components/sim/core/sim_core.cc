@@ -4,8 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "simulation/robot/push_planner.h"
+#include "components/common/robot/push_planner.h"
 #include "simulation/robot/trajectory_playback.h"
+#include "simulation/robot/world_push.h"
 
 namespace mqa::sim_node {
 
@@ -90,31 +91,15 @@ MotionResult SimCore::ExecuteTrajectory(const robot::JointTrajectory& trajectory
   // Play the contact part through the world, then settle and render.
   MotionResult result;
   result.action_id = trajectory.action_id;
-  // Play the whole motion on the Simbody arm; only the part of the tool's path
-  // below the pile's top (an upper bound from the poses, plus a margin) can
-  // touch anything, so only that part is simulated.
-  double top_m = 0.0;
-  const std::vector<Eigen::Isometry3d> X_WO = world_->CalcPoses();
-  for (size_t i = 0; i < X_WO.size(); ++i) {
-    top_m =
-        std::max(top_m, X_WO[i].translation().z() + world_->objects()[i].half_extents_m.maxCoeff());
-  }
-  const std::vector<robot::PlaybackSample> samples =
-      robot::PlayTrajectory(played, arm_.get(), options_.trajectory_sample_dt_s);
-  std::vector<sim::ToolWaypoint> path;
-  for (const robot::ToolWaypoint& w :
-       robot::ToolPathBelow(samples, top_m + options_.contact_margin_m)) {
-    path.push_back(sim::ToolWaypoint{w.t_s, w.p_WT});
-  }
-  result.contact_waypoints = static_cast<int>(path.size());
-  double settle_s = 0.0;
-  bool settled = true;
-  if (path.size() >= 2) {
-    const sim::ToolPathResult r = world_->ExecuteToolPath(path);
-    result.moved_ids = r.moved_ids;
-    settle_s = r.settle.sim_time_s;
-    settled = r.settle.settled;
-  }
+  // The one push-execution path (simulation/robot/world_push.h), as the datasets run it.
+  robot::SimPushOptions push;
+  push.sample_dt_s = options_.trajectory_sample_dt_s;
+  push.contact_margin_m = options_.contact_margin_m;
+  const robot::TrajectoryInWorld r = robot::ExecuteJointTrajectory(*world_, *arm_, played, push);
+  result.contact_waypoints = static_cast<int>(r.path.size());
+  result.moved_ids = r.result.moved_ids;
+  const double settle_s = r.result.settle.sim_time_s;
+  const bool settled = r.path.size() >= 2 ? r.result.settle.settled : true;
   q_ = played.points.back().positions;
   step_ = trajectory.step != 0 ? trajectory.step : step_ + 1;
   result.after = RenderFrame(settled, settle_s, SecondsSince(t0));

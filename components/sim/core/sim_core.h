@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "components/common/robot/arm_model.h"
+#include "components/common/robot/joint_trajectory.h"
 #include "simulation/ground_truth/ground_truth.h"
 #include "simulation/ground_truth/ground_truth_calculator.h"
 #include "simulation/render/renderer.h"
-#include "simulation/robot/arm_model.h"
-#include "simulation/robot/joint_trajectory.h"
 #include "simulation/robot/simbody_arm.h"
 #include "simulation/world/world.h"
 

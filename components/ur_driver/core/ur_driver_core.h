@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
+#include "components/common/camera/image.h"
+#include "components/common/robot/joint_trajectory.h"
+#include "components/common/robot/push_planner.h"
 #include "components/ur_driver/core/urscript.h"
-#include "simulation/render/image.h"
-#include "simulation/robot/joint_trajectory.h"
-#include "simulation/robot/push_planner.h"
 
 namespace mqa::ur_driver {
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "simulation/robot/push_planner.h"
+#include "components/common/robot/push_planner.h"
 
 namespace mqa::ur_driver {
 

@@ -42,6 +42,18 @@ TEST(DatasetFormatTest, TruthAndQuestionRoundTrip) {
   EXPECT_TRUE(back.objects[0].X_WO.isApprox(o.X_WO, 1e-12));
   EXPECT_EQ(back.relations[0].relation, sim::Relation::kBelow);
   EXPECT_EQ(ToJson(back).dump(), ToJson(t).dump());
+  // Version 3 writes the one pose spelling; version 1 and 2 truth (flat p_WO, q_WO) still reads.
+  const nlohmann::json v3 = ToJson(t);
+  EXPECT_TRUE(v3["objects"][0]["X_WO"].contains("q_wxyz"));
+  nlohmann::json v2 = v3;
+  v2["objects"][0].erase("X_WO");
+  v2["objects"][0].erase("occluder_pixels");
+  const Eigen::Quaterniond q_WO(o.X_WO.rotation());
+  v2["objects"][0]["p_WO"] = {0.1, -0.05, 0.01};
+  v2["objects"][0]["q_WO"] = {q_WO.w(), q_WO.x(), q_WO.y(), q_WO.z()};
+  EXPECT_TRUE(FrameTruthFromJson(v2).objects[0].X_WO.isApprox(o.X_WO, 1e-12));
+  v2["objects"][0]["q_WO"] = {1, 0, 0};
+  EXPECT_THROW(FrameTruthFromJson(v2), std::runtime_error);
   questions::Question q{{questions::QuestionType::kSpatialYesNo, "pen", "book"},
                         "spatial_yesno",
                         1,
@@ -76,12 +88,14 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
         return std::string();
       }(),
       HasSubstr("'scenes'"));
-  EXPECT_EQ(back.version, 2);
+  EXPECT_EQ(back.version, 3);
   j = ToJson(m);
-  EXPECT_EQ(j.at("version"), 2);
-  j["version"] = 1;  // version-1 datasets stay readable
+  EXPECT_EQ(j.at("version"), 3);
+  j["version"] = 1;  // version-1 and -2 datasets stay readable
   EXPECT_EQ(ManifestFromJson(j).version, 1);
-  j["version"] = 3;
+  j["version"] = 2;
+  EXPECT_EQ(ManifestFromJson(j).version, 2);
+  j["version"] = 4;
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
   j["version"] = 0;
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "simulation/scene/contact_proxy.h"
+#include "components/common/catalogue/contact_proxy.h"
 #include "simulation/scene/test/hand_built.h"
 
 namespace mqa::sim {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "simulation/robot/push_planner.h"
+#include "components/common/robot/push_planner.h"
 
 namespace mqa::robot {
 namespace {

@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "simulation/scene/object_geometry.h"
+#include "components/common/catalogue/object_geometry.h"
 
 namespace mqa::sim::testing {
 

@@ -16,7 +16,7 @@ TEST(SceneGeneratorTest, ParseDifficulty) {
     ParseDifficulty("medium");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "difficulty: unknown 'medium' (easy, hard)");
+    EXPECT_STREQ(e.what(), "difficulty: unknown value 'medium' (expected easy or hard)");
   }
 }
 

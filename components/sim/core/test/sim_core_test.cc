@@ -4,10 +4,12 @@
 
 #include <cmath>
 
-#include "components/ur_driver/core/ur_driver_core.h"
-#include "simulation/render/camera_model.h"
-#include "simulation/robot/arm_model.h"
-#include "simulation/robot/push_planner.h"
+#include "components/common/camera/camera_model.h"
+#include "components/common/robot/arm_model.h"
+#include "components/common/robot/push_planner.h"
+#include "simulation/render/renderer.h"
+#include "simulation/robot/world_push.h"
+#include "simulation/world/world.h"
 
 namespace mqa::sim_node {
 namespace {
@@ -54,19 +56,13 @@ TEST_F(SimCoreTest, DriverTrajectoryPushesTheObjectInFrontOfTheTool) {
   }
   ASSERT_NE(target, nullptr);
   const int u = target->bbox_x - 6, v = target->bbox_y + target->bbox_h / 2;
-  ur_driver::UrDriverOptions options;
-  ur_driver::UrDriverCore driver(robot::MakeDefaultPushPlanner(), options);
-  ur_driver::PushActionCore action;
-  action.episode_id = "ep-push";
-  action.step = 1;
-  action.action_id = 42;
-  action.grid_x = std::clamp(u / 8, 0, 27);
-  action.grid_y = std::clamp(v / 8, 0, 27);
-  action.direction = 0;  // +u
-  const ur_driver::DriverResponse r = driver.Handle(action, f.frame.depth_m);
-  ASSERT_TRUE(r.result.accepted || !r.final) << r.result.reason;
-  ASSERT_TRUE(r.trajectory.has_value());
-  robot::JointTrajectory t = *r.trajectory;
+  // The push the driver plans for that cell (components/ur_driver plays this plan).
+  const robot::PushPlan plan = robot::MakeDefaultPushPlanner().Plan(
+      {std::clamp(u / 8, 0, 27), std::clamp(v / 8, 0, 27), /*direction +u*/ 0, false},
+      f.frame.depth_m);
+  ASSERT_TRUE(plan.accepted) << plan.reason;
+  robot::JointTrajectory t = plan.joint_trajectory;
+  t.episode_id = "ep-push";
   t.action_id = 42;
   t.step = 1;
   const MotionResult m = core.ExecuteTrajectory(t);
@@ -100,6 +96,41 @@ TEST_F(SimCoreTest, DriverTrajectoryPushesTheObjectInFrontOfTheTool) {
       EXPECT_FALSE(camera.WorldToPixel(p_W).has_value())
           << "arm point " << p_W.transpose() << " (segment " << i << ") is in view";
     }
+  }
+}
+
+// One push-execution path: a push the dataset tool makes (robot::WorldPusher on its own world)
+// and the same push played by the live sim (the driver's trajectory through ExecuteTrajectory)
+// leave every object at the same pose. The path is the same code, so the tolerance is
+// round-off (1e-9 m, 1e-9 rad), not a physics tolerance.
+TEST_F(SimCoreTest, DatasetPushAndLivePushLeaveTheSamePoses) {
+  SimCore& core = Core();
+  const SimFrame f = core.Reset("ep-same", 7, sim::Difficulty::kHard);
+  sim::World world;
+  world.Reset(7, sim::Difficulty::kHard);
+  sim::Renderer renderer(sim::CameraModel::DefaultTopDown());
+  robot::WorldPusher pusher(world, renderer, robot::MakeDefaultPushPlanner());
+  pusher.SyncScene();
+  // A push into the pile's middle, towards +u.
+  const robot::PushCommand command{12, 14, 0, false};
+  const robot::PushOutcome dataset = pusher.Push(command);
+  ASSERT_TRUE(dataset.accepted) << dataset.reason;
+  ASSERT_FALSE(dataset.moved_ids.empty()) << "the push touched nothing: pick another cell";
+  const robot::PushPlan plan = robot::MakeDefaultPushPlanner().Plan(command, f.frame.depth_m);
+  ASSERT_TRUE(plan.accepted) << plan.reason;
+  robot::JointTrajectory t = plan.joint_trajectory;
+  t.episode_id = "ep-same";
+  t.step = 1;
+  const MotionResult live = core.ExecuteTrajectory(t);
+  EXPECT_EQ(live.moved_ids, dataset.moved_ids);
+  const std::vector<Eigen::Isometry3d> X_WO = world.CalcPoses();
+  ASSERT_EQ(X_WO.size(), live.after.truth.objects.size());
+  for (size_t i = 0; i < X_WO.size(); ++i) {
+    const sim::ObjectTruth* o = live.after.truth.FindObject(world.objects()[i].id);
+    ASSERT_NE(o, nullptr);
+    EXPECT_LT((o->X_WO.translation() - X_WO[i].translation()).norm(), 1e-9) << "object " << o->id;
+    EXPECT_LT(Eigen::AngleAxisd(o->X_WO.linear().transpose() * X_WO[i].linear()).angle(), 1e-9)
+        << "object " << o->id;
   }
 }
 
