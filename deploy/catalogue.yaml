@@ -1,4 +1,4 @@
-# mqa object catalogue (data, validated by simulation/catalogue/catalogue.cc).
+# mqa object catalogue (data, validated by components/common/catalogue/catalogue.cc).
 #
 # Units: metres, kilograms, degrees. Colours are linear RGB in [0, 1].
 # Each category:
