@@ -53,3 +53,12 @@ add_test(NAME loss_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loss/loss_test.sh --
 set_tests_properties(loss_test PROPERTIES TIMEOUT 600 LABELS "dds;netns;loss" SKIP_RETURN_CODE 77
   ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests;MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 add_dependencies(loss_observer mqa-sim-node mqa-ur-driver-node mqa)
+
+# The whole system in containers (tests/containers/container_test.sh: root, podman,
+# mmdebstrap, runc, catatonit): builds the images (cached rootfs), one pod with every
+# component, then one pod per component over UDP with a discovery server; a question from
+# the host and one from a container in each. Opt-in: skipped (77) unless MQA_CONTAINER_TEST=1.
+add_test(NAME container_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/containers/container_test.sh)
+set_tests_properties(container_test PROPERTIES TIMEOUT 1200 LABELS "containers;system"
+  SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+  ENVIRONMENT "MQA_UNDER_CTEST=1;MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

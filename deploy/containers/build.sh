@@ -88,18 +88,24 @@ wanted() {  # wanted NAME: is NAME selected by --only?
   [[ ",$only," == *",$1,"* ]]
 }
 
-binary_path() {
+source_path() {
   case "$1" in /*) echo "$1" ;; *) echo "$bin_dir/$1" ;; esac
 }
+binary_path() {  # the stripped copy this run works from (build/bin may be rebuilt meanwhile)
+  echo "$work/stripped/$(basename "$1")"
+}
 
-# --- 1. the binaries must exist (this script never builds the tree)
-for entry in "${components[@]}"; do
-  IFS='|' read -r name base binary _ <<<"$entry"
-  wanted "$name" || continue
-  f=$(binary_path "$binary")
+# --- 1. the binaries must exist (this script never builds the tree); strip a copy of each
+# at once, so the libraries analysed and the binaries shipped are the same files.
+mkdir -p "$work/stripped"
+for binary in $(printf '%s\n' "${base_binaries[@]}" | tr ' ' '\n' | sort -u); do
+  f=$(source_path "$binary")
   [ -x "$f" ] || die "missing $f: build it first (cmake --build build --target $binary)"
+  strip --strip-unneeded -o "$(binary_path "$binary").tmp" "$f" 2>"$work/strip.err" ||
+    die "cannot strip $f (being rebuilt? run again): $(cat "$work/strip.err")"
+  mv "$(binary_path "$binary").tmp" "$(binary_path "$binary")"
 done
-[ -x /usr/bin/fast-discovery-server ] || die "missing /usr/bin/fast-discovery-server (fastdds-tools)"
+log "stripped $(ls "$work/stripped" | wc -l) binaries from $bin_dir"
 
 # --- 2. apt sources: the host's Debian entries
 suite=$(. /etc/os-release && echo "$VERSION_CODENAME")
@@ -219,6 +225,14 @@ mmdebstrap_opts=(
 )
 
 # --- 4. base root filesystems (cached tarballs) imported as podman images
+installed_list() {  # installed_list TARBALL: pkg=version of every package in it
+  tar -xOf "$1" ./var/lib/dpkg/status |
+    awk '/^Package:/ { p = $2 } /^Version:/ { v = $2 } /^Status:.* installed$/ { ok = 1 }
+         /^$/ { if (ok) print p "=" v; ok = 0 } END { if (ok) print p "=" v }'
+}
+for f in "$cache"/*.tar; do  # tarballs of older runs
+  [ -s "$f" ] && [ ! -s "$f.installed" ] && installed_list "$f" >"$f.installed"
+done
 for base in "${bases[@]}"; do
   key=$( { echo "$suite"; cat "$sources"; printf '%s\n' "${mmdebstrap_opts[@]}";
            echo "${base_pins[$base]}" | tr ' ' '\n'; } | sha256sum | cut -c1-16)
@@ -236,6 +250,38 @@ for base in "${bases[@]}"; do
     log "base $base: $image (cached image)"
     continue
   fi
+  # The binaries now load a few more packages than a cached base has (a new library in the
+  # tree): add them in one apt layer on that base instead of a new rootfs.
+  if [ $use_cache -eq 1 ] && [ ! -s "$tarball" ]; then
+    older="" extra_pins=""
+    for f in $(ls -t "$cache/$base"-*.tar.installed 2>/dev/null); do
+      [ -s "${f%.installed}" ] || continue
+      # usable if every pin is installed there, or its package not installed at all
+      extra_pins=$(awk 'NR == FNR { have[$1] = 1; split($1, pv, "="); name[pv[1]] = 1; next }
+        { split($1, pv, "=") }
+        (pv[2] == "" && pv[1] in name) || $1 in have { next }
+        pv[1] in name { bad = 1 } { print }
+        END { exit bad }' "$f" <(printf '%s\n' ${base_pins[$base]}) | tr '\n' ' ') || continue
+      older=$f; break
+    done
+    if [ -n "$older" ]; then
+      okey=${older%.tar.installed}; okey=${okey##*-}
+      oimage=localhost/mqa-base-$base:$okey
+      podman image exists "$oimage" || podman import --quiet \
+        --change 'ENV PATH=/usr/local/bin:/usr/bin:/bin' --change 'ENV LANG=C.UTF-8' \
+        "${older%.installed}" "$oimage" >/dev/null
+      log "base $base: $oimage + apt layer: $extra_pins"
+      t=$(now)
+      mkdir -p "$work/extend-$base"
+      printf '%s\n' "FROM $oimage" \
+        "RUN apt-get update -q && apt-get install -y -q --no-install-recommends $extra_pins && apt-get clean && rm -rf /var/lib/apt/lists/*" \
+        >"$work/extend-$base/Containerfile"
+      podman build --quiet -t "$image" "$work/extend-$base" >"$work/extend-$base.log" 2>&1 ||
+        { tail -20 "$work/extend-$base.log" >&2; die "apt layer failed for base $base"; }
+      log "base $base: $image in $(since "$t") s"
+      continue
+    fi
+  fi
   if [ $use_cache -eq 0 ] || [ ! -s "$tarball" ]; then
     n=$(echo "${base_pins[$base]}" | wc -w)
     log "base $base: mmdebstrap $suite, $n pinned packages (log: $work/mmdebstrap-$base.log)"
@@ -247,6 +293,7 @@ for base in "${bases[@]}"; do
       die "mmdebstrap failed for base $base (log: $work/mmdebstrap-$base.log)"
     fi
     mv "$tarball.partial.tar" "$tarball"
+    installed_list "$tarball" >"$tarball.installed"
     log "base $base: rootfs $(du -m "$tarball" | cut -f1) MB in $(since "$t") s"
   else
     log "base $base: cached rootfs $tarball"
@@ -285,9 +332,8 @@ built=()
 for entry in "${components[@]}"; do
   IFS='|' read -r name base binary cmd <<<"$entry"
   wanted "$name" || continue
-  src=$(binary_path "$binary")
   t=$(now)
-  strip --strip-unneeded -o "$ctx/bin/$(basename "$binary")" "$src"
+  cp "$(binary_path "$binary")" "$ctx/bin/"
   extra=""
   [ "$name" = discovery ] && extra="COPY bin/mqa-discovery-server /usr/local/bin/"
   cmd_json=$(printf '"%s",' $cmd)
@@ -317,18 +363,18 @@ done
 
 # --- 6. sizes and a start time per image
 echo
-printf '%-28s %10s %12s  %s\n' IMAGE SIZE "START (s)" BASE
+printf '%-34s %10s %10s  %s\n' IMAGE SIZE "START (s)" BASE
 for image in "${built[@]}"; do
   size=$(podman image inspect --format '{{.Size}}' "$image")
   base=$(podman image inspect --format '{{index .Labels "mqa.base"}}' "$image")
   t=$(now)
   podman run --rm --network=none "$image" true
-  printf '%-28s %7d MB %12s  %s\n' "$image" $((size / 1000000)) "$(since "$t")" "$base"
+  printf '%-34s %7d MB %10s  %s\n' "$image" $((size / 1000000)) "$(since "$t")" "$base"
 done
 for base in "${bases[@]}"; do
   image=${base_image[$base]}
   podman image exists "$image" || continue
-  printf '%-28s %7d MB %12s  %s\n' "mqa-base-$base" \
+  printf '%-34s %7d MB %10s  %s\n' "mqa-base-$base" \
     $(($(podman image inspect --format '{{.Size}}' "$image") / 1000000)) "" "$image"
 done
 echo
