@@ -16,14 +16,41 @@ expect unknown-command 2 "unknown command" -- "$mqa" frobnicate
 expect unknown-option 2 "unknown option '--colour'" -- "$mqa" graph --colour
 expect no-graph 3 "no scene graph" -- "$mqa" graph --timeout 0.5
 expect no-driver 3 "no robot driver" -- "$mqa" push 1 2 3 --timeout 0.5
-expect bad-push-args 2 "GX: expected an integer" -- "$mqa" push one 2 3
-expect push-out-of-range 2 "GX: 4294967306 is out of range" -- "$mqa" push 4294967306 14 2
+expect bad-push-args 2 "GX: Value one not in range 0 to 27" -- "$mqa" push one 2 3
+# Issue 8: 4294967306 used to be accepted and wrapped to cell 10.
+expect push-out-of-range 2 "GX: Value 4294967306 not in range 0 to 27" -- "$mqa" push 4294967306 14 2
+expect push-dir-out-of-range 2 "DIR: Value 8 not in range 0 to 7" -- "$mqa" push 1 2 8
+expect push-missing-dir 2 "expected GX GY DIR" -- "$mqa" push 1 2
+expect push-extra 2 "not expected: 4" -- "$mqa" push 1 2 3 4
 expect push-stop-extra 2 "--stop takes no cell" -- "$mqa" push --stop 1 2 3
-expect bad-difficulty 2 "expected easy or hard" -- "$mqa" reset --difficulty medium
+expect bad-difficulty 2 "--difficulty: medium not in {easy,hard}" -- "$mqa" reset --difficulty medium
+expect bad-domain 2 "--domain-id: Value 300 not in range" -- "$mqa" --domain-id 300 reset
 expect parse-ok 0 "SPATIAL_YESNO(pen,notebook)" -- "$mqa" parse "Is the notebook on top of a pen?"
 expect parse-json 0 '"type":"COUNT"' -- "$mqa" parse "count the mice" --json
 expect parse-unknown 1 "unknown object 'banana'" -- "$mqa" parse "Is there a banana?"
-expect parse-usage 2 "usage: mqa parse" -- "$mqa" parse
+expect parse-usage 2 "QUESTION is required" -- "$mqa" parse
+
+# Every subcommand: --help prints its usage (exit 0) and an unknown option is a usage error
+# (exit 2) naming it. The list must hold every command word of `mqa --help`.
+commands=("topic" "topic list" "topic echo" "topic hz" "ask" "parse" "graph" "graph episodes"
+  "reset" "push" "launch" "bench" "bench dds" "bench sim" "bench graph" "bench perception"
+  "bench planner" "sim" "sim snapshot" "sim push" "dataset" "dataset generate" "dataset stats"
+  "dataset show" "dataset bench" "eval" "eval qa" "eval graph" "eval all" "eval perception"
+  "eval planner" "train" "train perception" "train planner" "perceive" "tune"
+  "tune perception" "watch")
+groups=" bench sim train tune "  # command words that only lead to a subcommand
+expect help 0 "usage: mqa" -- "$mqa" --help
+for word in $("$mqa" --help | awk 'NR > 1 { print $1 }' | sort -u); do
+  found=0
+  for c in "${commands[@]}"; do [ "${c%% *}" = "$word" ] && found=1; done
+  check "help-list-has-$word" [ "$found" -eq 1 ]
+done
+for c in "${commands[@]}"; do
+  read -ra words <<<"$c"
+  expect "help-${c// /-}" 0 "[Uu]sage" -- "$mqa" "${words[@]}" --help
+  [[ "$groups" == *" $c "* ]] && continue
+  expect "unknown-option-${c// /-}" 2 "no-such-option" -- "$mqa" "${words[@]}" --no-such-option
+done
 
 # With a peer publishing every kind of message.
 "$peer" all >/dev/null 2>&1 &

@@ -1,7 +1,6 @@
 # The `mqa` command line: one binary, subcommands. Module-owned subcommands are
 # linked when their library exists in this build (see CONTRIBUTING.md).
 
-mqa_cc_library(NAME mqa_cli_args SRCS cli_args.cc HDRS cli_args.h)
 # The CLI11 front-ends' one parse step (header only; CLI11 is header only too).
 mqa_cc_library(NAME mqa_cli11_parse HDRS cli11_parse.h)
 mqa_cc_library(NAME mqa_mailbox HDRS mailbox.h DEPS Threads::Threads)
@@ -9,9 +8,9 @@ mqa_cc_library(NAME mqa_wire_format SRCS wire_format.cc HDRS wire_format.h
   DEPS mqa_idl nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_typed_echo SRCS typed_echo.cc HDRS typed_echo.h DEPS mqa_dds mqa_wire_format)
 mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
-  DEPS mqa_typed_echo mqa_cli_args mqa_signals)
+  DEPS mqa_typed_echo mqa_cli11_parse mqa_signals)
 mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
+  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox)
 mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
   DEPS mqa_dds mqa_wire_format mqa_mailbox
   PRIVATE_DEPS mqa_scene_graph_wire mqa_graph_db mqa_graph_picture mqa_deploy_path yaml-cpp
@@ -19,13 +18,13 @@ mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
 mqa_cc_library(NAME mqa_bench_graph_command SRCS bench_graph_command.cc HDRS bench_graph_command.h
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
+  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox)
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
-  DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json)
+  DEPS mqa_dds mqa_cli11_parse nlohmann_json::nlohmann_json)
 
 # `mqa parse`: the QA service's question parser (components/qa/core), no DDS.
 mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
-  DEPS mqa_question_parser mqa_cli_args mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
+  DEPS mqa_question_parser mqa_cli11_parse mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
 
 mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
   PRIVATE_DEPS mqa_qa_eval mqa_results_report mqa_graph_eval mqa_eval_planner_command)
@@ -54,7 +53,6 @@ mqa_cc_library(NAME mqa_bench_planner_command SRCS bench_planner_command.cc
   PRIVATE_DEPS mqa_planner_model mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_train_planner_command mqa_bench_planner_command)
 
-mqa_cc_test(NAME cli_args_test SRCS test/cli_args_test.cc DEPS mqa_cli_args)
 mqa_cc_test(NAME graph_command_test SRCS test/graph_command_test.cc
   DEPS mqa_graph_command mqa_graph_db mqa::opencv)
 mqa_cc_test(NAME bench_graph_command_test SRCS test/bench_graph_command_test.cc

@@ -9,7 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "components/cli/cli_args.h"
+#include "components/cli/cli11_parse.h"
 #include "components/cli/mailbox.h"
 #include "components/cli/wire_format.h"
 #include "components/common/dds/publisher.h"
@@ -34,24 +34,30 @@ std::string MakeQuestionId() {
 }  // namespace
 
 int RunAskCommand(const std::vector<std::string>& raw) {
-  const CliArgs args(raw, {"--timeout", "--episode", "--max-steps"}, {"--json", "--watch"});
-  if (args.positional().size() != 1) {
-    throw std::invalid_argument(
-        "usage: mqa ask \"QUESTION\" [--timeout S] [--episode ID] "
-        "[--max-steps N] [--watch] [--json] (exactly one quoted question)");
-  }
-  const std::string text = args.positional()[0];
+  CLI::App app{"mqa ask: ask the QA service a question and print its answer", "mqa ask"};
+  std::string text, episode;
+  double timeout_s = 60.0;
+  uint32_t max_steps = 5;
+  bool json = false, watch = false;
+  app.add_option("QUESTION", text, "the question, quoted: \"Is there a key in the bin?\"")
+      ->required();
+  app.add_option("--timeout", timeout_s, "seconds to wait for the answer")
+      ->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--episode", episode, "the episode to ask about (default: the current one)");
+  app.add_option("--max-steps", max_steps, "push budget")->check(CLI::Range(0, 100));
+  app.add_flag("--watch", watch, "print the exploration as it happens (stderr)");
+  app.add_flag("--json", json, "print the answer as JSON");
+  if (const auto rc = ParseCommandLine(app, raw)) return *rc;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw std::invalid_argument(
-        "mqa ask: the question is empty; try \"Is there a key in the bin?\"");
+    std::fprintf(stderr, "mqa ask: the question is empty; try \"Is there a key in the bin?\"\n");
+    return 2;
   }
-  const double timeout_s = args.GetDouble("--timeout", 60.0, 0.0, 86400.0);
 
   mqa::msg::Question question;
   question.question_id(MakeQuestionId());
-  question.episode_id(args.Get("--episode", ""));
+  question.episode_id(episode);
   question.text(text);
-  question.max_steps(static_cast<uint32_t>(args.GetInt("--max-steps", 5, 0, 100)));
+  question.max_steps(max_steps);
 
   // Listen for our answer before asking, so it cannot be missed.
   Mailbox<mqa::msg::Answer> mailbox;
@@ -69,7 +75,7 @@ int RunAskCommand(const std::vector<std::string>& raw) {
   std::unique_ptr<dds::Subscriber<mqa::msg::PushActionPubSubType>> push_sub;
   std::unique_ptr<dds::Subscriber<mqa::msg::ActionResultPubSubType>> result_sub;
   std::unique_ptr<dds::Subscriber<mqa::msg::SceneGraphPubSubType>> graph_sub;
-  if (args.Has("--watch")) {
+  if (watch) {
     static const char* kStates[] = {"QUEUED", "EXPLORING", "DONE", "FAILED"};
     status_sub = std::make_unique<dds::Subscriber<mqa::msg::ExplorationStatusPubSubType>>(
         participant, dds::topics::kExplorationStatus,
@@ -122,7 +128,7 @@ int RunAskCommand(const std::vector<std::string>& raw) {
   for (int32_t id : answer->evidence_object_ids()) {
     evidence += (evidence.empty() ? "" : ", ") + std::to_string(id);
   }
-  if (args.Has("--json")) {
+  if (json) {
     std::printf(
         "{\"question_id\": \"%s\", \"episode_id\": \"%s\", \"status\": \"%s\", "
         "\"type\": \"%s\", \"answer\": \"%s\", \"steps\": %u, \"evidence\": [%s], "

@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "components/cli/cli_args.h"
+#include "components/cli/cli11_parse.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
 #include "mqa/msg/BenchSamplePubSubTypes.h"
@@ -237,29 +237,50 @@ double MemcpyMedianUs(size_t bytes) {
 // other, same --domain-id, --size, --profile and --profiles). One-way latency
 // across hosts is only as good as the hosts' clock agreement (it uses the
 // realtime clock); network namespaces on one host share it.
-int RunHalf(const CliArgs& args, int domain) {
+// The command line of mqa bench dds (defaults as shown).
+struct BenchDdsArgs {
+  int domain = 90;
+  size_t samples = 0;  // 0: the default of the mode
+  std::string rx_transport = "shm", profiles, profile = "sensor_data", size = "rgbd", transport;
+  double rx_timeout_s = 30.0, rate_hz = 30.0, wait_s = 60.0, timeout_s = 120.0;
+  bool quick = false, json = false, rx = false, tx_only = false, rx_only = false;
+};
+
+int RunHalf(const BenchDdsArgs& args, int domain) {
   Scenario s;
-  const std::string size = args.Get("--size", "rgbd");
+  const std::string& size = args.size;
   if (size == "rgbd") {
     s.bytes = kRgbdBytes;
   } else if (size == "16B") {
     s.bytes = 16;
   } else {
-    s.bytes = static_cast<size_t>(args.GetInt("--size", 16, 1, 64 << 20));
+    size_t used = 0;
+    long long bytes = 0;
+    try {
+      bytes = std::stoll(size, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != size.size() || bytes < 1 || bytes > (64 << 20)) {
+      std::fprintf(stderr, "mqa bench dds: --size: expected 16B, rgbd or 1..%d bytes, got '%s'\n",
+                   64 << 20, size.c_str());
+      return 2;
+    }
+    s.bytes = static_cast<size_t>(bytes);
   }
-  s.rate_hz = args.GetDouble("--rate", 30.0, 0.0, 1e6);
-  s.profile = dds::ParseProfile(args.Get("--profile", "sensor_data"));
-  if (args.Has("--transport")) s.transport = dds::ParseTransport(args.Get("--transport", ""));
+  s.rate_hz = args.rate_hz;
+  s.profile = dds::ParseProfile(args.profile);
+  if (!args.transport.empty()) s.transport = dds::ParseTransport(args.transport);
   s.name = size + "/" + std::string(dds::ProfileName(s.profile));
-  const size_t samples = static_cast<size_t>(args.GetInt("--samples", 100, 1, 1000000));
-  if (args.Has("--tx-only")) {
-    const double wait_s = args.GetDouble("--wait", 60.0, 0.1, 1e6);
+  const size_t samples = args.samples > 0 ? args.samples : 100;
+  if (args.tx_only) {
+    const double wait_s = args.wait_s;
     const int64_t sent = Send(s, samples, domain, wait_s);
     if (sent < 0) {
       std::fprintf(stderr, "bench dds --tx-only: no reader matched within %.1f s\n", wait_s);
       return 1;
     }
-    if (args.Has("--json")) {
+    if (args.json) {
       std::printf("{\"scenario\": \"%s\", \"sent\": %lld}\n", s.name.c_str(),
                   static_cast<long long>(sent));
     } else {
@@ -267,10 +288,10 @@ int RunHalf(const CliArgs& args, int domain) {
     }
     return 0;
   }
-  const Received r = Receive(s, domain, args.GetDouble("--timeout", 120.0, 0.1, 1e6));
+  const Received r = Receive(s, domain, args.timeout_s);
   const double delivered =
       r.sent_by_peer > 0 ? static_cast<double>(r.latencies_us.size()) / r.sent_by_peer : 0.0;
-  if (args.Has("--json")) {
+  if (args.json) {
     nlohmann::ordered_json j;
     j["scenario"] = s.name;
     j["bytes"] = s.bytes;
@@ -296,29 +317,52 @@ int RunHalf(const CliArgs& args, int domain) {
 }  // namespace
 
 int RunBenchDdsCommand(const std::vector<std::string>& raw) {
-  const CliArgs args(raw,
-                     {"--samples", "--domain-id", "--rx-transport", "--rx-timeout", "--profiles",
-                      "--profile", "--size", "--rate", "--transport", "--wait", "--timeout"},
-                     {"--quick", "--json", "--rx", "--tx-only", "--rx-only"});
-  const int domain = static_cast<int>(args.GetInt("--domain-id", 90, 0, 232));
+  CLI::App app{"mqa bench dds: one-way DDS latency and delivery (two processes, or two hosts)",
+               "mqa bench dds"};
+  BenchDdsArgs args;
+  app.add_flag("--quick", args.quick, "fewer samples (60 per scenario)");
+  app.add_flag("--json", args.json, "print the figures as JSON");
+  app.add_option("--samples", args.samples, "samples per scenario (default 300, --quick 60)")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--domain-id", args.domain, "DDS domain of the run")->check(CLI::Range(0, 232));
+  app.add_option("--profiles", args.profiles, "QoS XML for every participant (MQA_DDS_PROFILES)");
+  // One half of a two-host run.
+  app.add_flag("--tx-only", args.tx_only, "two hosts: the sending half");
+  app.add_flag("--rx-only", args.rx_only, "two hosts: the receiving half")->excludes("--tx-only");
+  app.add_option("--size", args.size, "two hosts: 16B | rgbd | BYTES");
+  app.add_option("--profile", args.profile, "two hosts: QoS profile")
+      ->check(CLI::IsMember({"sensor_data", "command", "latest_state"}));
+  app.add_option("--transport", args.transport, "two hosts: transport")
+      ->check(CLI::IsMember({"udp", "shm", "shm+udp"}));
+  app.add_option("--rate", args.rate_hz, "two hosts: send rate (0: flat out)")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--wait", args.wait_s, "two hosts: seconds the sender waits for a reader")
+      ->check(CLI::Range(0.1, 1e6));
+  app.add_option("--timeout", args.timeout_s, "two hosts: seconds the receiver waits")
+      ->check(CLI::Range(0.1, 1e6));
+  // The receiver process this command starts for each scenario (internal).
+  app.add_flag("--rx", args.rx)->group("");  // group "": not in --help
+  app.add_option("--rx-transport", args.rx_transport)
+      ->check(CLI::IsMember({"udp", "shm", "shm+udp"}))
+      ->group("");
+  app.add_option("--rx-timeout", args.rx_timeout_s)->check(CLI::Range(1.0, 1e6))->group("");
+  if (const auto rc = ParseCommandLine(app, raw)) return *rc;
+  const int domain = args.domain;
   // --profiles FILE: every participant of the run (and the receiver process)
   // loads it, as with MQA_DDS_PROFILES.
-  if (args.Has("--profiles")) setenv("MQA_DDS_PROFILES", args.Get("--profiles", "").c_str(), 1);
-  if (args.Has("--rx")) {
+  if (!args.profiles.empty()) setenv("MQA_DDS_PROFILES", args.profiles.c_str(), 1);
+  if (args.rx) {
     // Receiver half (started by the sender half below); results go to stdout.
-    Scenario s{"rx", 0, 0, dds::ParseTransport(args.Get("--rx-transport", "shm")),
-               dds::QosProfile::kSensorData};
-    RunReceiver(s, domain, STDOUT_FILENO, args.GetDouble("--rx-timeout", 30.0, 1.0, 1e6));
+    Scenario s{"rx", 0, 0, dds::ParseTransport(args.rx_transport), dds::QosProfile::kSensorData};
+    RunReceiver(s, domain, STDOUT_FILENO, args.rx_timeout_s);
   }
-  if (args.Has("--tx-only") || args.Has("--rx-only")) {
-    if (args.Has("--tx-only") && args.Has("--rx-only")) {
-      throw std::invalid_argument("bench dds: --tx-only and --rx-only exclude each other");
-    }
-    return RunHalf(args, domain);
+  if (args.tx_only || args.rx_only) return RunHalf(args, domain);
+  const bool quick = args.quick;
+  const size_t samples = args.samples > 0 ? args.samples : (quick ? 60 : 300);
+  if (samples < 10) {
+    std::fprintf(stderr, "mqa bench dds: --samples: at least 10 per scenario, got %zu\n", samples);
+    return 2;
   }
-  const bool quick = args.Has("--quick");
-  const size_t samples =
-      static_cast<size_t>(args.GetInt("--samples", quick ? 60 : 300, 10, 1000000));
 
   std::vector<Scenario> scenarios;
   for (auto [tname, transport] :
@@ -340,7 +384,7 @@ int RunBenchDdsCommand(const std::vector<std::string>& raw) {
   }
   std::fprintf(stderr, "%40s\r", "");
 
-  if (args.Has("--json")) {
+  if (args.json) {
     nlohmann::ordered_json j;
     j["memcpy_us"] = {{"16B", memcpy_16_us}, {"rgbd", memcpy_rgbd_us}};
     j["rgbd_bytes"] = kRgbdBytes;

@@ -9,7 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "components/cli/cli_args.h"
+#include "components/cli/cli11_parse.h"
 #include "components/cli/mailbox.h"
 #include "components/cli/wire_format.h"
 #include "components/common/dds/publisher.h"
@@ -30,39 +30,23 @@ uint64_t MakeActionId() {
   return (static_cast<uint64_t>(getpid()) << 40) ^ static_cast<uint64_t>(ns);
 }
 
-int64_t ParseIntArg(const std::string& text, const char* name) {
-  size_t used = 0;
-  int64_t v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size()) {
-    throw std::invalid_argument(std::string(name) + ": expected an integer, got '" + text + "'");
-  }
-  // The wire field is int32: a larger value would wrap into another cell.
-  if (v < INT32_MIN || v > INT32_MAX) {
-    throw std::invalid_argument(std::string(name) + ": " + text + " is out of range");
-  }
-  return v;
-}
 }  // namespace
 
 int RunResetCommand(const std::vector<std::string>& raw) {
-  const CliArgs args(raw, {"--seed", "--difficulty", "--episode", "--timeout"}, {});
-  if (!args.positional().empty()) {
-    throw std::invalid_argument("unexpected argument '" + args.positional()[0] + "'");
-  }
-  const std::string difficulty = args.Get("--difficulty", "easy");
-  if (difficulty != "easy" && difficulty != "hard") {
-    throw std::invalid_argument("--difficulty: expected easy or hard, got '" + difficulty + "'");
-  }
-  const double timeout_s = args.GetDouble("--timeout", 120.0, 0.0, 86400.0);
+  CLI::App app{"mqa reset: a new scene in the simulation (waits for it to settle)", "mqa reset"};
+  uint64_t seed = 1;
+  std::string difficulty = "easy", episode = "ep-" + std::to_string(getpid());
+  double timeout_s = 120.0;
+  app.add_option("--seed", seed, "scene seed")->check(CLI::Range(uint64_t{0}, uint64_t{INT64_MAX}));
+  app.add_option("--difficulty", difficulty, "easy | hard")->check(CLI::IsMember({"easy", "hard"}));
+  app.add_option("--episode", episode, "episode id (default ep-<pid>)");
+  app.add_option("--timeout", timeout_s, "seconds to wait for the sim")
+      ->check(CLI::Range(0.0, 86400.0));
+  if (const auto rc = ParseCommandLine(app, raw)) return *rc;
   mqa::msg::EpisodeControl control;
-  control.episode_id(args.Get("--episode", "ep-" + std::to_string(getpid())));
+  control.episode_id(episode);
   control.command(mqa::msg::EPISODE_RESET);
-  control.seed(static_cast<uint64_t>(args.GetInt("--seed", 1, 0, INT64_MAX)));
+  control.seed(seed);
   control.difficulty(difficulty == "hard" ? mqa::msg::DIFFICULTY_HARD : mqa::msg::DIFFICULTY_EASY);
 
   Mailbox<mqa::msg::SimStatus> mailbox;
@@ -90,28 +74,45 @@ int RunResetCommand(const std::vector<std::string>& raw) {
 }
 
 int RunDdsPushCommand(const std::vector<std::string>& raw) {
-  const CliArgs args(raw, {"--episode", "--step", "--timeout"}, {"--stop"});
+  CLI::App app{"mqa push: one push through the robot driver (waits for its result)", "mqa push"};
+  int64_t gx = 0, gy = 0, dir = 0;
+  bool stop = false;
+  std::string episode;
+  uint32_t step = 1;
+  double timeout_s = 120.0;
+  // The push grid is 28 x 28 cells, directions 0..7 (CONTRIBUTING.md): a value outside them
+  // (4294967306 included, which the int32 wire field would wrap to cell 10) is a usage error.
+  CLI::Option* gx_opt = app.add_option("GX", gx, "grid column 0..27")->check(CLI::Range(0, 27));
+  app.add_option("GY", gy, "grid row 0..27")->check(CLI::Range(0, 27));
+  CLI::Option* dir_opt = app.add_option("DIR", dir, "direction 0..7 (0 = +u of the image, 2 = +v)")
+                             ->check(CLI::Range(0, 7));
+  app.add_flag("--stop", stop, "ask the driver to stop (takes no cell)");
+  app.add_option("--episode", episode, "the episode the push belongs to");
+  app.add_option("--step", step, "the step the push follows")->check(CLI::Range(0, 1000000));
+  app.add_option("--timeout", timeout_s, "seconds to wait for the driver and the result")
+      ->check(CLI::Range(0.0, 86400.0));
+  if (const auto rc = ParseCommandLine(app, raw)) return *rc;
+  if (stop && gx_opt->count() > 0) {
+    std::fprintf(stderr, "mqa push: --stop takes no cell or direction (got '%lld')\n",
+                 static_cast<long long>(gx));
+    return 2;
+  }
+  if (!stop && dir_opt->count() == 0) {  // GX and GY come before DIR
+    std::fprintf(stderr,
+                 "mqa push: expected GX GY DIR (grid 0..27, direction 0..7) or --stop\n"
+                 "Run with --help for more information.\n");
+    return 2;
+  }
   mqa::msg::PushAction action;
   action.action_id(MakeActionId());
-  action.episode_id(args.Get("--episode", ""));
-  action.step(static_cast<uint32_t>(args.GetInt("--step", 1, 0, 1000000)));
-  if (args.Has("--stop")) {
-    if (!args.positional().empty()) {
-      throw std::invalid_argument("--stop takes no cell or direction (got '" +
-                                  args.positional()[0] + "')");
-    }
-    action.stop(true);
-  } else {
-    if (args.positional().size() != 3) {
-      throw std::invalid_argument(
-          "usage: mqa push GX GY DIR (grid 0..27, direction 0..7) | --stop");
-    }
-    // Range checks are the driver's job: it answers with a reason.
-    action.grid_x(static_cast<int32_t>(ParseIntArg(args.positional()[0], "GX")));
-    action.grid_y(static_cast<int32_t>(ParseIntArg(args.positional()[1], "GY")));
-    action.direction(static_cast<int32_t>(ParseIntArg(args.positional()[2], "DIR")));
+  action.episode_id(episode);
+  action.step(step);
+  action.stop(stop);
+  if (!stop) {
+    action.grid_x(static_cast<int32_t>(gx));
+    action.grid_y(static_cast<int32_t>(gy));
+    action.direction(static_cast<int32_t>(dir));
   }
-  const double timeout_s = args.GetDouble("--timeout", 120.0, 0.0, 86400.0);
 
   Mailbox<mqa::msg::ActionResult> mailbox;
   dds::Participant participant(dds::ParticipantOptions::Named("mqa-push"));
@@ -121,10 +122,10 @@ int RunDdsPushCommand(const std::vector<std::string>& raw) {
         if (r.action_id() == action.action_id()) mailbox.Put(r);
       });
   dds::Publisher<mqa::msg::PushActionPubSubType> pub(participant, dds::topics::kPushAction);
-  // Discovery both ways before the push: the driver's push reader (it gets the push) and its
-  // result writer (the result is volatile: written before our reader matched, it would be
-  // lost and the caller told nothing). Many callers starting at once make discovery slow, so
-  // wait on the matches, within the same --timeout as the answer.
+  // The driver's push reader must have matched (the push is volatile). The result needs no
+  // wait: results are kept (result profile, transient local), so a result the driver writes
+  // before it has discovered our reader still reaches us when it does. Many callers starting
+  // at once make discovery slow, so the match and the answer share the one --timeout.
   const auto start = std::chrono::steady_clock::now();
   const auto left_s = [&] {
     const double spent =
@@ -136,13 +137,8 @@ int RunDdsPushCommand(const std::vector<std::string>& raw) {
                  std::string(dds::topics::kPushAction).c_str(), timeout_s);
     return 3;
   }
-  if (!sub.WaitForPublishers(1, left_s())) {
-    std::fprintf(stderr, "mqa push: no robot driver publishes %s within %.1f s\n",
-                 std::string(dds::topics::kActionResult).c_str(), timeout_s);
-    return 3;
-  }
   pub.Publish(action);
-  const std::optional<mqa::msg::ActionResult> result = mailbox.WaitFor(timeout_s);
+  const std::optional<mqa::msg::ActionResult> result = mailbox.WaitFor(left_s());
   if (!result) {
     std::fprintf(stderr, "mqa push: no result within %.1f s\n", timeout_s);
     return 3;

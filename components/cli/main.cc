@@ -11,7 +11,11 @@
 //   mqa eval qa|graph|all         closed-loop QA / scene-graph evaluation, every table
 //   mqa watch --out DIR           a picture per step while the system runs
 // Global option: --domain-id N (else env MQA_DOMAIN_ID, else 0).
+// Exit codes of every subcommand (README): 0 ok, 1 rejected by the system, 2 bad usage,
+// 3 timeout / no peer. `mqa --help` and `mqa <command> --help` print the usage (exit 0).
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -149,6 +153,14 @@ int Dispatch(const std::vector<std::string>& args) {
     return NotBuilt("dataset");
 #endif
   }
+  // A command word with its subcommand missing (`mqa bench`, `mqa sim --help`): the usage.
+  static const char* kGroups[] = {"bench", "sim", "train", "tune"};
+  const bool help = sub == "--help" || sub == "-h";
+  if (std::find(std::begin(kGroups), std::end(kGroups), cmd) != std::end(kGroups) &&
+      (sub.empty() || help)) {
+    Usage();
+    return help ? 0 : 2;
+  }
   std::fprintf(stderr, "mqa: unknown command '%s'\n",
                (cmd + (sub.empty() ? "" : " " + sub)).c_str());
   Usage();
@@ -158,16 +170,22 @@ int Dispatch(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  // Global options come before the command.
-  while (!args.empty() && args[0] == "--domain-id") {
-    if (args.size() < 2) {
-      std::fprintf(stderr, "mqa: --domain-id: missing value\n");
-      return 2;
-    }
-    setenv("MQA_DOMAIN_ID", args[1].c_str(), 1);
-    args.erase(args.begin(), args.begin() + 2);
+  // Global options come before the command (CLI11, stopping at the command word).
+  CLI::App global{"mqa: the command line of the system", "mqa"};
+  global.set_help_flag();  // `mqa --help` prints Usage() below
+  global.prefix_command();
+  int domain_id = -1;
+  global.add_option("--domain-id", domain_id, "DDS domain (else MQA_DOMAIN_ID, else 0)")
+      ->check(CLI::Range(0, 232));
+  std::vector<std::string> args;
+  try {
+    global.parse(argc, argv);
+    args = global.remaining();
+  } catch (const CLI::ParseError& e) {
+    global.exit(e);
+    return 2;
   }
+  if (domain_id >= 0) setenv("MQA_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     Usage();
     return args.empty() ? 2 : 0;

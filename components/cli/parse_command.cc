@@ -5,7 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "components/cli/cli_args.h"
+#include "components/cli/cli11_parse.h"
 #include "components/common/config/deploy_path.h"
 #include "components/qa/core/question_parser.h"
 #include "simulation/catalogue/catalogue.h"
@@ -17,18 +17,17 @@ int RunParseCommand(const std::vector<std::string>& raw) {
   std::optional<qa::QuestionParser> parser;
   std::string text;
   bool json = false;
+  CLI::App app{"mqa parse: the question program the QA service would run (no DDS)", "mqa parse"};
+  std::string vocabulary, catalogue;  // default: deploy/question_vocabulary.yaml, the catalogue
+  app.add_option("QUESTION", text, "the question, quoted")->required();
+  app.add_flag("--json", json, "print the program (or the error) as JSON");
+  app.add_option("--vocabulary", vocabulary, "question vocabulary YAML");
+  app.add_option("--catalogue", catalogue, "object catalogue YAML");
+  if (const auto rc = ParseCommandLine(app, raw)) return *rc;
   try {
-    const CliArgs args(raw, {"--vocabulary", "--catalogue"}, {"--json"});
-    if (args.positional().size() != 1) {
-      throw std::invalid_argument(
-          "usage: mqa parse \"QUESTION\" [--json] [--vocabulary FILE] [--catalogue FILE] "
-          "(exactly one quoted question)");
-    }
-    text = args.positional()[0];
-    json = args.Has("--json");
     parser.emplace(
-        qa::LoadVocabulary(args.Get("--vocabulary", DeployPath("question_vocabulary.yaml")),
-                           args.Get("--catalogue", sim::DefaultCataloguePath())));
+        qa::LoadVocabulary(vocabulary.empty() ? DeployPath("question_vocabulary.yaml") : vocabulary,
+                           catalogue.empty() ? sim::DefaultCataloguePath() : catalogue));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mqa parse: %s\n", e.what());
     return 2;

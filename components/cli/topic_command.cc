@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "components/cli/cli_args.h"
+#include "components/cli/cli11_parse.h"
 #include "components/cli/typed_echo.h"
 #include "components/common/node/signals.h"
 
@@ -64,8 +64,7 @@ class DiscoveryListener : public fdds::DomainParticipantListener {
   std::map<std::string, Entry> topics_;
 };
 
-int List(const CliArgs& args) {
-  const double wait_s = args.GetDouble("--wait", 1.5, 0.0, 600.0);
+int List(double wait_s) {
   DiscoveryListener listener;
   dds::ParticipantOptions o;
   o.name = "mqa-topic-list";
@@ -93,24 +92,19 @@ int List(const CliArgs& args) {
   return 0;
 }
 
-const dds::TopicInfo& ResolveTopic(const CliArgs& args, const char* verb) {
-  if (args.positional().empty()) {
-    throw std::invalid_argument(std::string("mqa topic ") + verb + ": missing TOPIC");
-  }
-  const dds::TopicInfo* topic = dds::FindTopic(args.positional()[0]);
+// nullptr (the known topics printed) for a topic mqa does not know.
+const dds::TopicInfo* ResolveTopic(const std::string& name) {
+  const dds::TopicInfo* topic = dds::FindTopic(name);
   if (topic == nullptr) {
     std::string known;
     for (const auto& t : dds::kTopics) known += "\n  " + std::string(t.name);
-    throw std::invalid_argument("unknown topic '" + args.positional()[0] +
-                                "'; mqa topics are:" + known);
+    std::fprintf(stderr, "mqa topic: unknown topic '%s'; mqa topics are:%s\n", name.c_str(),
+                 known.c_str());
   }
-  return *topic;
+  return topic;
 }
 
-int Echo(const CliArgs& args) {
-  const dds::TopicInfo& topic = ResolveTopic(args, "echo");
-  const int64_t max_count = args.GetInt("--count", 0, 0, INT64_MAX);
-  const double timeout_s = args.GetDouble("--timeout", -1.0, -1.0, 1e9);
+int Echo(const dds::TopicInfo& topic, int64_t max_count, double timeout_s) {
   std::atomic<int64_t> seen{0};
   std::mutex out;
   dds::ParticipantOptions o;
@@ -142,9 +136,7 @@ int Echo(const CliArgs& args) {
   return 0;
 }
 
-int Hz(const CliArgs& args) {
-  const dds::TopicInfo& topic = ResolveTopic(args, "hz");
-  const double duration_s = args.GetDouble("--duration", -1.0, -1.0, 1e9);
+int Hz(const dds::TopicInfo& topic, double duration_s) {
   std::mutex m;
   std::vector<double> arrivals_s;
   const auto start = std::chrono::steady_clock::now();
@@ -187,21 +179,34 @@ int Hz(const CliArgs& args) {
 }  // namespace
 
 int RunTopicCommand(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help") {
-    std::printf(
-        "usage: mqa topic list [--wait S]\n"
-        "       mqa topic echo TOPIC [--count N] [--timeout S]\n"
-        "       mqa topic hz TOPIC [--duration S]\n");
-    return args.empty() ? 2 : 0;
+  CLI::App app{"mqa topic: inspect the DDS topics", "mqa topic"};
+  app.require_subcommand(1);
+  double wait_s = 1.5, timeout_s = -1.0, duration_s = -1.0;
+  int64_t count = 0;
+  std::string echo_topic, hz_topic;
+  CLI::App* list = app.add_subcommand("list", "every topic seen on the domain, with its type");
+  list->add_option("--wait", wait_s, "seconds of discovery")->check(CLI::Range(0.0, 600.0));
+  CLI::App* echo = app.add_subcommand("echo", "print the messages of a topic");
+  echo->add_option("TOPIC", echo_topic, "e.g. rt/mqa/scene_graph or /mqa/scene_graph")->required();
+  echo->add_option("--count", count, "stop after N messages (0: never)")
+      ->check(CLI::Range(int64_t{0}, int64_t{INT64_MAX}));
+  echo->add_option("--timeout", timeout_s, "give up after S seconds (-1: never)")
+      ->check(CLI::Range(-1.0, 1e9));
+  CLI::App* hz = app.add_subcommand("hz", "the rate of a topic, once a second");
+  hz->add_option("TOPIC", hz_topic, "e.g. rt/mqa/health")->required();
+  hz->add_option("--duration", duration_s, "stop after S seconds (-1: never)")
+      ->check(CLI::Range(-1.0, 1e9));
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
+  const dds::TopicInfo* topic = nullptr;
+  if (echo->parsed() || hz->parsed()) {
+    topic = ResolveTopic(echo->parsed() ? echo_topic : hz_topic);
+    if (topic == nullptr) return 2;
   }
   // Ctrl-C ends list/echo/hz through sigwait; block it before DDS threads start.
   BlockTerminationSignals();
-  const std::string verb = args[0];
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (verb == "list") return List(CliArgs(rest, {"--wait"}, {}));
-  if (verb == "echo") return Echo(CliArgs(rest, {"--count", "--timeout"}, {}));
-  if (verb == "hz") return Hz(CliArgs(rest, {"--duration"}, {}));
-  throw std::invalid_argument("mqa topic: unknown verb '" + verb + "' (list, echo, hz)");
+  if (list->parsed()) return List(wait_s);
+  if (echo->parsed()) return Echo(*topic, count, timeout_s);
+  return Hz(*topic, duration_s);
 }
 
 }  // namespace mqa::cli

@@ -10,7 +10,7 @@ mqa_cc_library(NAME mqa_launcher
 
 mqa_cc_library(NAME mqa_launch_command
   SRCS launch_command.cc HDRS launch_command.h
-  PRIVATE_DEPS mqa_launch_file mqa_launcher mqa_dds_security)
+  PRIVATE_DEPS mqa_launch_file mqa_launcher mqa_dds_security mqa_cli11_parse)
 
 mqa_cc_binary(NAME mqa-launch SRCS main.cc DEPS mqa_launch_command)
 

@@ -7,67 +7,31 @@
 #include <filesystem>
 #include <iostream>
 
+#include "components/cli/cli11_parse.h"
 #include "components/common/dds/security.h"
 #include "components/launch/launch_file.h"
 #include "components/launch/launcher.h"
 
 namespace mqa::cli {
-namespace {
-
-constexpr const char* kUsage =
-    "usage: mqa launch FILE [--dry-run] [--bin-dir DIR] [--dds-security-dir DIR]\n"
-    "  Starts every component of the launch file FILE (YAML) as its own process, prefixes\n"
-    "  their output with [name], restarts them per their restart policy and stops them all\n"
-    "  on SIGINT/SIGTERM.\n"
-    "  --dry-run      validate FILE and print the plan without starting anything\n"
-    "  --bin-dir DIR  look up executables in DIR before PATH (default: the mqa binary's dir)\n"
-    "  --dds-security-dir DIR\n"
-    "                 DDS Security for every component (MQA_DDS_SECURITY_DIR; overrides the\n"
-    "                 file's dds_security_dir; make one with deploy/security/make_certs.sh)\n"
-    "  exit: 0 clean, 1 a required component failed, 2 usage/launch file/executable error\n";
-
-}  // namespace
-
 int RunLaunchCommand(const std::vector<std::string>& args) {
+  std::string file_path, bin_dir, security_dir;
+  bool dry_run = false;
+  CLI::App app{
+      "mqa launch: start every component of a launch file (YAML) as its own process, prefix\n"
+      "their output with [name], restart them per their restart policy and stop them all on\n"
+      "SIGINT/SIGTERM. Exit: 0 clean, 1 a required component failed, 2 usage, launch file or\n"
+      "executable error.",
+      "mqa launch"};
+  app.add_option("FILE", file_path, "the launch file")->required();
+  app.add_flag("--dry-run", dry_run, "validate FILE and print the plan without starting anything");
+  app.add_option("--bin-dir", bin_dir,
+                 "look up executables in DIR before PATH (default: the mqa binary's dir)");
+  app.add_option("--dds-security-dir", security_dir,
+                 "DDS Security for every component (MQA_DDS_SECURITY_DIR; overrides the file's "
+                 "dds_security_dir; make one with deploy/security/make_certs.sh)")
+      ->check([](const std::string& v) { return v.empty() ? "needs a directory" : ""; });
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   try {
-    std::string file_path;
-    std::string bin_dir;
-    std::string security_dir;
-    bool dry_run = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& arg = args[i];
-      if (arg == "--help" || arg == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else if (arg == "--dry-run") {
-        dry_run = true;
-      } else if (arg == "--bin-dir") {
-        if (i + 1 == args.size()) {
-          std::cerr << "mqa launch: --bin-dir needs a directory\n" << kUsage;
-          return 2;
-        }
-        bin_dir = args[++i];
-      } else if (arg == "--dds-security-dir") {
-        if (i + 1 == args.size() || args[i + 1].empty()) {
-          std::cerr << "mqa launch: --dds-security-dir needs a directory\n" << kUsage;
-          return 2;
-        }
-        security_dir = args[++i];
-      } else if (!arg.empty() && arg[0] == '-') {
-        std::cerr << "mqa launch: unknown option '" << arg << "'\n" << kUsage;
-        return 2;
-      } else if (file_path.empty()) {
-        file_path = arg;
-      } else {
-        std::cerr << "mqa launch: unexpected argument '" << arg << "' (one FILE only)\n" << kUsage;
-        return 2;
-      }
-    }
-    if (file_path.empty()) {
-      std::cerr << "mqa launch: missing launch FILE\n" << kUsage;
-      return 2;
-    }
-
     launch::LaunchFile file;
     try {
       file = launch::ParseLaunchFile(file_path);

@@ -16,7 +16,7 @@ mqa_cc_library(NAME mqa_dataset_stats SRCS dataset_stats.cc HDRS dataset_stats.h
   DEPS mqa_dataset_format mqa_oracle_footprint mqa_question_generator)
 mqa_cc_library(NAME mqa_dataset_command SRCS dataset_command.cc HDRS dataset_command.h
   DEPS mqa_dataset_generator mqa_dataset_stats mqa_question_templates
-  PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path)
+  PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path mqa_cli11_parse)
 mqa_cc_binary(NAME mqa-dataset SRCS main.cc DEPS mqa_dataset_command)
 
 mqa_cc_test(NAME toy_world_test SRCS test/toy_world_test.cc DEPS mqa_toy_world)

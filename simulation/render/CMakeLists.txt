@@ -10,7 +10,7 @@ mqa_cc_test(NAME renderer_test SRCS test/renderer_test.cc DEPS mqa_renderer)
 mqa_cc_library(NAME mqa_snapshot_command SRCS snapshot_command.cc HDRS snapshot_command.h
   DEPS mqa_renderer mqa_object_geometry
   PRIVATE_DEPS mqa_catalogue mqa_world mqa_ground_truth_calculator mqa_ground_truth_json
-    mqa_random mqa::opencv)
+    mqa_random mqa_cli11_parse mqa::opencv)
 mqa_cc_binary(NAME mqa-snapshot SRCS snapshot_main.cc DEPS mqa_snapshot_command)
 mqa_cc_test(NAME snapshot_command_test SRCS test/snapshot_command_test.cc
   DEPS mqa_snapshot_command nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "components/cli/cli11_parse.h"
 #include "components/common/random/random.h"
 #include "simulation/catalogue/catalogue.h"
 #include "simulation/ground_truth/ground_truth_calculator.h"
@@ -180,54 +181,21 @@ void WriteSnapshot(const SnapshotScene& scene, uint64_t seed, const std::string&
 }  // namespace mqa::sim
 
 namespace mqa::cli {
-namespace {
-
-constexpr const char* kUsage =
-    "usage: mqa sim snapshot --seed N --difficulty easy|hard --out DIR [--catalogue PATH]\n";
-
-}  // namespace
 
 int RunSnapshotCommand(const std::vector<std::string>& args) {
-  std::string seed_text, difficulty, out_dir, catalogue_path;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& flag = args[i];
-    std::string* target = flag == "--seed"         ? &seed_text
-                          : flag == "--difficulty" ? &difficulty
-                          : flag == "--out"        ? &out_dir
-                          : flag == "--catalogue"  ? &catalogue_path
-                                                   : nullptr;
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (target == nullptr) {
-      std::cerr << "mqa sim snapshot: unknown argument '" << flag << "'\n" << kUsage;
-      return 2;
-    }
-    if (i + 1 >= args.size()) {
-      std::cerr << "mqa sim snapshot: " << flag << " needs a value\n" << kUsage;
-      return 2;
-    }
-    *target = args[++i];
-  }
-  if (seed_text.empty() || difficulty.empty() || out_dir.empty()) {
-    std::cerr << "mqa sim snapshot: --seed, --difficulty and --out are required\n" << kUsage;
-    return 2;
-  }
   uint64_t seed = 0;
-  try {
-    std::size_t used = 0;
-    if (seed_text[0] == '-') throw std::invalid_argument("negative");
-    seed = std::stoull(seed_text, &used, 10);
-    if (used != seed_text.size()) throw std::invalid_argument("trailing characters");
-  } catch (const std::exception&) {
-    std::cerr << "mqa sim snapshot: --seed: '" << seed_text << "' is not a non-negative integer\n";
-    return 2;
-  }
-  if (difficulty != "easy" && difficulty != "hard") {
-    std::cerr << "mqa sim snapshot: --difficulty: '" << difficulty << "' is not easy or hard\n";
-    return 2;
-  }
+  std::string difficulty, out_dir, catalogue_path;
+  CLI::App app{"mqa sim snapshot: a seeded settled scene's images and ground truth",
+               "mqa sim snapshot"};
+  app.add_option("--seed", seed, "scene seed")
+      ->required()
+      ->check(CLI::Range(uint64_t{0}, uint64_t{INT64_MAX}));
+  app.add_option("--difficulty", difficulty, "easy | hard")
+      ->required()
+      ->check(CLI::IsMember({"easy", "hard"}));
+  app.add_option("--out", out_dir, "output directory")->required();
+  app.add_option("--catalogue", catalogue_path, "object catalogue YAML (default the shipped one)");
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
   try {
     sim::WorldOptions options;
     options.catalogue_path = catalogue_path;

@@ -30,7 +30,7 @@ if(TARGET mqa_world AND TARGET mqa_renderer)
     DEPS mqa_sim_push mqa_world mqa_renderer)
   mqa_cc_test(NAME world_push_test SRCS test/world_push_test.cc DEPS mqa_world_push)
   mqa_cc_library(NAME mqa_push_command SRCS push_command.cc HDRS push_command.h
-    DEPS mqa_world_push mqa_cli_args mqa::opencv nlohmann_json::nlohmann_json)
+    DEPS mqa_world_push mqa_cli11_parse mqa::opencv nlohmann_json::nlohmann_json)
   mqa_cc_binary(NAME mqa-sim-push SRCS push_main.cc DEPS mqa_push_command)
   mqa_cc_test(NAME push_command_test SRCS test/push_command_test.cc DEPS mqa_push_command)
   mqa_cc_library(NAME mqa_push_bench SRCS push_bench.cc HDRS push_bench.h

@@ -9,15 +9,11 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "components/cli/cli_args.h"
+#include "components/cli/cli11_parse.h"
 #include "simulation/robot/world_push.h"
 
 namespace mqa::cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: mqa sim push --seed N --difficulty easy|hard --x X --y Y --dir D --out DIR\n"
-    "                    [--stop] [--catalogue PATH] [--scale K]\n";
 
 cv::Mat ToBgr(const sim::ColorImage& rgb, int scale) {
   cv::Mat m(rgb.height, rgb.width, CV_8UC3, const_cast<sim::Rgb8*>(rgb.data.data()));
@@ -66,33 +62,33 @@ int RunPushCommand(const std::vector<std::string>& args) {
   sim::Difficulty difficulty = sim::Difficulty::kEasy;
   std::string out_dir, catalogue;
   int scale = 3;
-  try {
-    const CliArgs a(
-        args, {"--seed", "--difficulty", "--x", "--y", "--dir", "--out", "--catalogue", "--scale"},
-        {"--stop", "--help"});
-    if (a.Has("--help")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    for (const char* required : {"--x", "--y", "--dir", "--out"}) {
-      if (!a.Has(required) && !(a.Has("--stop") && std::string(required) != "--out")) {
-        throw std::invalid_argument(std::string(required) + " is required");
-      }
-    }
-    seed = static_cast<uint64_t>(a.GetInt("--seed", 0, 0, INT64_MAX));
-    difficulty = sim::ParseDifficulty(a.Get("--difficulty", "easy"));
-    // Range checks are the planner's (rejections with reasons); only the int type here.
-    cmd.grid_x = static_cast<int>(a.GetInt("--x", 0, -1000000, 1000000));
-    cmd.grid_y = static_cast<int>(a.GetInt("--y", 0, -1000000, 1000000));
-    cmd.direction = static_cast<int>(a.GetInt("--dir", 0, -1000000, 1000000));
-    cmd.stop = a.Has("--stop");
-    out_dir = a.Get("--out", "");
-    catalogue = a.Get("--catalogue", "");
-    scale = static_cast<int>(a.GetInt("--scale", 3, 1, 8));
-  } catch (const std::exception& e) {
-    std::cerr << "mqa sim push: " << e.what() << "\n" << kUsage;
+  std::string difficulty_name = "easy";
+  CLI::App app{"mqa sim push: one push in a seeded scene, pictures before and after",
+               "mqa sim push"};
+  app.add_option("--seed", seed, "scene seed")->check(CLI::Range(uint64_t{0}, uint64_t{INT64_MAX}));
+  app.add_option("--difficulty", difficulty_name, "easy | hard")
+      ->check(CLI::IsMember({"easy", "hard"}));
+  // The grid is 28 x 28 cells and directions 0..7; a cell inside the grid but outside the
+  // bin is the planner's to reject (with its reason, exit 1).
+  CLI::Option* x = app.add_option("--x", cmd.grid_x, "grid column 0..27")->check(CLI::Range(0, 27));
+  CLI::Option* y = app.add_option("--y", cmd.grid_y, "grid row 0..27")->check(CLI::Range(0, 27));
+  CLI::Option* dir = app.add_option("--dir", cmd.direction, "direction 0..7 (0 = +u of the image)")
+                         ->check(CLI::Range(0, 7));
+  app.add_flag("--stop", cmd.stop, "a stop command instead of a push (no --x/--y/--dir)")
+      ->excludes(x)
+      ->excludes(y)
+      ->excludes(dir);
+  app.add_option("--out", out_dir, "output directory (before.png, after.png, push.json)")
+      ->required();
+  app.add_option("--catalogue", catalogue, "object catalogue YAML (default deploy/catalogue.yaml)");
+  app.add_option("--scale", scale, "picture pixels per image pixel")->check(CLI::Range(1, 8));
+  if (const auto rc = ParseCommandLine(app, args)) return *rc;
+  if (!cmd.stop && (x->count() == 0 || y->count() == 0 || dir->count() == 0)) {
+    std::cerr << "mqa sim push: --x, --y and --dir are required (or --stop)\n"
+                 "Run with --help for more information.\n";
     return 2;
   }
+  difficulty = sim::ParseDifficulty(difficulty_name);
   try {
     std::filesystem::create_directories(out_dir);
     sim::WorldOptions wo;
@@ -155,7 +151,7 @@ int RunPushCommand(const std::vector<std::string>& args) {
     std::cout << "plan " << out.timings.plan_s * 1e3 << " ms, execute "
               << out.timings.execute_s * 1e3 << " ms; wrote " << out_dir
               << "/{before,after}.png, push.json\n";
-    return out.accepted ? 0 : 3;
+    return out.accepted ? 0 : 1;  // 1: rejected by the system (README, exit codes)
   } catch (const std::exception& e) {
     std::cerr << "mqa sim push: " << e.what() << "\n";
     return 1;

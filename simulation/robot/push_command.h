@@ -6,7 +6,8 @@
 // into DIR: before.png and after.png (RGB, K times enlarged, default 3, with the push drawn
 // as an arrow from the start to the end of the tool's stroke; a red cross at the cell when
 // rejected) and push.json (command, accepted, reject_code, reason, moved ids, start/end
-// points, timings). Exit codes: 0 pushed (or stopped), 3 rejected, 2 usage, 1 failure.
+// points, timings). Exit codes (README): 0 pushed (or stopped), 1 rejected by the planner or a
+// failure, 2 bad usage.
 
 #include <string>
 #include <vector>

@@ -6,7 +6,7 @@ mqa_cc_test(NAME world_test SRCS test/world_test.cc DEPS mqa_world)
 add_dependencies(world_test mqa-sim-determinism-helper)
 
 mqa_cc_library(NAME mqa_bench_sim_command SRCS bench_sim_command.cc HDRS bench_sim_command.h
-  PRIVATE_DEPS mqa_world nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS mqa_world mqa_cli11_parse nlohmann_json::nlohmann_json)
 # Render and push-step figures come from simulation/render and simulation/robot, which are
 # declared after this folder: link them by name when their sources are there.
 if(EXISTS ${CMAKE_SOURCE_DIR}/simulation/render/render_bench.h)

@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "components/cli/cli11_parse.h"
 #include "components/common/random/random.h"
 #include "simulation/world/world.h"
 #ifdef MQA_HAVE_RENDER_BENCH
@@ -63,13 +64,6 @@ void Add(Series* s, const sim::ResetStats& r) {
   s->objects += r.num_objects;
 }
 
-int Usage() {
-  std::fprintf(stderr,
-               "usage: mqa bench sim [--seeds N] [--json] [--quick]\n"
-               "  --quick   2 seeds and 10 render frames per scene (default 8 seeds, 30 frames)\n");
-  return 2;
-}
-
 }  // namespace
 
 int RunBenchSimCommand(const std::vector<std::string>& args) {
@@ -80,25 +74,12 @@ int RunBenchSimCommand(const std::vector<std::string>& args) {
     constexpr int kFullRenderFrames = 30, kQuickRenderFrames = 10;
     std::optional<int> seeds_arg;
     bool json = false, quick = false;
-    for (size_t i = 0; i < args.size(); ++i) {
-      if (args[i] == "--json") {
-        json = true;
-      } else if (args[i] == "--quick") {
-        quick = true;
-      } else if (args[i] == "--seeds" && i + 1 < args.size()) {
-        size_t used = 0;
-        int n = 0;
-        try {
-          n = std::stoi(args[++i], &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != args[i].size() || n < 1) return Usage();
-        seeds_arg = n;
-      } else {
-        return Usage();
-      }
-    }
+    CLI::App app{"mqa bench sim: settle, re-settle, render and push-step times", "mqa bench sim"};
+    app.add_flag("--quick", quick, "2 seeds and 10 render frames per scene (default 8 seeds, 30)");
+    app.add_option("--seeds", seeds_arg, "seeds 1..N (overrides --quick's count)")
+        ->check(CLI::Range(1, 10000));
+    app.add_flag("--json", json, "print the figures as JSON");
+    if (const auto rc = ParseCommandLine(app, args)) return *rc;
     const int seeds = seeds_arg.value_or(quick ? kQuickSeeds : kFullSeeds);
     const int render_frames = quick ? kQuickRenderFrames : kFullRenderFrames;
     sim::World world;

@@ -74,17 +74,18 @@ TEST(SnapshotCommandTest, SameSeedSameGroundTruth) {
 TEST(SnapshotCommandTest, BadArgumentsAreNamed) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(RunSnapshotCommand({"--seed", "1", "--difficulty", "medium", "--out", "/tmp/x"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("--difficulty: 'medium'"),
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("--difficulty: medium not in {easy,hard}"),
             std::string::npos);
   testing::internal::CaptureStderr();
   EXPECT_EQ(RunSnapshotCommand({"--seed", "x1", "--difficulty", "easy", "--out", "/tmp/x"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("--seed: 'x1'"), std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("--seed: Value x1 not in range"),
+            std::string::npos);
   testing::internal::CaptureStderr();
   EXPECT_EQ(RunSnapshotCommand({"--sed", "1"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("'--sed'"), std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("not expected: --sed"), std::string::npos);
   testing::internal::CaptureStderr();
   EXPECT_EQ(RunSnapshotCommand({"--seed"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("--seed needs a value"), std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("--seed: 1 required"), std::string::npos);
   testing::internal::CaptureStderr();
   EXPECT_EQ(RunSnapshotCommand({"--seed", "1"}), 2);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("required"), std::string::npos);

@@ -35,12 +35,21 @@ TEST(PushCommandTest, WritesPicturesAndSummary) {
 
 TEST(PushCommandTest, RejectionAndUsageErrors) {
   const std::string out = TempDir("rejected");
-  EXPECT_EQ(RunPushCommand({"--seed", "1", "--x", "0", "--y", "0", "--dir", "0", "--out", out}), 3);
+  // Cell (0, 0) is on the grid but outside the bin: the planner's rejection, exit 1.
+  EXPECT_EQ(RunPushCommand({"--seed", "1", "--x", "0", "--y", "0", "--dir", "0", "--out", out}), 1);
   nlohmann::json j;
   std::ifstream(out + "/push.json") >> j;
   EXPECT_EQ(j["reject_code"], 2);  // REJECT_OUT_OF_BIN
   EXPECT_EQ(RunPushCommand({"--seed", "1", "--x", "3", "--out", out}), 2);
   EXPECT_EQ(RunPushCommand({"--bogus"}), 2);
+  // Off the 28 x 28 grid, off the 8 directions, too large for an int: usage errors (exit 2),
+  // never wrapped into another cell.
+  EXPECT_EQ(RunPushCommand({"--x", "28", "--y", "1", "--dir", "0", "--out", out}), 2);
+  EXPECT_EQ(RunPushCommand({"--x", "4294967306", "--y", "14", "--dir", "2", "--out", out}), 2);
+  EXPECT_EQ(RunPushCommand({"--x", "1", "--y", "1", "--dir", "8", "--out", out}), 2);
+  EXPECT_EQ(RunPushCommand({"--x", "1", "--y", "1", "--dir", "0", "--out", out, "extra"}), 2);
+  EXPECT_EQ(RunPushCommand({"--stop", "--x", "1", "--out", out}), 2);
+  EXPECT_EQ(RunPushCommand({"--help"}), 0);
   EXPECT_EQ(RunPushCommand(
                 {"--difficulty", "medium", "--x", "1", "--y", "1", "--dir", "0", "--out", out}),
             2);

@@ -32,7 +32,12 @@ TEST(BenchSimCommandTest, BadArgumentsAreUsageErrors) {
   EXPECT_EQ(RunBenchSimCommand({"--seeds"}), 2);
   EXPECT_EQ(RunBenchSimCommand({"--bogus"}), 2);
   const std::string err = ::testing::internal::GetCapturedStderr();
-  EXPECT_NE(err.find("--quick   2 seeds"), std::string::npos) << err;
+  EXPECT_NE(err.find("--seeds: Value 0 not in range"), std::string::npos) << err;
+  EXPECT_NE(err.find("--bogus"), std::string::npos) << err;
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(RunBenchSimCommand({"--help"}), 0);
+  const std::string help = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(help.find("--quick"), std::string::npos) << help;
 }
 
 }  // namespace
