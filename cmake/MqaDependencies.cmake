@@ -5,6 +5,12 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# spdlog 1.10 (Debian libspdlog-dev: a compiled library on Debian's fmt 9): the one log format
+# of every component (components/common/log). Link `mqa::spdlog`.
+find_package(spdlog 1.10 REQUIRED)
+add_library(mqa_spdlog INTERFACE)
+target_link_libraries(mqa_spdlog INTERFACE spdlog::spdlog)
+add_library(mqa::spdlog ALIAS mqa_spdlog)
 # OpenCV: only the core/imgproc/imgcodecs -dev packages are installed (the
 # libopencv-dev meta package drags in VTK and Qt), and they ship no CMake config.
 find_path(MQA_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

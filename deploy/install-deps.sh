@@ -14,8 +14,9 @@ packages=(
   # images, configuration, data
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libyaml-cpp-dev nlohmann-json3-dev libtinyxml2-dev
-  # command lines, the graph store (SQLite), assignment (dlib), learned models (libtorch, CPU)
-  libcli11-dev libsqlite3-dev libdlib-dev libtorch-dev
+  # command lines, component logs, the graph store (SQLite), assignment (dlib), learned
+  # models (libtorch, CPU)
+  libcli11-dev libspdlog-dev libsqlite3-dev libdlib-dev libtorch-dev
   # tests and benchmarks (network namespaces need iproute2; the loss test iptables; the
   # DDS Security test makes its certificates with openssl)
   libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps iptables openssl

@@ -1,5 +1,6 @@
 add_subdirectory(random)
 add_subdirectory(config)
+add_subdirectory(log)
 add_subdirectory(dds)
 add_subdirectory(node)
 add_subdirectory(scene_graph)

@@ -7,6 +7,7 @@
 
 #include "components/common/config/deploy_path.h"
 #include "components/common/dds/conversions.h"
+#include "components/common/log/log.h"
 #include "components/common/scene_graph/mask_rle.h"
 #include "components/perception/backends/backend_registry.h"
 
@@ -199,7 +200,7 @@ void PerceptionNode::Process(const JoinedFrame& joined) {
 void PerceptionNode::Fail(const std::string& what, const std::string& episode_id, int step) {
   const std::string message =
       "frame (episode '" + episode_id + "', step " + std::to_string(step) + ") skipped: " + what;
-  std::fprintf(stderr, "mqa-perception-node: %s\n", message.c_str());
+  Log().warn("{}", message);
   health().CountError(message);
 }
 

@@ -9,6 +9,7 @@
 #include "components/common/config/deploy_path.h"
 #include "components/common/dds/conversions.h"
 #include "components/common/dds/scene_graph_wire.h"
+#include "components/common/log/log.h"
 
 namespace mqa::planner {
 
@@ -323,9 +324,8 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
     action.grid_x(plan.push.grid_x);
     action.grid_y(plan.push.grid_y);
     action.direction(plan.push.direction);
-    std::fprintf(stderr, "mqa-planner: %s step %d: push (%d, %d) dir %d: %s\n", episode.c_str(),
-                 g->step, plan.push.grid_x, plan.push.grid_y, plan.push.direction,
-                 plan.reason.c_str());
+    Log().info("{} step {}: push ({}, {}) dir {}: {}", episode, g->step, plan.push.grid_x,
+               plan.push.grid_y, plan.push.direction, plan.reason);
     push_pub_.Publish(action);
     health().CountOut();
     std::optional<mqa::msg::ActionResult> result;

@@ -4,6 +4,7 @@
 
 #include "components/common/config/deploy_path.h"
 #include "components/common/dds/scene_graph_wire.h"
+#include "components/common/log/log.h"
 #include "simulation/catalogue/catalogue.h"
 
 namespace mqa::qa {
@@ -323,9 +324,8 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
   a.answer_text(r.answer);
   a.steps_used(status.pushes_used());
   a.evidence_object_ids(std::vector<int32_t>(r.evidence_ids.begin(), r.evidence_ids.end()));
-  std::fprintf(stderr, "mqa-qa-node: %s %s -> %s (graph step %d, %u pushes)%s%s\n",
-               q.question_id().c_str(), job.program.Key().c_str(), r.answer.c_str(), r.graph_step,
-               status.pushes_used(), r.note.empty() ? "" : "; ", r.note.c_str());
+  Log().info("{} {} -> {} (graph step {}, {} pushes){}{}", q.question_id(), job.program.Key(),
+             r.answer, r.graph_step, status.pushes_used(), r.note.empty() ? "" : "; ", r.note);
   return a;
 }
 
@@ -333,8 +333,7 @@ void QaNode::PublishAnswer(const mqa::msg::Answer& answer) {
   answer_pub_.Publish(answer);
   health().CountOut();
   if (answer.status() != mqa::msg::ANSWER_STATUS_OK) {
-    std::fprintf(stderr, "mqa-qa-node: %s: ERROR %s\n", answer.question_id().c_str(),
-                 answer.error_message().c_str());
+    Log().warn("{}: ERROR {}", answer.question_id(), answer.error_message());
   }
 }
 

@@ -3,7 +3,7 @@ mqa_cc_library(NAME mqa_dds_qos SRCS qos_profiles.cc HDRS qos_profiles.h DEPS mq
 mqa_cc_library(NAME mqa_dds_security SRCS security.cc HDRS security.h)
 mqa_cc_library(NAME mqa_dds_participant SRCS participant.cc HDRS participant.h
   DEPS mqa_dds_qos mqa_dds_security fastrtps)
-mqa_cc_library(NAME mqa_dds HDRS publisher.h subscriber.h DEPS mqa_dds_participant mqa_idl)
+mqa_cc_library(NAME mqa_dds HDRS publisher.h subscriber.h DEPS mqa_dds_participant mqa_idl mqa_log)
 mqa_cc_library(NAME mqa_dds_conversions SRCS conversions.cc HDRS conversions.h DEPS mqa_idl)
 mqa_cc_library(NAME mqa_trajectory_wire SRCS trajectory_wire.cc HDRS trajectory_wire.h
   DEPS mqa_dds_conversions mqa_joint_trajectory mqa_idl)

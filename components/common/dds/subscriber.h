@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -16,6 +15,7 @@
 #include <thread>
 
 #include "components/common/dds/participant.h"
+#include "components/common/log/log.h"
 
 namespace mqa::dds {
 
@@ -78,10 +78,10 @@ class Subscriber {
           callback(message, receive);
         } catch (const std::exception& e) {
           errors.fetch_add(1);
-          std::fprintf(stderr, "mqa: handler for %s failed: %s\n", topic_name.c_str(), e.what());
+          Log().error("handler for {} failed: {}", topic_name, e.what());
         } catch (...) {
           errors.fetch_add(1);
-          std::fprintf(stderr, "mqa: handler for %s failed\n", topic_name.c_str());
+          Log().error("handler for {} failed", topic_name);
         }
       }
     }

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "components/common/config/config.h"
+#include "components/common/log/log.h"
 #include "components/common/node/signals.h"
 
 namespace mqa {
@@ -25,20 +26,23 @@ struct ComponentArgs {
   std::string config_path;  // "" when none was given
   int domain_id = -1;       // -1: from the config or MQA_DOMAIN_ID
   bool help = false;
+  std::string help_text;  // with help: the usage to print
 };
 
-// Throws std::invalid_argument naming the bad argument.
+// CLI11. Throws std::invalid_argument naming the bad argument (an unknown one, a missing value,
+// a domain outside 0..232).
 ComponentArgs ParseComponentArgs(int argc, char** argv);
 
 template <class NodeT, class OptionsT>
 int RunComponentMain(int argc, char** argv, const char* name,
                      OptionsT (*load)(ConfigReader& config, const ComponentArgs& args)) {
   BlockTerminationSignals();  // before DDS starts its threads
+  SetLogComponent(name);
   OptionsT options;
   try {
     const ComponentArgs args = ParseComponentArgs(argc, argv);
     if (args.help) {
-      std::printf("usage: mqa-%s [--config FILE] [--domain-id N]\n", name);
+      std::fputs(args.help_text.c_str(), stdout);
       return 0;
     }
     ConfigReader config = args.config_path.empty() ? ConfigReader::Parse("{}", "(defaults)")
@@ -46,17 +50,16 @@ int RunComponentMain(int argc, char** argv, const char* name,
     options = load(config, args);
     config.Finish();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mqa-%s: configuration error: %s\n", name, e.what());
+    Log().error("configuration error: {}", e.what());
     return 2;
   }
   try {
     NodeT node(std::move(options));
-    std::fprintf(stderr, "mqa-%s: running (pid %d); SIGINT or SIGTERM stops\n", name,
-                 static_cast<int>(getpid()));
+    Log().info("running (pid {}); SIGINT or SIGTERM stops", static_cast<int>(getpid()));
     const int signal_number = WaitForTerminationSignal();
-    std::fprintf(stderr, "mqa-%s: signal %d, stopping\n", name, signal_number);
+    Log().info("signal {}, stopping", signal_number);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mqa-%s: error: %s\n", name, e.what());
+    Log().error("error: {}", e.what());
     return 1;
   }
   return 0;

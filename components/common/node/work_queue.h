@@ -5,12 +5,13 @@
 // catches and reports, the thread lives on).
 
 #include <condition_variable>
-#include <cstdio>
 #include <deque>
 #include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
+
+#include "components/common/log/log.h"
 
 namespace mqa {
 
@@ -61,9 +62,9 @@ class WorkQueue {
       try {
         job();
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "mqa: job failed: %s\n", e.what());
+        Log().error("job failed: {}", e.what());
       } catch (...) {
-        std::fprintf(stderr, "mqa: job failed\n");
+        Log().error("job failed");
       }
       lock.lock();
       running_ = false;

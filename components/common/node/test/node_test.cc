@@ -73,6 +73,23 @@ TEST(NodeTest, ComponentArgs) {
   EXPECT_THROW(ParseComponentArgs(3, const_cast<char**>(bad)), std::invalid_argument);
   const char* unknown[] = {"x", "--frobnicate"};
   EXPECT_THROW(ParseComponentArgs(2, const_cast<char**>(unknown)), std::invalid_argument);
+  // CLI11: a domain outside 0..232, a missing value and a stray word are refused, naming them.
+  const char* range[] = {"x", "--domain-id", "300"};
+  try {
+    ParseComponentArgs(3, const_cast<char**>(range));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--domain-id"), std::string::npos) << e.what();
+  }
+  const char* missing[] = {"x", "--config"};
+  EXPECT_THROW(ParseComponentArgs(2, const_cast<char**>(missing)), std::invalid_argument);
+  const char* stray[] = {"x", "extra.yaml"};
+  EXPECT_THROW(ParseComponentArgs(2, const_cast<char**>(stray)), std::invalid_argument);
+  const char* help[] = {"/usr/bin/mqa-sim-node", "--help"};
+  const ComponentArgs h = ParseComponentArgs(2, const_cast<char**>(help));
+  EXPECT_TRUE(h.help);
+  EXPECT_NE(h.help_text.find("mqa-sim-node"), std::string::npos) << h.help_text;
+  EXPECT_NE(h.help_text.find("--config"), std::string::npos) << h.help_text;
 }
 
 }  // namespace
