@@ -7,7 +7,7 @@
 #
 #   deploy/containers/build.sh [--save DIR] [--only NAME[,NAME]] [--tag TAG] [--no-cache]
 #
-# Images (localhost/NAME:TAG, TAG default "latest"; also tagged with the git commit):
+# Images (localhost/NAME:TAG, TAG default "latest"; the git commit is in a label):
 #   mqa-sim (sim base), mqa-ur-driver, mqa-graph-store, mqa-qa, mqa-discovery (DDS base),
 #   mqa-perception, mqa-planner, mqa-cli (the `mqa` command; torch base).
 # Three base root filesystems are shared between them:
@@ -350,7 +350,7 @@ LABEL org.opencontainers.image.title="mqa-$name" org.opencontainers.image.revisi
 CMD [${cmd_json%,}]
 EOF
   podman build --quiet -f "$ctx/Containerfile.$name" -t "localhost/mqa-$name:$tag" \
-    -t "localhost/mqa-$name:$commit" "$ctx" >"$work/build-$name.log" 2>&1 ||
+    "$ctx" >"$work/build-$name.log" 2>&1 ||
     { cat "$work/build-$name.log" >&2; die "podman build failed for mqa-$name"; }
   # Every library the binary loads must resolve inside the image.
   if missing=$(podman run --rm --network=none "localhost/mqa-$name:$tag" \
@@ -360,6 +360,9 @@ EOF
   log "image mqa-$name:$tag ($commit) in $(since "$t") s"
   built+=("localhost/mqa-$name:$tag")
 done
+
+# Earlier builds of these images, now untagged (our label only).
+podman image prune -f --filter label=mqa.base >/dev/null 2>&1 || true
 
 # --- 6. sizes and a start time per image
 echo
@@ -382,7 +385,7 @@ echo
 if [ -n "$save_dir" ]; then
   mkdir -p "$save_dir"
   t=$(now)
-  podman save --multi-image-archive -o "$save_dir/mqa-images.tar.tmp" "${built[@]}"
+  podman save --quiet --multi-image-archive -o "$save_dir/mqa-images.tar.tmp" "${built[@]}"
   mv "$save_dir/mqa-images.tar.tmp" "$save_dir/mqa-images.tar"
   podman images --filter reference='localhost/mqa-*' >"$save_dir/mqa-images.txt"
   log "saved ${#built[@]} images to $save_dir/mqa-images.tar ($(du -m "$save_dir/mqa-images.tar" | cut -f1) MB) in $(since "$t") s; load with: podman load -i $save_dir/mqa-images.tar"

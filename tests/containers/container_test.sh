@@ -71,7 +71,12 @@ t=$(now)
 grep -E '^(localhost/mqa|mqa-base)' "$work/build.log" || true
 say "images ready in $(since "$t") s"
 
-host_mqa() { MQA_DOMAIN_ID=$domain "$bin/mqa" "$@"; }
+# The host asks with the mqa binary the images were built from (build.sh's stripped copy of
+# build/bin/mqa, the one in localhost/mqa-cli), not build/bin/mqa, which may be rebuilt
+# while the test runs.
+host_cli=${MQA_CONTAINER_WORK:-$src/build/containers}/stripped/mqa
+[ -x "$host_cli" ] || fail "no $host_cli after build.sh"
+host_mqa() { MQA_DOMAIN_ID=$domain "$host_cli" "$@"; }
 container_mqa() {  # container_mqa NETWORK [ENV...] -- ARGS: the mqa CLI image, one shot
   local network=$1; shift
   local env=(-e "MQA_DOMAIN_ID=$domain")
