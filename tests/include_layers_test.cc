@@ -3,7 +3,7 @@
 // include and the rule it breaks.
 //
 //   ground     components/common/{demand.h,random,config,plot,setup,stats,geometry,camera,
-//              robot,catalogue,questions,scene_graph}: ground floor only; no DDS, no
+//              robot,catalogue,questions,scene_graph,log}: ground floor only; no DDS, no
 //              simulation.
 //   simulation simulation/<folder>: the ground floor and the simulation folders before it in
 //              kSimulationOrder (tests beside them: any simulation folder).
@@ -34,8 +34,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kGroundFolders = {
-    "demand.h", "random", "config", "plot",      "setup",     "stats",
-    "geometry", "camera", "robot",  "catalogue", "questions", "scene_graph"};
+    "demand.h", "random", "config",    "plot",      "setup",       "stats", "geometry",
+    "camera",   "robot",  "catalogue", "questions", "scene_graph", "log"};
 // Lower folders first; a folder may include the ones before it.
 const std::vector<std::string> kSimulationOrder = {"scene",        "physics", "render",
                                                    "ground_truth", "world",   "robot",
@@ -270,7 +270,7 @@ TEST(IncludeLayersTest, RefusesTheIncludesThatOnceRanUpwardOrSideways) {
       {"components/sim/core/sim_core.h", "simulation/world/world.h"},
       {"components/perception/learned/frame_dataset.cc", "simulation/dataset/dataset_format.h"},
       {"components/eval/qa_eval.cc", "components/planner/core/graph_planner.h"},
-      {"components/cli/main.cc", "components/launch/launch_command.h"},
+      {"components/cli/main.cc", "components/cli/launch_command.h"},
       {"components/common/dds/trajectory_wire.h", "components/common/robot/joint_trajectory.h"},
   };
   for (const auto& [from, include] : allowed) {

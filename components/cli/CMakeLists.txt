@@ -1,7 +1,6 @@
 # The `mqa` command line: one binary, every subcommand's front-end (libraries below expose
 # functions, never a command line; CONTRIBUTING.md, "Layers").
 
-mqa_cc_library(NAME mqa_cli_args SRCS cli_args.cc HDRS cli_args.h)
 # The CLI11 front-ends' one parse step (header only; CLI11 is header only too).
 mqa_cc_library(NAME mqa_cli11_parse HDRS cli11_parse.h)
 mqa_cc_library(NAME mqa_mailbox HDRS mailbox.h DEPS Threads::Threads)
@@ -9,9 +8,9 @@ mqa_cc_library(NAME mqa_wire_format SRCS wire_format.cc HDRS wire_format.h
   DEPS mqa_idl nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_typed_echo SRCS typed_echo.cc HDRS typed_echo.h DEPS mqa_dds mqa_wire_format)
 mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
-  DEPS mqa_typed_echo mqa_cli_args mqa_signals)
+  DEPS mqa_typed_echo mqa_cli11_parse mqa_signals)
 mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
+  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox)
 mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
   DEPS mqa_dds mqa_wire_format mqa_mailbox
   PRIVATE_DEPS mqa_scene_graph_wire mqa_graph_db mqa_graph_picture mqa_deploy_path yaml-cpp
@@ -19,13 +18,14 @@ mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
 mqa_cc_library(NAME mqa_bench_graph_command SRCS bench_graph_command.cc HDRS bench_graph_command.h
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli_args mqa_mailbox)
+  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox)
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
-  DEPS mqa_dds mqa_cli_args nlohmann_json::nlohmann_json PRIVATE_DEPS mqa_percentile)
+  DEPS mqa_dds mqa_cli11_parse nlohmann_json::nlohmann_json
+  PRIVATE_DEPS mqa_percentile)
 
 # `mqa parse`: the QA service's question parser (components/qa/core), no DDS.
 mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
-  DEPS mqa_question_parser mqa_cli_args mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
+  DEPS mqa_question_parser mqa_cli11_parse mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
 
 mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
   PRIVATE_DEPS mqa_qa_eval mqa_results_report mqa_graph_eval mqa_eval_planner_command)
@@ -41,19 +41,20 @@ target_link_libraries(mqa PRIVATE mqa_launch_command mqa_snapshot_command mqa_pu
 mqa_cc_library(NAME mqa_snapshot_command SRCS snapshot_command.cc HDRS snapshot_command.h
   DEPS mqa_renderer mqa_object_geometry
   PRIVATE_DEPS mqa_catalogue mqa_world mqa_ground_truth_calculator mqa_ground_truth_json mqa_pose_json
-    mqa_random mqa::opencv)
+    mqa_random mqa_cli11_parse mqa::opencv)
 mqa_cc_test(NAME snapshot_command_test SRCS test/snapshot_command_test.cc
   DEPS mqa_snapshot_command nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_push_command SRCS push_command.cc HDRS push_command.h
-  DEPS mqa_world_push mqa_cli_args mqa::opencv nlohmann_json::nlohmann_json)
+  DEPS mqa_world_push mqa_cli11_parse mqa::opencv nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME push_command_test SRCS test/push_command_test.cc DEPS mqa_push_command)
 mqa_cc_library(NAME mqa_bench_sim_command SRCS bench_sim_command.cc HDRS bench_sim_command.h
-  PRIVATE_DEPS mqa_percentile mqa_world mqa_render_bench mqa_push_bench nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS mqa_percentile mqa_world mqa_render_bench mqa_push_bench mqa_cli11_parse
+    nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME bench_sim_command_test SRCS test/bench_sim_command_test.cc
   DEPS mqa_bench_sim_command nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_dataset_command SRCS dataset_command.cc HDRS dataset_command.h
   DEPS mqa_dataset_generator mqa_dataset_stats mqa_question_templates
-  PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path)
+  PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path mqa_cli11_parse)
 mqa_cc_test(NAME dataset_command_test SRCS test/dataset_command_test.cc
   DEPS mqa_dataset_command mqa_dataset_format)
 if(MQA_BUILD_TESTS)
@@ -73,7 +74,6 @@ mqa_cc_library(NAME mqa_bench_planner_command SRCS bench_planner_command.cc
   PRIVATE_DEPS mqa_percentile mqa_planner_model mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_train_planner_command mqa_bench_planner_command)
 
-mqa_cc_test(NAME cli_args_test SRCS test/cli_args_test.cc DEPS mqa_cli_args)
 mqa_cc_test(NAME graph_command_test SRCS test/graph_command_test.cc
   DEPS mqa_graph_command mqa_graph_db mqa::opencv)
 mqa_cc_test(NAME bench_graph_command_test SRCS test/bench_graph_command_test.cc
@@ -86,3 +86,12 @@ mqa_cc_library(NAME mqa_perception_commands SRCS perception_commands.cc HDRS per
   mqa_frame_dataset mqa_instance_grouping mqa_detection_picture mqa_deploy_path mqa::opencv
   mqa_perception_node mqa_dds mqa_dds_conversions mqa_mask_rle nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_perception_commands)
+
+# `mqa launch FILE`: the launcher (components/launch) behind CLI11.
+mqa_cc_library(NAME mqa_launch_command SRCS launch_command.cc HDRS launch_command.h
+  PRIVATE_DEPS mqa_launch_file mqa_launcher mqa_dds_security mqa_cli11_parse)
+mqa_cc_test(NAME launch_command_test SRCS test/launch_command_test.cc
+  DEPS mqa_launch_command mqa_launch_file)
+if(MQA_BUILD_TESTS)
+  add_dependencies(launch_command_test mqa)  # runs `mqa launch` as a subprocess
+endif()

@@ -1,6 +1,6 @@
 // `mqa launch` end to end: RunLaunchCommand in process for usage and dry runs, `mqa launch`
 // binary as a subprocess (from MQA_BIN_DIR) for signals and exit codes.
-#include "components/launch/launch_command.h"
+#include "components/cli/launch_command.h"
 
 #include <fcntl.h>
 #include <poll.h>
