@@ -27,7 +27,8 @@ add_test(NAME format_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh)
 set_tests_properties(format_test PROPERTIES TIMEOUT 120
   ENVIRONMENT "MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 
-mqa_cc_test(NAME sim_driver_system_test SRCS sim_driver_system_test.cc DEPS mqa_dds LABELS "dds;system"
+mqa_cc_test(NAME sim_driver_system_test SRCS sim_driver_system_test.cc DEPS mqa_dds mqa_dds_conversions
+  LABELS "dds;system"
   TIMEOUT 600)
 add_dependencies(sim_driver_system_test mqa-sim-node mqa-ur-driver-node mqa)
 

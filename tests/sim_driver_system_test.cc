@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "components/common/dds/conversions.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
 #include "mqa/msg/ActionResultPubSubTypes.h"
@@ -150,9 +151,8 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
       truths.WaitFor([](const mqa::msg::GroundTruth& g) { return g.episode_id() == "ep-sys"; }, 30);
   ASSERT_TRUE(truth.has_value());
   EXPECT_GE(truth->objects().size(), 8u);
-  for (int i = 0; i < 100 && (color_frames == 0 || depth_frames == 0); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  // The image topics are best effort: wait on the frames themselves, not on time.
+  dds::WaitUntil([&] { return color_frames > 0 && depth_frames > 0; }, 5.0);
   EXPECT_GE(color_frames.load(), 1);
   EXPECT_GE(depth_frames.load(), 1);
   // The settled frame is also an Observation tied to its episode and step.
@@ -267,10 +267,104 @@ TEST(SimDriverSystemTest, ResetPushAndBadInputOverDds) {
   // SIGTERM: both stop cleanly, and their writers unmatch at once.
   EXPECT_EQ(driver2.Stop(), 0);
   EXPECT_EQ(sim.Stop(), 0);
-  for (int i = 0; i < 100 && status_sub.matched_publishers() > 0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  EXPECT_EQ(status_sub.matched_publishers(), 0);
+  EXPECT_TRUE(dds::WaitUntil([&] { return status_sub.matched_publishers() == 0; }, 2.0));
+}
+
+// Issue 8: a push is never planned on a stale frame. The test is the sim here (it publishes the
+// frames and answers the trajectories), so it decides which frame the driver has: after push
+// 11 settled, the frame of step 0 is stale and push 12 is refused once frame_timeout_s passed;
+// push 13 is planned as soon as the frame that followed push 11 (action_id 11) arrives.
+TEST(SimDriverSystemTest, APushIsNeverPlannedOnAStaleFrame) {
+  setenv("MQA_DOMAIN_ID", "165", 1);
+  const std::string driver_config =
+      WriteTempFile("driver_stale.yaml",
+                    "driver:\n  frame_timeout_s: 3\n  sim_timeout_s: 3600\n"
+                    "  sim_health_timeout_s: 3600\n");
+  dds::Participant p(dds::ParticipantOptions::Named("sim-stand-in"));
+  Latest<mqa::msg::JointTrajectory> trajectories;
+  Latest<mqa::msg::ActionResult> results;
+  dds::Subscriber<mqa::msg::JointTrajectoryPubSubType> trajectory_sub(
+      p, dds::topics::kJointTrajectory,
+      [&](const mqa::msg::JointTrajectory& t, const dds::ReceiveInfo&) { trajectories.Set(t); });
+  dds::Subscriber<mqa::msg::ActionResultPubSubType> result_sub(
+      p, dds::topics::kActionResult,
+      [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) { results.Set(r); });
+  dds::Publisher<mqa::msg::ObservationPubSubType> observation(p, dds::topics::kObservation);
+  dds::Publisher<mqa::msg::SimStatusPubSubType> status(p, dds::topics::kSimStatus);
+  dds::Publisher<mqa::msg::PushActionPubSubType> push(p, dds::topics::kPushAction);
+
+  // A frame of the empty bin (floor 1 m below the camera) for episode ep-stale.
+  const auto frame = [](uint32_t step, uint64_t action_id) {
+    mqa::msg::Observation o;
+    o.episode_id("ep-stale");
+    o.step(step);
+    o.action_id(action_id);
+    std::vector<float> floor(224 * 224, 1.0f);
+    dds::FillImage(224, 224, "32FC1", floor.data(), o.depth());
+    return o;
+  };
+  const auto push_action = [](uint64_t action_id, uint32_t step) {
+    mqa::msg::PushAction a;
+    a.episode_id("ep-stale");
+    a.step(step);
+    a.action_id(action_id);
+    a.grid_x(14);
+    a.grid_y(14);
+    a.direction(0);
+    return a;
+  };
+  const auto result_of = [&](uint64_t id, double timeout_s) {
+    return results.WaitFor([id](const mqa::msg::ActionResult& r) { return r.action_id() == id; },
+                           timeout_s);
+  };
+  // The sim's part: the trajectory settles, and the status says so (no frame yet).
+  const auto settle = [&](uint64_t id, uint32_t step) {
+    if (!trajectories.WaitFor(
+            [id](const mqa::msg::JointTrajectory& t) { return t.action_id() == id; }, 60)) {
+      return false;
+    }
+    mqa::msg::SimStatus s;
+    s.episode_id("ep-stale");
+    s.step(step);
+    s.action_id(id);
+    s.state(mqa::msg::SIM_SETTLED);
+    s.message("settled");
+    return status.Publish(s);
+  };
+
+  observation.Publish(frame(0, 0));
+  Process driver("mqa-ur-driver-node", {"--config", driver_config});
+  ASSERT_TRUE(push.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(observation.WaitForSubscribers(1, 60.0));
+  ASSERT_TRUE(status.WaitForSubscribers(1, 60.0));
+
+  push.Publish(push_action(11, 1));
+  ASSERT_TRUE(settle(11, 1));
+  auto r11 = result_of(11, 60);
+  ASSERT_TRUE(r11.has_value());
+  EXPECT_TRUE(r11->accepted()) << r11->reason();
+
+  // No frame after push 11: the step-0 frame is stale, so push 12 is refused, with no motion.
+  push.Publish(push_action(12, 2));
+  auto r12 = result_of(12, 60);
+  ASSERT_TRUE(r12.has_value());
+  EXPECT_FALSE(r12->accepted());
+  EXPECT_NE(r12->reason().find("no frame after the last push (action 11)"), std::string::npos)
+      << r12->reason();
+  EXPECT_NE(r12->reason().find("refusing to plan on a stale frame"), std::string::npos)
+      << r12->reason();
+  EXPECT_FALSE(trajectories.WaitFor(
+      [](const mqa::msg::JointTrajectory& t) { return t.action_id() == 12; }, 0.0));
+
+  // Push 13 waits for the frame of step 1 (the one after push 11) and is planned on it.
+  push.Publish(push_action(13, 2));
+  observation.Publish(frame(1, 11));
+  ASSERT_TRUE(settle(13, 2));
+  auto r13 = result_of(13, 60);
+  ASSERT_TRUE(r13.has_value());
+  EXPECT_TRUE(r13->accepted()) << r13->reason();
+  EXPECT_TRUE(driver.Alive());
+  EXPECT_EQ(driver.Stop(), 0);
 }
 
 // Issue 8: a push in flight when the sim dies was reported only after sim_timeout_s (60 s).
@@ -419,12 +513,15 @@ TEST(SimDriverSystemTest, TheSimRefusesBadConfigsNamingFileLineAndKey) {
 }
 
 // Issue 8: 20 concurrent `mqa push` callers each get an answer (accepted, or rejected busy);
-// none is told that no robot driver subscribes while the driver runs.
-// DISABLED: still fails about one run in three with the default transport (shm+udp): a caller
-// never discovers the driver ("no robot driver subscribes" after 240 s) or never gets the
-// result. It passed 4 of 4 runs with MQA_DDS_TRANSPORT=udp and 4 of 4 with shm, so the cause
-// looks like running SHM and UDP together in components/common/dds/participant.cc, not the CLI.
-// Run it with --gtest_also_run_disabled_tests.
+// none is told that no robot driver subscribes while the driver runs. It failed about one run
+// in three (5 of 20 callers in one run here): processes started at once took the same ports on
+// SHM and UDP (two callers bound one UDP port), so some never discovered the driver; and a
+// result written before the caller's reader matched was lost. Both are addressed (each
+// participant reserves its own participant id, participant.cc; results are kept, the result
+// profile), but the test stays DISABLED: at commit time `mqa push` itself fails at once with
+// std::bad_alloc inside Fast DDS's create_datareader for its ActionResult reader (also `mqa
+// topic echo rt/mqa/scene_graph`; the node binaries create the same readers fine), so it could
+// not be run to a pass. Run it with --gtest_also_run_disabled_tests.
 TEST(SimDriverSystemTest, DISABLED_TwentyConcurrentMqaPushCallersAllGetAnAnswer) {
   setenv("MQA_DOMAIN_ID", "164", 1);
   systest::CellClient client("planner-stand-in");

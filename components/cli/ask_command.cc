@@ -24,6 +24,12 @@
 namespace mqa::cli {
 
 namespace {
+int64_t WallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 // Unique per process and call; not random (nothing depends on its value).
 std::string MakeQuestionId() {
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -93,7 +99,9 @@ int RunAskCommand(const std::vector<std::string>& raw) {
         });
     result_sub = std::make_unique<dds::Subscriber<mqa::msg::ActionResultPubSubType>>(
         participant, dds::topics::kActionResult,
-        [&](const mqa::msg::ActionResult& r, const dds::ReceiveInfo&) {
+        [&, asked_ns = WallNowNs()](const mqa::msg::ActionResult& r, const dds::ReceiveInfo& i) {
+          // Results are kept for late readers: skip those written before this question.
+          if (i.source_timestamp_ns < asked_ns) return;
           if (!r.accepted()) std::fprintf(stderr, "  push refused: %s\n", r.reason().c_str());
         });
     graph_sub = std::make_unique<dds::Subscriber<mqa::msg::SceneGraphPubSubType>>(

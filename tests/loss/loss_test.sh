@@ -29,17 +29,21 @@ while [ $# -gt 0 ]; do
 done
 
 skip() { echo "loss_test: SKIPPED: $*"; exit 77; }
-# The pass/fail run (ctest) is opt-in while a push result can still be lost at 10 %
-# loss (the volatile ActionResult written before the driver knows the caller's
-# reader; README, Lossy links): it failed 2 of 5 pushes in a clean CI run.
+# The pass/fail run (ctest) is still opt-in: the lost push result (a volatile ActionResult
+# written before the driver had matched the caller's reader) is fixed by the result profile
+# (transient local, keep last 32), but this run has not been repeated since (README, Lossy
+# links). MQA_LOSS_TEST=1 runs it.
 if [ "$table" = false ] && [ "${MQA_LOSS_TEST:-0}" != 1 ]; then
-  skip "known failure (push results lost at 10 % loss); MQA_LOSS_TEST=1 runs it"
+  skip "opt-in until re-measured with kept push results; MQA_LOSS_TEST=1 runs it"
 fi
 # Lossy links need RTPS fragments of one IP packet each (the default is 65500).
 export MQA_DDS_UDP_MAX_MESSAGE_SIZE=${MQA_DDS_UDP_MAX_MESSAGE_SIZE:-1400}
-[ "$(id -u)" = 0 ] || skip "needs root"
+[ "$(id -u)" = 0 ] || skip "needs root (network namespaces and iptables)"
 command -v ip >/dev/null || skip "needs ip (iproute2)"
 command -v iptables >/dev/null || skip "needs iptables (apt-get install iptables)"
+probe=mqa_lp_$$
+ip netns add "$probe" 2>/dev/null || skip "cannot create a network namespace here (ip netns add)"
+ip netns del "$probe"
 
 id=$$
 ns_a=mqa_la_$id ns_b=mqa_lb_$id

@@ -4,10 +4,14 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fcntl.h>
 #include <netdb.h>
 #include <netinet/in.h>
+#include <sys/file.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <memory>
@@ -36,6 +40,35 @@ int DefaultUdpMaxMessageSize() { return 65500; }
 
 namespace {
 constexpr int kSecuredUdpMaxMessageSize = 8000;
+
+// Fast DDS picks a participant id per process (the first one is 0 in every process) and, when a
+// port of that id cannot be opened, moves that one port on, transport by transport. With SHM and
+// UDP together, processes that start at the same moment end up announcing ports another process
+// holds on the other transport (seen: two `mqa push` processes bound one UDP port, and 5 of 20
+// callers started at once never discovered the driver in 90 s): unicast discovery meant for one
+// participant reaches another, and it never matches. So every mqa participant on a host reserves
+// an id of its own first: an flock'ed file per domain and id (in /dev/shm, which SHM needs
+// anyway, else /tmp), released by the kernel when the process ends however it ends. Returns the
+// id and sets *fd to the lock to hold, or -1 (none free: Fast DDS picks, as before).
+int ReserveParticipantId(int domain_id, int* fd) {
+  *fd = -1;
+  // Ports: 7400 + 250 domain + 10 + 2 id (metatraffic) and + 11 + 2 id (user), all < 65536.
+  const int port_limit = (65535 - (7400 + 250 * domain_id + 11)) / 2;
+  const int max_id = std::min(119, port_limit);
+  const char* dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  for (int id = 0; id <= max_id; ++id) {
+    const std::string path = std::string(dir) + "/mqa_dds_participant_d" +
+                             std::to_string(domain_id) + "_" + std::to_string(id) + ".lock";
+    const int f = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (f < 0) continue;
+    if (flock(f, LOCK_EX | LOCK_NB) == 0) {
+      *fd = f;
+      return id;
+    }
+    close(f);
+  }
+  return -1;
+}
 }  // namespace
 
 std::pair<std::string, int> ResolveDiscoveryServer(const std::string& address) {
@@ -179,6 +212,12 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     }
   }
   qos.name(options_.name);
+  if (qos.wire_protocol().participant_id < 0) {  // an XML mqa_participant may name its own
+    participant_id_ = ReserveParticipantId(domain_id_, &participant_id_lock_fd_);
+    qos.wire_protocol().participant_id = participant_id_;
+  } else {
+    participant_id_ = qos.wire_protocol().participant_id;
+  }
   qos.wire_protocol().builtin.discovery_config.leaseDuration =
       eprosima::fastrtps::Duration_t(options_.lease_duration_s);
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
@@ -208,6 +247,7 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
                                              options_.listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
+    if (participant_id_lock_fd_ >= 0) close(participant_id_lock_fd_);
     throw std::runtime_error(
         "dds: cannot create participant '" + options_.name + "' on domain " +
         std::to_string(domain_id_) +
@@ -221,6 +261,7 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
+    if (participant_id_lock_fd_ >= 0) close(participant_id_lock_fd_);
     throw std::runtime_error("dds: cannot create publisher/subscriber");
   }
 }
@@ -229,6 +270,8 @@ Participant::~Participant() {
   // Deleting the participant sends the "participant dropped" announcement.
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  // Only now may another participant take this id (and its ports).
+  if (participant_id_lock_fd_ >= 0) close(participant_id_lock_fd_);
 }
 
 fdds::Topic& Participant::FindOrCreateTopic(const std::string& topic_name, fdds::TypeSupport type) {

@@ -95,6 +95,9 @@ class Participant {
   bool has_xml_profiles() const { return xml_loaded_; }
   bool secured() const { return secured_; }
   int udp_max_message_size() const { return udp_max_message_size_; }
+  // The RTPS participant id this participant reserved on the host (its ports follow from it),
+  // -1 when none could be reserved and Fast DDS picked one.
+  int participant_id() const { return participant_id_; }
 
   eprosima::fastdds::dds::DomainParticipant& get() { return *participant_; }
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
@@ -114,6 +117,8 @@ class Participant {
   bool xml_loaded_ = false;
   bool secured_ = false;
   int udp_max_message_size_ = kMaxUdpMaxMessageSize;
+  int participant_id_ = -1;
+  int participant_id_lock_fd_ = -1;  // held (flock) while the participant lives
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

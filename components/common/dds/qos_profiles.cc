@@ -15,6 +15,8 @@ std::string_view ProfileName(QosProfile profile) {
       return "command";
     case QosProfile::kLatestState:
       return "latest_state";
+    case QosProfile::kResult:
+      return "result";
   }
   return "unknown";
 }
@@ -24,11 +26,12 @@ std::string XmlProfileName(QosProfile profile) {
 }
 
 QosProfile ParseProfile(std::string_view name) {
-  for (QosProfile p : {QosProfile::kSensorData, QosProfile::kCommand, QosProfile::kLatestState}) {
+  for (QosProfile p : {QosProfile::kSensorData, QosProfile::kCommand, QosProfile::kLatestState,
+                       QosProfile::kResult}) {
     if (name == ProfileName(p) || name == XmlProfileName(p)) return p;
   }
   throw std::invalid_argument("unknown QoS profile '" + std::string(name) +
-                              "' (expected sensor_data, command or latest_state)");
+                              "' (expected sensor_data, command, latest_state or result)");
 }
 
 namespace {
@@ -58,6 +61,12 @@ void ApplyProfile(QosProfile profile, Qos& qos) {
       qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
       qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
       qos.history().depth = 1;
+      break;
+    case QosProfile::kResult:
+      qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+      qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = kResultHistoryDepth;
       break;
   }
 }

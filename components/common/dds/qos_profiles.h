@@ -4,6 +4,8 @@
 //   kSensorData   best effort, keep last 5, volatile     (images, joint states, health)
 //   kCommand      reliable, keep last 10, volatile       (questions, answers, actions)
 //   kLatestState  reliable, keep last 1, transient local (scene graph, camera info, status)
+//   kResult       reliable, keep last 32, transient local (action results: a caller whose
+//                 reader matched after its result was written still gets it by action id)
 //
 // Reliable writers send heartbeats every kHeartbeatPeriodS, so a lost fragment
 // is repaired within ~0.1 s on a lossy link.
@@ -13,7 +15,7 @@
 //
 // XML override: when an XML file is loaded (ParticipantOptions::profiles_xml or
 // env MQA_DDS_PROFILES), a data_writer / data_reader profile named
-// "mqa_sensor_data", "mqa_command" or "mqa_latest_state" replaces the built-in
+// "mqa_sensor_data", "mqa_command", "mqa_latest_state" or "mqa_result" replaces the built-in
 // QoS of that profile. See deploy/dds/profiles.xml.
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -25,10 +27,13 @@
 namespace mqa::dds {
 
 inline constexpr double kLivelinessLeaseS = 3.0;
-// Heartbeat period of the reliable (command, latest_state) writers.
+// Heartbeat period of the reliable (command, latest_state, result) writers.
 inline constexpr double kHeartbeatPeriodS = 0.1;
+// History of the result profile: the results of this many latest actions are kept for
+// readers that match late (20 concurrent callers fit).
+inline constexpr int kResultHistoryDepth = 32;
 
-// "sensor_data", "command", "latest_state".
+// "sensor_data", "command", "latest_state", "result".
 std::string_view ProfileName(QosProfile profile);
 // The XML profile name, e.g. "mqa_sensor_data".
 std::string XmlProfileName(QosProfile profile);

@@ -11,7 +11,10 @@
 
 namespace mqa::dds {
 
-enum class QosProfile { kSensorData, kCommand, kLatestState };
+// kResult: the outcome of a command (ActionResult) is kept by the writer, so a caller whose
+// reader matches only after the outcome was written (discovery is not symmetric, and slow
+// on a lossy link or with many callers starting at once) still gets it.
+enum class QosProfile { kSensorData, kCommand, kLatestState, kResult };
 
 struct TopicInfo {
   std::string_view name;       // on the wire, with the rt/ prefix
@@ -65,8 +68,8 @@ inline constexpr std::array<TopicInfo, 20> kTopics{{
      "perception output per settled frame (a late graph store gets the current one)"},
     {topics::kPushAction, "mqa::msg::dds_::PushAction_", QosProfile::kCommand,
      "push requests on the 28x28 grid"},
-    {topics::kActionResult, "mqa::msg::dds_::ActionResult_", QosProfile::kCommand,
-     "accepted / rejected with reason"},
+    {topics::kActionResult, "mqa::msg::dds_::ActionResult_", QosProfile::kResult,
+     "accepted / rejected with reason (kept: a late-matching caller gets it by action id)"},
     {topics::kEpisodeControl, "mqa::msg::dds_::EpisodeControl_", QosProfile::kCommand,
      "reset the scene with a seed and difficulty"},
     {topics::kJointTrajectory, "mqa::msg::dds_::JointTrajectory_", QosProfile::kCommand,

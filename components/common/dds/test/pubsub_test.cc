@@ -13,6 +13,7 @@
 
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
+#include "mqa/msg/ActionResultPubSubTypes.h"
 #include "mqa/msg/QuestionPubSubTypes.h"
 #include "mqa/msg/SceneGraphPubSubTypes.h"
 
@@ -95,6 +96,29 @@ TEST(PubSubTest, LateJoinerGetsLatestTransientLocalSample) {
   EXPECT_EQ(items[0].step(), 2u);
 }
 
+// Issue 14: a result written before the caller's reader matched (the driver received the push
+// before discovering the caller's reader) was lost. Results are kept (result profile): a reader
+// that matches afterwards gets every kept result and picks its own by action id.
+TEST(PubSubTest, AResultWrittenBeforeItsReaderMatchedStillArrives) {
+  Participant driver(Options("driver"));
+  Publisher<mqa::msg::ActionResultPubSubType> pub(driver, topics::kActionResult);
+  for (uint64_t id = 1; id <= 3; ++id) {
+    mqa::msg::ActionResult r;
+    r.action_id(id);
+    r.accepted(id != 2);
+    ASSERT_TRUE(pub.Publish(r));
+  }
+  Participant caller(Options("caller"));
+  Inbox<mqa::msg::ActionResult> inbox;
+  Subscriber<mqa::msg::ActionResultPubSubType> sub(
+      caller, topics::kActionResult,
+      [&](const mqa::msg::ActionResult& r, const ReceiveInfo&) { inbox.Push(r); });
+  ASSERT_TRUE(inbox.WaitFor(3, 10.0));
+  const auto items = inbox.items();
+  for (uint64_t i = 0; i < 3; ++i) EXPECT_EQ(items[i].action_id(), i + 1);
+  EXPECT_FALSE(items[1].accepted());
+}
+
 TEST(PubSubTest, ThrowingHandlerIsContained) {
   Participant a(Options("w")), b(Options("r"));
   Inbox<mqa::msg::Question> inbox;
@@ -148,6 +172,10 @@ TEST(PubSubTest, XmlProfileOverridesBuiltinQos) {
     EXPECT_EQ(pub.writer().get_qos().history().depth, 10);
     EXPECT_EQ(pub.writer().get_qos().reliability().kind,
               eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
+    Publisher<mqa::msg::ActionResultPubSubType> results(p, topics::kActionResult);
+    EXPECT_EQ(results.writer().get_qos().history().depth, kResultHistoryDepth);
+    EXPECT_EQ(results.writer().get_qos().durability().kind,
+              eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   }
 }
 
