@@ -31,6 +31,7 @@
 #include "components/cli/episode_command.h"
 #include "components/cli/eval_command.h"
 #include "components/cli/graph_command.h"
+#include "components/cli/launch_command.h"
 #include "components/cli/parse_command.h"
 #include "components/cli/perception_commands.h"
 #include "components/cli/push_command.h"
@@ -38,7 +39,6 @@
 #include "components/cli/topic_command.h"
 #include "components/cli/train_planner_command.h"
 #include "components/cli/watch_command.h"
-#include "components/cli/launch_command.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 # Dataset tool: episodes of (question, oracle pushes, frames, ground truth). FORMAT.md.
 mqa_cc_library(NAME mqa_episode_world HDRS episode_world.h
-  DEPS mqa_oracle mqa::opencv)
+  DEPS mqa_oracle mqa_difficulty mqa::opencv)
 mqa_cc_library(NAME mqa_toy_world SRCS toy_world.cc HDRS toy_world.h
   DEPS mqa_episode_world mqa_oracle mqa_random mqa::opencv)
 mqa_cc_library(NAME mqa_sim_episode_world SRCS sim_episode_world.cc HDRS sim_episode_world.h

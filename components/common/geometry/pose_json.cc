@@ -44,7 +44,9 @@ Eigen::Isometry3d PoseFromJson(const json& j, const std::string& where) {
   const json& p = Field(j, "p", where);
   if (!p.is_array() || p.size() != 3) Fail(where + ": p", "must be 3 numbers");
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = quat.normalized().toRotationMatrix();
+  // Normalise only what is not already unit to round-off, so a written pose reads back to the
+  // same bits (datasets re-serialise byte for byte).
+  X.linear() = (std::abs(quat.norm() - 1.0) > 1e-12 ? quat.normalized() : quat).toRotationMatrix();
   X.translation() = Eigen::Vector3d(Number(p[0], where + ": p"), Number(p[1], where + ": p"),
                                     Number(p[2], where + ": p"));
   return X;
