@@ -518,10 +518,11 @@ TEST(SimDriverSystemTest, TheSimRefusesBadConfigsNamingFileLineAndKey) {
 // SHM and UDP (two callers bound one UDP port), so some never discovered the driver; and a
 // result written before the caller's reader matched was lost. Both are addressed (each
 // participant reserves its own participant id, participant.cc; results are kept, the result
-// profile), but the test stays DISABLED: at commit time `mqa push` itself fails at once with
-// std::bad_alloc inside Fast DDS's create_datareader for its ActionResult reader (also `mqa
-// topic echo rt/mqa/scene_graph`; the node binaries create the same readers fine), so it could
-// not be run to a pass. Run it with --gtest_also_run_disabled_tests.
+// profile), but the test stays DISABLED because it still fails: on a clean build of 513c284
+// (the std::bad_alloc `mqa push` once showed came from a stale object in a shared build folder,
+// not from the code) caller 14 of 20 was still told "no robot driver subscribes" after its 240 s
+// timeout, so one caller in twenty can still miss discovery. Run it with
+// --gtest_also_run_disabled_tests.
 TEST(SimDriverSystemTest, DISABLED_TwentyConcurrentMqaPushCallersAllGetAnAnswer) {
   setenv("MQA_DOMAIN_ID", "164", 1);
   systest::CellClient client("planner-stand-in");
