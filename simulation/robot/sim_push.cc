@@ -44,34 +44,43 @@ std::vector<ToolWaypoint> ContactToolPath(const PushPlanner& planner, const Push
   return trimmed;
 }
 
-PushOutcome SimPush(const PushPlanner& planner, const PushCommand& command,
-                    const sim::DepthImage& depth, ToolPathExecutor& world,
-                    const SimPushOptions& options) {
+PushOutcome PlanPush(const PushPlanner& planner, const PushCommand& command,
+                     const sim::DepthImage& depth) {
   const auto t_start = std::chrono::steady_clock::now();
   PushOutcome out;
   out.plan = planner.Plan(command, depth);
   out.timings.plan_s = SecondsSince(t_start);
+  out.timings.total_s = out.timings.plan_s;
   out.accepted = out.plan.accepted;
   out.code = out.plan.code;
   out.reason = out.plan.reason;
-  if (!out.plan.accepted || out.plan.stop) {
-    out.timings.total_s = SecondsSince(t_start);
-    return out;
+  return out;
+}
+
+void ExecuteInWorld(const std::function<std::vector<int>()>& execute, PushOutcome* out) {
+  const auto t_exec = std::chrono::steady_clock::now();
+  try {
+    out->moved_ids = execute();
+  } catch (const std::exception& e) {
+    out->accepted = false;
+    out->code = RejectCode::kExecutionFailed;
+    out->reason = std::string("the world failed to execute the tool path: ") + e.what();
+    out->moved_ids.clear();
   }
+  out->timings.execute_s = SecondsSince(t_exec);
+  out->timings.total_s += out->timings.execute_s;
+}
+
+PushOutcome SimPush(const PushPlanner& planner, const PushCommand& command,
+                    const sim::DepthImage& depth, ToolPathExecutor& world,
+                    const SimPushOptions& options) {
+  PushOutcome out = PlanPush(planner, command, depth);
+  if (!out.accepted || out.plan.stop) return out;
   const auto t_convert = std::chrono::steady_clock::now();
   out.executed_path = ContactToolPath(planner, out.plan, options);
   out.timings.convert_s = SecondsSince(t_convert);
-  const auto t_exec = std::chrono::steady_clock::now();
-  try {
-    out.moved_ids = world.ExecuteToolPath(out.executed_path);
-  } catch (const std::exception& e) {
-    out.accepted = false;
-    out.code = RejectCode::kExecutionFailed;
-    out.reason = std::string("the world failed to execute the tool path: ") + e.what();
-    out.moved_ids.clear();
-  }
-  out.timings.execute_s = SecondsSince(t_exec);
-  out.timings.total_s = SecondsSince(t_start);
+  out.timings.total_s += out.timings.convert_s;
+  ExecuteInWorld([&] { return world.ExecuteToolPath(out.executed_path); }, &out);
   return out;
 }
 

@@ -14,6 +14,7 @@
 // A stop is accepted with no motion. Exceptions from the world become kExecutionFailed.
 // The arm itself never enters the world: only the tool collides.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,15 @@ struct PushOutcome {
 // Contact phase of a planned push as a tool path sampled by FK from the joint trajectory.
 std::vector<ToolWaypoint> ContactToolPath(const PushPlanner& planner, const PushPlan& plan,
                                           const SimPushOptions& options = {});
+
+// The two steps every simulated push shares (SimPush here, WorldPusher in world_push.h):
+// PlanPush plans from the depth image into a fresh outcome (plan, accepted/code/reason,
+// timings.plan_s = total_s); ExecuteInWorld runs the world's part, keeps the ids it returns as
+// moved_ids, turns an exception into kExecutionFailed naming it, and adds its time to
+// timings.execute_s and total_s.
+PushOutcome PlanPush(const PushPlanner& planner, const PushCommand& command,
+                     const sim::DepthImage& depth);
+void ExecuteInWorld(const std::function<std::vector<int>()>& execute, PushOutcome* out);
 
 PushOutcome SimPush(const PushPlanner& planner, const PushCommand& command,
                     const sim::DepthImage& depth, ToolPathExecutor& world,

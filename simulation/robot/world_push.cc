@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <exception>
 
 #include "simulation/robot/trajectory_playback.h"
 
@@ -55,33 +54,20 @@ PushOutcome WorldPusher::Push(const PushCommand& command) {
   depth_only.rgb = false;
   depth_only.ids = false;
   if (!command.stop) renderer_.Render(world_.CalcPoses(), &depth_frame_, depth_only);
-  PushOutcome out;
-  out.plan = planner_.Plan(command, depth_frame_.depth_m);
-  out.timings.plan_s = SecondsSince(t0);
-  out.accepted = out.plan.accepted;
-  out.code = out.plan.code;
-  out.reason = out.plan.reason;
+  PushOutcome out = PlanPush(planner_, command, depth_frame_.depth_m);
+  out.timings.plan_s = out.timings.total_s = SecondsSince(t0);  // the render included
   last_ = {};
-  if (!out.plan.accepted || out.plan.stop) {
-    out.timings.total_s = SecondsSince(t0);
-    return out;
-  }
+  if (!out.accepted || out.plan.stop) return out;
   // Execute it as the live sim executes the driver's trajectory.
-  const auto t_exec = std::chrono::steady_clock::now();
-  try {
-    TrajectoryInWorld played =
-        ExecuteJointTrajectory(world_, *arm_, out.plan.joint_trajectory, options_);
-    out.executed_path = std::move(played.path);
-    last_ = played.result;
-    out.moved_ids = last_.moved_ids;
-  } catch (const std::exception& e) {
-    out.accepted = false;
-    out.code = RejectCode::kExecutionFailed;
-    out.reason = std::string("the world failed to execute the tool path: ") + e.what();
-    out.moved_ids.clear();
-  }
-  out.timings.execute_s = SecondsSince(t_exec);
-  out.timings.total_s = SecondsSince(t0);
+  ExecuteInWorld(
+      [&] {
+        TrajectoryInWorld played =
+            ExecuteJointTrajectory(world_, *arm_, out.plan.joint_trajectory, options_);
+        out.executed_path = std::move(played.path);
+        last_ = played.result;
+        return last_.moved_ids;
+      },
+      &out);
   return out;
 }
 
