@@ -32,6 +32,10 @@ categories:
       - {kind: box, half_extents: [0.0985, 0.0735, 0.0138], pos: [0.0025, 0, 0], color: [0.92, 0.9, 0.8], visual_only: true}
       - {kind: box, half_extents: [0.006, 0.0752, 0.0152], pos: [-0.095, 0, 0], color: accent, visual_only: true}
       - {kind: box, half_extents: [0.055, 0.012, 0.0003], pos: [0.01, 0.03, 0.0152], color: accent, visual_only: true}
+      # underside (back cover): a blurb block and a white barcode label
+      - {kind: box, half_extents: [0.05, 0.025, 0.0003], pos: [0.01, 0.02, -0.0152], color: accent, visual_only: true}
+      - {kind: box, half_extents: [0.022, 0.014, 0.0003], pos: [0.06, -0.045, -0.0152], color: [0.97, 0.97, 0.97], visual_only: true}
+      - {kind: box, half_extents: [0.0012, 0.009, 0.0002], pos: [0.06, -0.045, -0.0156], color: [0.05, 0.05, 0.05], visual_only: true, repeat: {count: [6, 1], step: [0.006, 0]}}
   - name: notebook
     size_range: [0.85, 1.1]
     mass_kg: [0.12, 0.25]
@@ -41,6 +45,10 @@ categories:
       - {kind: box, half_extents: [0.105, 0.074, 0.006], color: body}
       - {kind: sphere, radius: 0.004, pos: [-0.1, 0, 0.0045], color: accent, visual_only: true, repeat: {count: [1, 9], step: [0, 0.016]}}
       - {kind: box, half_extents: [0.035, 0.015, 0.0003], pos: [0.03, 0.03, 0.0061], color: [0.97, 0.97, 0.97], visual_only: true}
+      # underside (back cover): the spiral from behind, a dark band along one edge, a barcode label
+      - {kind: sphere, radius: 0.004, pos: [-0.1, 0, -0.0045], color: accent, visual_only: true, repeat: {count: [1, 9], step: [0, 0.016]}}
+      - {kind: box, half_extents: [0.105, 0.012, 0.0003], pos: [0, -0.058, -0.0061], color: [0.12, 0.12, 0.13], visual_only: true}
+      - {kind: box, half_extents: [0.018, 0.012, 0.0003], pos: [0.07, 0.045, -0.0061], color: [0.97, 0.97, 0.97], visual_only: true}
   - name: keyboard
     size_range: [0.72, 0.8]
     mass_kg: [0.45, 0.7]
@@ -51,6 +59,12 @@ categories:
       - {kind: box, half_extents: [0.0125, 0.0105, 0.003], pos: [-0.025, 0.018, 0.013], color: accent, visual_only: true, repeat: {count: [14, 4], step: [0.0285, 0.024]}}
       - {kind: box, half_extents: [0.075, 0.0105, 0.003], pos: [-0.03, -0.05, 0.013], color: accent, visual_only: true}
       - {kind: box, half_extents: [0.02, 0.045, 0.003], pos: [0.175, 0.0, 0.013], color: accent, visual_only: true}
+      # underside: two black rubber strips along the front edge, two grey fold-out feet along the
+      # back edge, a white label with a barcode
+      - {kind: box, half_extents: [0.07, 0.006, 0.0015], pos: [0, -0.056, -0.0125], color: [0.04, 0.04, 0.04], visual_only: true, repeat: {count: [2, 1], step: [0.2, 0]}}
+      - {kind: box, half_extents: [0.022, 0.007, 0.002], pos: [0, 0.058, -0.0125], color: [0.5, 0.5, 0.52], visual_only: true, repeat: {count: [2, 1], step: [0.3, 0]}}
+      - {kind: box, half_extents: [0.035, 0.02, 0.0003], pos: [0, -0.01, -0.0122], color: [0.96, 0.96, 0.96], visual_only: true}
+      - {kind: box, half_extents: [0.0015, 0.012, 0.0002], pos: [0.01, -0.01, -0.0126], color: [0.04, 0.04, 0.04], visual_only: true, repeat: {count: [6, 1], step: [0.008, 0]}}
   - name: calculator
     size_range: [0.9, 1.1]
     mass_kg: [0.1, 0.2]
@@ -60,6 +74,11 @@ categories:
       - {kind: box, half_extents: [0.04, 0.08, 0.008], color: body}
       - {kind: box, half_extents: [0.032, 0.015, 0.0005], pos: [0, 0.052, 0.0082], color: [0.55, 0.62, 0.5], visual_only: true}
       - {kind: box, half_extents: [0.0065, 0.0055, 0.0012], pos: [0, -0.018, 0.0085], color: accent, visual_only: true, repeat: {count: [4, 6], step: [0.018, 0.016]}}
+      # underside: a grey battery cover with a screw, four rubber feet, a white label
+      - {kind: box, half_extents: [0.03, 0.024, 0.0004], pos: [0, -0.042, -0.0082], color: [0.45, 0.45, 0.47], visual_only: true}
+      - {kind: cylinder, radius: 0.0025, half_length: 0.0004, pos: [0, -0.024, -0.0087], color: [0.8, 0.8, 0.82], visual_only: true}
+      - {kind: cylinder, radius: 0.0045, half_length: 0.001, pos: [0, 0, -0.0085], color: [0.04, 0.04, 0.04], visual_only: true, repeat: {count: [2, 2], step: [0.062, 0.142]}}
+      - {kind: box, half_extents: [0.018, 0.012, 0.0003], pos: [0, 0.035, -0.0082], color: [0.96, 0.96, 0.96], visual_only: true}
   - name: phone
     size_range: [0.9, 1.1]
     mass_kg: [0.14, 0.22]
@@ -68,7 +87,11 @@ categories:
     shapes:
       - {kind: box, half_extents: [0.037, 0.075, 0.004], color: body}
       - {kind: box, half_extents: [0.034, 0.068, 0.0003], pos: [0, 0, 0.0041], color: accent, visual_only: true}
-      - {kind: cylinder, radius: 0.004, half_length: 0.0004, pos: [0.02, 0.06, -0.0042], color: [0.1, 0.1, 0.1], visual_only: true}
+      # underside: a dark camera module with two lenses in light metal rings, a light logo
+      - {kind: box, half_extents: [0.012, 0.017, 0.0006], pos: [0.018, 0.05, -0.0043], color: [0.04, 0.04, 0.045], visual_only: true}
+      - {kind: cylinder, radius: 0.0065, half_length: 0.0006, pos: [0.018, 0.042, -0.0047], color: [0.7, 0.7, 0.72], visual_only: true, repeat: {count: [1, 2], step: [0, 0.016]}}
+      - {kind: cylinder, radius: 0.0045, half_length: 0.0006, pos: [0.018, 0.042, -0.0051], color: [0.02, 0.02, 0.03], visual_only: true, repeat: {count: [1, 2], step: [0, 0.016]}}
+      - {kind: cylinder, radius: 0.011, half_length: 0.0003, pos: [0, -0.01, -0.0042], color: [0.82, 0.82, 0.84], visual_only: true}
   - name: mouse
     size_range: [0.9, 1.1]
     mass_kg: [0.08, 0.12]
@@ -114,6 +137,7 @@ categories:
       - {kind: box, half_extents: [0.003, 0.002, 0.0012], pos: [0.024, -0.005, 0], color: body, visual_only: true, repeat: {count: [2, 1], step: [0.008, 0]}}
       - {kind: cylinder, radius: 0.0035, half_length: 0.0016, pos: [-0.024, 0, 0], color: [0.05, 0.05, 0.05], visual_only: true}
       - {kind: cylinder, radius: 0.0135, half_length: 0.0008, pos: [-0.018, 0, 0.0009], color: accent, visual_only: true}
+      - {kind: cylinder, radius: 0.0135, half_length: 0.0008, pos: [-0.018, 0, -0.0009], color: accent, visual_only: true}
   - name: scissors
     size_range: [0.85, 1.15]
     mass_kg: [0.04, 0.08]
@@ -140,6 +164,10 @@ categories:
       - {kind: cylinder, radius: 0.004, half_length: 0.0008, pos: [0, 0, 0.0216], color: [0.7, 0.1, 0.1], visual_only: true}
       - {kind: box, half_extents: [0.0015, 0.006, 0.0004], pos: [0, 0.062, 0.0209], color: [0.05, 0.05, 0.05], visual_only: true, repeat: {count: [1, 2], step: [0, -0.124]}}
       - {kind: box, half_extents: [0.006, 0.0015, 0.0004], pos: [0.062, 0, 0.0209], color: [0.05, 0.05, 0.05], visual_only: true, repeat: {count: [2, 1], step: [-0.124, 0]}}
+      # underside (back): a grey battery compartment, a white setting knob, a hanging slot
+      - {kind: box, half_extents: [0.026, 0.018, 0.0006], pos: [0, -0.02, -0.0203], color: [0.35, 0.35, 0.37], visual_only: true}
+      - {kind: cylinder, radius: 0.009, half_length: 0.001, pos: [0, 0.022, -0.0205], color: [0.92, 0.92, 0.9], visual_only: true}
+      - {kind: box, half_extents: [0.008, 0.003, 0.0004], pos: [0, 0.06, -0.0203], color: [0.05, 0.05, 0.05], visual_only: true}
   - name: cup
     size_range: [0.85, 1.1]
     mass_kg: [0.15, 0.3]

@@ -54,7 +54,7 @@ mqa_cc_test(NAME bench_sim_command_test SRCS test/bench_sim_command_test.cc
   DEPS mqa_bench_sim_command nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_dataset_command SRCS dataset_command.cc HDRS dataset_command.h
   DEPS mqa_dataset_generator mqa_dataset_stats mqa_question_templates
-  PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path mqa_cli11_parse)
+  PRIVATE_DEPS mqa_make_episode_world mqa_deploy_path mqa_cli11_parse mqa_catalogue)
 mqa_cc_test(NAME dataset_command_test SRCS test/dataset_command_test.cc
   DEPS mqa_dataset_command mqa_dataset_format)
 if(MQA_BUILD_TESTS)

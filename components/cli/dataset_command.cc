@@ -1,6 +1,7 @@
 #include "components/cli/dataset_command.h"
 
 #include "components/cli/cli11_parse.h"
+#include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
 
 #include <cstdio>
@@ -20,6 +21,8 @@ namespace {
 int Generate(dataset::GenerateOptions o, const std::string& templates_path) {
   const auto templates = questions::QuestionTemplates::Load(templates_path);
   o.config.templates_fingerprint = templates.Fingerprint();
+  o.config.catalogue_fingerprint =
+      sim::Catalogue::LoadFile(sim::DefaultCataloguePath()).Fingerprint();
   const auto sum = dataset::Generate(o, templates);
   std::printf("%d episodes in %s (%d written now)\n", sum.episodes_total, o.out_dir.c_str(),
               sum.episodes_written);
@@ -56,6 +59,8 @@ int Bench(const dataset::GenerateOptions& base, const std::string& root,
     o.config.split = dataset::Split::kVal;
     o.config.difficulty = d;
     o.config.templates_fingerprint = templates.Fingerprint();
+    o.config.catalogue_fingerprint =
+        sim::Catalogue::LoadFile(sim::DefaultCataloguePath()).Fingerprint();
     o.out_dir = root + "/" + std::string(dataset::DifficultyName(d));
     o.progress = false;
     std::filesystem::remove_all(o.out_dir);

@@ -29,10 +29,14 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::IsMember({"ground-truth", "learned"}));
   qa->add_option("--model", o.model,
                  "learned perception: the model file (default deploy/models/perception.pt)");
-  qa->add_option("--threads", o.threads, "learned perception: torch threads")
+  qa->add_option("--threads", o.threads, "learned perception and planner: torch threads")
       ->check(CLI::Range(1, 64));
-  qa->add_option("--planner", o.planner, "planner")
-      ->check(CLI::IsMember({"graph", "oracle", "none"}));
+  qa->add_option("--planner", o.planner,
+                 "planner: graph, oracle (reads the truth: a ceiling), none, or a learned "
+                 "encoder")
+      ->check(CLI::IsMember({"graph", "oracle", "none", "gru", "lstm", "rnn", "transformer"}));
+  qa->add_option("--planner-model", o.planner_model,
+                 "learned planner: the model file (default deploy/models/planner_gru.pt)");
   qa->add_option("--alignment", alignment, "dynamic-graph alignment")
       ->check(CLI::IsMember({"paper", "tracked"}));
   qa->add_option("--relations", relations, "relation rule of one frame")
@@ -82,6 +86,14 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   all->add_option("--out", ro.out_dir, "output (docs/results: docs/results.md + docs/results/)")
       ->required();
   all->add_option("--limit", ro.limit, "episodes per run (0: all)")->check(CLI::Range(0, 1000000));
+  bool no_learned = false;
+  all->add_flag("--no-learned", no_learned, "skip the rows of the learned detector and planner");
+  all->add_option("--model", ro.perception_model,
+                  "learned perception: the model file (default deploy/models/perception.pt)");
+  all->add_option("--planner-model", ro.planner_model,
+                  "learned planner: the model file (default deploy/models/planner_gru.pt)");
+  all->add_option("--threads", ro.threads, "torch threads of the learned parts")
+      ->check(CLI::Range(1, 64));
   all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask"}));
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
 
@@ -131,6 +143,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
     return 0;
   }
   if (all->parsed()) {
+    ro.learned = !no_learned;
     ro.graph.alignment = graph_store::ParseAlignmentMode(all_alignment);
     ro.graph.relations.mode = graph::ParseRelationMode(all_relations);
     try {

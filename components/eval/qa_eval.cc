@@ -1,5 +1,6 @@
 #include "components/eval/qa_eval.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -12,6 +13,7 @@
 #include "components/common/config/deploy_path.h"
 #include "components/perception/backends/backend_registry.h"
 #include "components/planner/core/graph_planner.h"
+#include "components/planner/learned/learned_planner.h"
 #include "components/qa/core/answerer.h"
 #include "components/qa/core/question_parser.h"
 #include "simulation/dataset/dataset_format.h"
@@ -143,9 +145,14 @@ std::map<std::string, Scores> ScoreByType(const std::vector<EpisodeResult>& resu
 
 QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options,
                        const Progress& progress) {
-  if (options.planner != "graph" && options.planner != "oracle" && options.planner != "none") {
-    throw std::invalid_argument("--planner: expected graph, oracle or none, got '" +
-                                options.planner + "'");
+  const bool learned_planner =
+      std::find(planner::learned::kEncoderNames.begin(), planner::learned::kEncoderNames.end(),
+                options.planner) != planner::learned::kEncoderNames.end();
+  if (options.planner != "graph" && options.planner != "oracle" && options.planner != "none" &&
+      !learned_planner) {
+    throw std::invalid_argument(
+        "--planner: expected graph, oracle, none, gru, lstm, rnn or transformer, got '" +
+        options.planner + "'");
   }
   if (options.max_steps < 0) throw std::invalid_argument("--max-steps must be >= 0");
   const dataset::Manifest manifest = dataset::ReadManifest(data_dir);
@@ -171,6 +178,20 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       options.perception,
       {options.model.empty() ? DeployPath("models/perception.pt") : options.model,
        options.threads});
+
+  // The learned planner: its weights, and refused if they hold another encoder.
+  std::unique_ptr<planner::learned::LearnedPlanner> learned;
+  if (learned_planner) {
+    planner::learned::SetTorchThreads(options.threads);
+    learned = std::make_unique<planner::learned::LearnedPlanner>(
+        options.planner_model.empty() ? DeployPath("models/planner_gru.pt")
+                                      : options.planner_model);
+    if (learned->model().config().encoder != options.planner) {
+      throw std::invalid_argument("--planner " + options.planner + ": the model file '" +
+                                  learned->model_path() + "' holds the " +
+                                  learned->model().config().encoder + " encoder");
+    }
+  }
 
   std::vector<std::string> ids = manifest.episodes;
   if (options.limit > 0 && static_cast<int>(ids.size()) > options.limit) ids.resize(options.limit);
@@ -209,9 +230,31 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     // Explore.
     planner::PlannerMemory memory;
     std::set<std::pair<int, int>> oracle_failed;
+    if (learned) learned->Begin(question.text);
     while (r.pushes < options.max_steps && options.planner != "none") {
       oracle::PushAction action;
       int pushed_node = 0;
+      if (learned) {
+        // The frame and the question only (LearnedPlanner re-plans the same frame after a
+        // refusal without running the model again).
+        const dataset::Frame& f = world->LastFrame();
+        const planner::learned::LearnedPlan plan = learned->Plan(f.rgb, f.depth_m);
+        if (plan.stop) break;
+        action = {plan.push.grid_x, plan.push.grid_y, plan.push.direction, false};
+        const oracle::PushResult result = world->Push(action);
+        if (!result.accepted) {
+          learned->Refused(plan.push);
+          if (++r.rejected > options.max_rejections) break;
+          continue;
+        }
+        learned->Accepted(plan.push);
+        ++r.pushes;
+        ++step;
+        obs = world->Observe();
+        seen.Add(obs.truth);
+        perceive(graph_store::PushCore{action.grid_x, action.grid_y, action.direction, true});
+        continue;
+      }
       if (options.planner == "graph") {
         const planner::PlanStep plan =
             planner::PlanGraphStep(question.program, graph.graph(), memory);
@@ -270,6 +313,7 @@ std::string ToJson(const QaEvalReport& report) {
   j["max_steps"] = report.options.max_steps;
   j["perception"] = report.options.perception;
   j["planner"] = report.options.planner;
+  if (!report.options.planner_model.empty()) j["planner_model"] = report.options.planner_model;
   j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
   j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
   for (const auto& [type, s] : report.by_type) j["scores"][type] = ToJson(s);

@@ -32,7 +32,10 @@ struct QaEvalOptions {
   std::string perception = "ground-truth";  // ground-truth | learned (perception/backends)
   std::string model;                        // learned: the model file
   int threads = 1;                          // learned: torch threads
-  std::string planner = "graph";            // graph | oracle | none
+  // graph | oracle | none, or a learned encoder (gru, lstm, rnn, transformer: the imitation
+  // learner of planner_model, from `planner_model`; it sees the frames and the question text).
+  std::string planner = "graph";
+  std::string planner_model;  // learned planner: the model file (default models/planner_gru.pt)
   graph_store::DynamicGraphOptions graph;
   int limit = 0;           // at most this many episodes (0: all)
   int max_rejections = 8;  // refused pushes per episode before the planner gives up

@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <vector>
 
 namespace mqa::eval {
 namespace {
@@ -32,6 +34,7 @@ const std::map<std::string, std::map<int, double>> kPaperTableII = {
 const char* kTypes[] = {"EXIST", "COUNT", "SPATIAL_YESNO", "SPATIAL_WHAT", "SPATIAL", "ALL"};
 
 struct Run {
+  std::string perception = "ground-truth";
   std::string planner;
   int max_steps = 0;
   QaEvalReport report;
@@ -128,19 +131,35 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
   if (!o.hard_dir.empty()) dirs["hard"] = o.hard_dir;
   if (dirs.empty()) throw std::invalid_argument("--easy or --hard: give at least one split");
 
-  // Every configuration on every split.
-  const std::vector<std::pair<std::string, int>> configs = {
-      {"graph", 5}, {"graph", 1}, {"graph", 0}, {"oracle", 5}};
+  // Every configuration on every split: (perception, planner, max steps).
+  std::vector<std::tuple<std::string, std::string, int>> configs = {{"ground-truth", "graph", 5},
+                                                                    {"ground-truth", "graph", 1},
+                                                                    {"ground-truth", "graph", 0},
+                                                                    {"ground-truth", "oracle", 5}};
+  if (o.learned) {
+    for (const auto& c :
+         std::vector<std::tuple<std::string, std::string, int>>{{"learned", "oracle", 5},
+                                                                {"learned", "graph", 5},
+                                                                {"ground-truth", "gru", 5},
+                                                                {"learned", "gru", 5}}) {
+      configs.push_back(c);
+    }
+  }
   std::map<std::string, std::vector<Run>> runs;
   for (const auto& [difficulty, dir] : dirs) {
-    for (const auto& [planner, steps] : configs) {
+    for (const auto& [perception, planner, steps] : configs) {
       QaEvalOptions q;
+      q.perception = perception;
+      q.model = o.perception_model;
       q.planner = planner;
+      q.planner_model = o.planner_model;
+      q.threads = o.threads;
       q.max_steps = steps;
       q.limit = o.limit;
       q.graph = o.graph;
-      const std::string label = difficulty + " " + planner + " max-steps " + std::to_string(steps);
-      Run r{planner, steps, RunQaEval(dir, q, [&](int done, int total) {
+      const std::string label =
+          difficulty + " " + perception + " " + planner + " max-steps " + std::to_string(steps);
+      Run r{perception, planner, steps, RunQaEval(dir, q, [&](int done, int total) {
               if (o.progress)
                 std::fprintf(stderr, "\r[eval all] %s: %d/%d", label.c_str(), done, total);
             })};
@@ -148,12 +167,16 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
       runs[difficulty].push_back(std::move(r));
     }
   }
-  const auto run_of = [&](const std::string& d, const std::string& planner,
-                          int steps) -> const Run& {
+  const auto run_with = [&](const std::string& d, const std::string& perception,
+                            const std::string& planner, int steps) -> const Run& {
     for (const Run& r : runs.at(d)) {
-      if (r.planner == planner && r.max_steps == steps) return r;
+      if (r.perception == perception && r.planner == planner && r.max_steps == steps) return r;
     }
     throw std::logic_error("no such run");
+  };
+  const auto run_of = [&](const std::string& d, const std::string& planner,
+                          int steps) -> const Run& {
+    return run_with(d, "ground-truth", planner, steps);
   };
 
   std::ostringstream md;
@@ -166,9 +189,11 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
      << graph::RelationModeName(o.graph.relations.mode) << "` relations with `"
      << graph_store::AlignmentModeName(o.graph.alignment)
      << "` alignment. Planners: `graph` (ours, no learning, reads only the estimated graph) "
-        "and `oracle` (the dataset's least-action oracle, reads the truth: a ceiling). The "
-        "learned detector and the GRU planner are not shipped yet (issues 10 and 12): their "
-        "rows are missing, not estimated.\n\n"
+        "and `oracle` (the dataset's least-action oracle, reads the truth: a ceiling)."
+     << (o.learned ? " The learned parts (our detector `learned` and the paper's GRU planner "
+                     "`gru`, the weights of deploy/models/) are in the ablation at the end."
+                   : " The learned parts were not run (`--no-learned`).")
+     << "\n\n"
         "Precision and recall: for yes/no questions the positive class is `yes`; for COUNT and "
         "SPATIAL_WHAT the macro average over the answer classes present in the truth; SPATIAL "
         "(the paper's column) is SPATIAL_YESNO and SPATIAL_WHAT together (accuracy over both, "
@@ -271,25 +296,46 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
   md << "\n![accuracy by max steps](" << pictures << "/accuracy_by_steps.png)\n";
 
   // Ablation.
-  md << "\n## Ablation: where the error comes from (accuracy, all types, max steps 5)\n\n"
-        "| perception | planner | easy | hard |\n|---|---|---|---|\n";
-  for (const auto& [planner, steps, label] : std::vector<std::tuple<std::string, int, std::string>>{
-           {"oracle", 5, "oracle (truth: the ceiling)"},
-           {"graph", 5, "graph (ours)"},
-           {"graph", 0, "none (frame 0 only)"}}) {
-    md << "| ground-truth | " << label << " |";
+  md << "\n## Ablation: where the error comes from (accuracy, max steps 5; needs manipulation "
+        "in brackets)\n\n"
+        "| perception | planner | easy | hard | easy per type (EXIST / COUNT / SPATIAL) | hard "
+        "per type |\n|---|---|---|---|---|---|\n";
+  std::vector<std::tuple<std::string, std::string, int, std::string>> rows = {
+      {"ground-truth", "oracle", 5, "oracle (truth: the ceiling)"},
+      {"ground-truth", "graph", 5, "graph (ours)"},
+      {"ground-truth", "graph", 0, "none (frame 0 only)"}};
+  if (o.learned) {
+    rows.push_back({"learned", "oracle", 5, "oracle (truth: the ceiling)"});
+    rows.push_back({"learned", "graph", 5, "graph (ours)"});
+    rows.push_back({"ground-truth", "gru", 5, "gru (the paper's learner)"});
+    rows.push_back({"learned", "gru", 5, "gru (the paper's learner)"});
+  }
+  for (const auto& [perception, planner, steps, label] : rows) {
+    md << "| " << perception << " | " << label << " |";
+    std::string per_type;
     for (const std::string d : {"easy", "hard"}) {
       if (!dirs.count(d)) {
         md << " |";
+        per_type += " |";
         continue;
       }
-      const Scores* s = Find(run_of(d, planner, steps).report.by_type, "ALL");
-      md << " " << F3(s ? s->accuracy : 0) << " |";
+      const Run& r = run_with(d, perception, planner, steps);
+      const Scores* s = Find(r.report.by_type, "ALL");
+      const Scores* n = Find(r.report.by_type_needs_manipulation, "ALL");
+      md << " " << F3(s ? s->accuracy : 0) << " (" << (n ? F3(n->accuracy) : "-") << ") |";
+      per_type += " ";
+      for (const char* t : {"EXIST", "COUNT", "SPATIAL"}) {
+        const Scores* ts = Find(r.report.by_type, t);
+        per_type += (ts ? F3(ts->accuracy) : "-") + std::string(t[0] == 'S' ? "" : " / ");
+      }
+      per_type += " |";
+      js[d]["ablation"][perception + " " + planner + " " + std::to_string(steps)] = {
+          {"accuracy", s ? s->accuracy : 0},
+          {"needs_manipulation_accuracy", n ? n->accuracy : 0},
+          {"mean_pushes", s ? s->mean_pushes : 0}};
     }
-    md << "\n";
+    md << per_type << "\n";
   }
-  md << "| learned | any | not shipped yet (issue 10) | |\n"
-        "| any | GRU | not shipped yet (issue 12) | |\n";
 
   std::ofstream(o.out_dir + ".md") << md.str();
   std::ofstream(o.out_dir + "/results.json") << js.dump(2) << "\n";

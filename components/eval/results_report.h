@@ -10,7 +10,9 @@
 //   blind     the answer a guesser gives knowing only the question type (the most frequent
 //             answer of that type in the same split: an upper bound of any blind baseline);
 // and every table also on the needs-manipulation subset (not answerable at frame 0).
-// The learned perception and the GRU planner rows appear when they ship (issues 10, 12).
+// With `learned` the ablation adds the learned parts (deploy/models/ or the given files):
+// learned perception with the oracle and with our graph planner, ground-truth perception with
+// the GRU planner, and both learned parts together, per type.
 
 #include <string>
 
@@ -19,10 +21,14 @@
 namespace mqa::eval {
 
 struct ResultsOptions {
-  std::string easy_dir;  // dataset test split, easy ("" to skip)
-  std::string hard_dir;  // dataset test split, hard ("" to skip)
-  std::string out_dir;   // docs/results: writes docs/results.md and docs/results/*
-  int limit = 0;         // episodes per run (0: all)
+  std::string easy_dir;          // dataset test split, easy ("" to skip)
+  std::string hard_dir;          // dataset test split, hard ("" to skip)
+  std::string out_dir;           // docs/results: writes docs/results.md and docs/results/*
+  int limit = 0;                 // episodes per run (0: all)
+  bool learned = true;           // also run the learned detector and the GRU planner
+  std::string perception_model;  // "" = deploy/models/perception.pt
+  std::string planner_model;     // "" = deploy/models/planner_gru.pt
+  int threads = 2;               // torch threads of the learned parts
   graph_store::DynamicGraphOptions graph;
   bool progress = true;
 };

@@ -62,6 +62,7 @@ json ToJson(const Manifest& m) {
               {"seen_threshold", c.seen_threshold},
               {"backend", c.backend},
               {"templates_fingerprint", c.templates_fingerprint},
+              {"catalogue_fingerprint", c.catalogue_fingerprint},
               {"block_scenes", c.block_scenes},
               {"complete", m.complete},
               {"episodes", m.episodes}};
@@ -107,6 +108,7 @@ Manifest ManifestFromJson(const json& j) {
   c.seen_threshold = Field<double>(j, "seen_threshold");
   c.backend = Field<std::string>(j, "backend");
   c.templates_fingerprint = Field<std::string>(j, "templates_fingerprint");
+  if (version >= 4) c.catalogue_fingerprint = Field<std::string>(j, "catalogue_fingerprint");
   c.block_scenes = Field<int>(j, "block_scenes");
   m.complete = Field<bool>(j, "complete");
   m.episodes = Field<std::vector<std::string>>(j, "episodes");
@@ -146,6 +148,7 @@ std::string ConfigDifference(const GenerateConfig& a, const GenerateConfig& b) {
   if (a.seen_threshold != b.seen_threshold) return "seen_threshold";
   if (a.backend != b.backend) return "backend";
   if (a.templates_fingerprint != b.templates_fingerprint) return "templates_fingerprint";
+  if (a.catalogue_fingerprint != b.catalogue_fingerprint) return "catalogue_fingerprint";
   if (a.block_scenes != b.block_scenes) return "block_scenes";
   return "";
 }

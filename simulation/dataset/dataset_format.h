@@ -19,8 +19,9 @@ namespace mqa::dataset {
 
 // Version written; readers accept kOldestReadableVersion..kFormatVersion (FORMAT.md: version 2
 // only adds fields; version 3 writes a frame's object poses as "X_WO" {"p", "q_wxyz"}, the one
-// pose spelling, and adds "occluder_pixels").
-inline constexpr int kFormatVersion = 3;
+// pose spelling, and adds "occluder_pixels"; version 4 renders the catalogue's undersides and
+// records "catalogue_fingerprint" in the manifest).
+inline constexpr int kFormatVersion = 4;
 inline constexpr int kOldestReadableVersion = 1;
 
 enum class Split { kTrain = 0, kVal = 1, kTest = 2 };
@@ -47,6 +48,9 @@ struct GenerateConfig {
   double seen_threshold = questions::kDefaultSeenThreshold;
   std::string backend = "sim";  // make_episode_world.h
   std::string templates_fingerprint;
+  // Of the catalogue the frames were rendered from (sim::Catalogue::Fingerprint; version 4; ""
+  // when read from an older manifest).
+  std::string catalogue_fingerprint;
   // Balancing granularity, part of the format: the balancer state of scene s is the questions of
   // every scene before s's block. Version 2 writes 1 (every earlier scene; the questions are
   // planned in one sequential pass before the episodes, dataset_generator.h); version 1 used 8.
@@ -55,7 +59,7 @@ struct GenerateConfig {
 
 // manifest.json
 struct Manifest {
-  int version = kFormatVersion;  // as read (1..3); written as kFormatVersion
+  int version = kFormatVersion;  // as read (1..4); written as kFormatVersion
   GenerateConfig config;
   bool complete = false;
   std::vector<std::string> episodes;  // sorted ids, when complete

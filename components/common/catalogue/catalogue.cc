@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
@@ -288,6 +290,46 @@ const CategorySpec& Catalogue::Get(std::string_view name) const {
   const CategorySpec* c = Find(name);
   if (!c) throw std::invalid_argument("catalogue: unknown category '" + std::string(name) + "'");
   return *c;
+}
+
+std::string Catalogue::Fingerprint() const {
+  // One line per category, numbers at full precision, then FNV-1a over the text.
+  std::string dump;
+  char buf[64];
+  const auto num = [&](double v) {
+    std::snprintf(buf, sizeof(buf), "%.17g,", v);
+    dump += buf;
+  };
+  for (const CategorySpec& c : categories_) {
+    dump += c.name + "|";
+    for (double v : {c.scale_min, c.scale_max, c.mass_min_kg, c.mass_max_kg, c.tilt_deg}) num(v);
+    for (const auto* palette : {&c.palette, &c.accent_palette}) {
+      dump += "|";
+      for (const Rgb& rgb : *palette) {
+        for (float v : rgb) num(v);
+      }
+    }
+    dump += "|";
+    for (const Eigen::Vector3d& r : c.rest_rpy_deg) {
+      for (int i = 0; i < 3; ++i) num(r[i]);
+    }
+    for (const ShapeSpec& s : c.shapes) {
+      dump += "|" + std::to_string(static_cast<int>(s.shape.kind)) + "," +
+              std::to_string(static_cast<int>(s.role)) + "," +
+              std::to_string(static_cast<int>(s.shape.visual_only)) + ",";
+      for (int i = 0; i < 3; ++i) num(s.shape.size[i]);
+      for (int i = 0; i < 12; ++i) num(s.shape.X_OS.matrix().data()[i]);
+      for (float v : s.shape.color) num(v);
+    }
+    dump += "\n";
+  }
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char ch : dump) {
+    h ^= static_cast<uint8_t>(ch);
+    h *= 0x100000001b3ULL;
+  }
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 ObjectGeometry Catalogue::Instantiate(std::string_view category, Rng& rng, int id) const {

@@ -60,6 +60,10 @@ class Catalogue {
   // yaw about W's z, and up to tilt_deg of tilt.
   Eigen::Matrix3d SampleRestRotation(std::string_view category, Rng& rng) const;
 
+  // 16 hex digits hashing every parsed field (names, shapes, sizes, colours, ranges; not the
+  // file's comments): datasets record it, so frames rendered from two catalogues never mix.
+  std::string Fingerprint() const;
+
   ProxyOptions proxy_options;
   MassFloor mass_floor;
 

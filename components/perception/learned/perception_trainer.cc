@@ -186,13 +186,8 @@ struct LossParts {
 
 LossParts Loss(net::SegmenterNet& model, const Batch& b) {
   const net::SegmenterOut out = model->forward(b.x);
-  const torch::Tensor logits =
-      F::interpolate(out.semantic, F::InterpolateFuncOptions()
-                                       .size(std::vector<int64_t>{b.x.size(2), b.x.size(3)})
-                                       .mode(torch::kBilinear)
-                                       .align_corners(false));
   const torch::Tensor ce =
-      F::cross_entropy(logits, b.sem, F::CrossEntropyFuncOptions().reduction(torch::kNone))
+      F::cross_entropy(out.semantic, b.sem, F::CrossEntropyFuncOptions().reduction(torch::kNone))
           .flatten();
   const int64_t k =
       std::max<int64_t>(1, static_cast<int64_t>(0.3 * static_cast<double>(ce.numel())));

@@ -17,7 +17,6 @@ namespace mqa::perception {
 
 namespace {
 
-namespace F = torch::nn::functional;
 using nlohmann::json;
 
 std::string MetaJson(const SegmenterInfo& info) {
@@ -159,12 +158,8 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
   const torch::Tensor x =
       torch::from_blob(input.data(), {1, kSegmenterInputChannels, h, w}, torch::kFloat32);
   const net::SegmenterOut out = model->forward(x);
-  // Semantic: upsampled to the input size, then the most likely class and its probability.
-  const torch::Tensor logits = F::interpolate(out.semantic, F::InterpolateFuncOptions()
-                                                                .size(std::vector<int64_t>{h, w})
-                                                                .mode(torch::kBilinear)
-                                                                .align_corners(false));
-  const auto [prob, cls] = torch::softmax(logits, 1).max(1);
+  // Semantic (at the input size): the most likely class and its probability.
+  const auto [prob, cls] = torch::softmax(out.semantic, 1).max(1);
   const torch::Tensor cls8 = cls.to(torch::kUInt8).contiguous();
   const torch::Tensor probc = prob.contiguous();
 

@@ -10,7 +10,8 @@
 
 namespace mqa::perception {
 
-inline constexpr int kSegmenterModelVersion = 1;
+// 2: the semantic head at full resolution (segmenter_net.h); version-1 files are refused.
+inline constexpr int kSegmenterModelVersion = 2;
 
 void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,
                         const std::string& path);

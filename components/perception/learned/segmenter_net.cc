@@ -1,5 +1,7 @@
 #include "components/perception/learned/segmenter_net.h"
 
+#include <algorithm>
+
 namespace mqa::perception::net {
 
 namespace F = torch::nn::functional;
@@ -18,6 +20,8 @@ torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) {
 }
 
 SegmenterNetImpl::SegmenterNetImpl(int classes, int c) {
+  const int c0 = std::max(8, c / 2);  // width of the full-resolution stem
+  stem = register_module("stem", ConvBnRelu(4, c0));
   e1a = register_module("e1a", ConvBnRelu(4, c, 2));
   e1b = register_module("e1b", ConvBnRelu(c, c));
   e2a = register_module("e2a", ConvBnRelu(c, 2 * c, 2));
@@ -32,8 +36,9 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c) {
   d1 = register_module("d1", ConvBnRelu(3 * c + c, 2 * c));
   head_sem = register_module("head_sem", ConvBnRelu(2 * c, 2 * c));
   head_inst = register_module("head_inst", ConvBnRelu(2 * c, 2 * c));
-  sem_out = register_module("sem_out",
-                            torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, classes + 1, 1)));
+  refine = register_module("refine", ConvBnRelu(2 * c + c0, c));
+  sem_out =
+      register_module("sem_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(c, classes + 1, 1)));
   centre_out =
       register_module("centre_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
   offset_out =
@@ -67,7 +72,8 @@ SegmenterOut SegmenterNetImpl::forward(const torch::Tensor& x) {
   const torch::Tensor hs = head_sem->forward(y);
   const torch::Tensor hi = head_inst->forward(y);
   SegmenterOut out;
-  out.semantic = sem_out->forward(hs);
+  // Semantic at full resolution: the 1/2 features upsampled, refined with the stem's edges.
+  out.semantic = sem_out->forward(refine->forward(torch::cat({UpTo(hs, x), stem->forward(x)}, 1)));
   out.centre = centre_out->forward(hi);
   out.offset = offset_out->forward(hi);
   out.visible = torch::sigmoid(visible_out->forward(hi));

@@ -4,9 +4,11 @@
 //
 // A small encoder-decoder over the 4-channel RGB-D input (segmenter_input.h):
 // encoder to 1/16 (the last stage dilated), a U-Net decoder back to 1/2, and four
-// heads at 1/2 resolution: semantic logits (classes + background; upsampled x2
-// for the loss and inference), an instance-centre heatmap, centre offsets (in
-// full-resolution pixels / kOffsetScale) and the visible fraction (sigmoid).
+// heads: semantic logits (classes + background) at full resolution, and at 1/2 an
+// instance-centre heatmap, centre offsets (in full-resolution pixels / kOffsetScale)
+// and the visible fraction (sigmoid). The semantic head refines the upsampled 1/2
+// features with a full-resolution stem over the input (model version 2): a pen or a
+// key is 3-5 px wide, one or two pixels at 1/2, and its mask needs its own edges.
 
 #include <torch/torch.h>
 
@@ -23,7 +25,7 @@ struct ConvBnReluImpl : torch::nn::Module {
 TORCH_MODULE(ConvBnRelu);
 
 struct SegmenterOut {
-  torch::Tensor semantic;  // N x (classes + 1) x H/2 x W/2, logits
+  torch::Tensor semantic;  // N x (classes + 1) x H x W, logits
   torch::Tensor centre;    // N x 1 x H/2 x W/2
   torch::Tensor offset;    // N x 2 x H/2 x W/2, (du, dv) / kOffsetScale
   torch::Tensor visible;   // N x 1 x H/2 x W/2, in (0, 1)
@@ -34,12 +36,13 @@ struct SegmenterNetImpl : torch::nn::Module {
   SegmenterNetImpl(int classes, int c);
   SegmenterOut forward(const torch::Tensor& x);
 
+  ConvBnRelu stem{nullptr};                             // 1/1
   ConvBnRelu e1a{nullptr}, e1b{nullptr};                // 1/2
   ConvBnRelu e2a{nullptr}, e2b{nullptr};                // 1/4
   ConvBnRelu e3a{nullptr}, e3b{nullptr};                // 1/8
   ConvBnRelu e4a{nullptr}, e4b{nullptr}, e4c{nullptr};  // 1/16
   ConvBnRelu d3{nullptr}, d2{nullptr}, d1{nullptr};
-  ConvBnRelu head_sem{nullptr}, head_inst{nullptr};
+  ConvBnRelu head_sem{nullptr}, head_inst{nullptr}, refine{nullptr};
   torch::nn::Conv2d sem_out{nullptr}, centre_out{nullptr}, offset_out{nullptr},
       visible_out{nullptr};
 };

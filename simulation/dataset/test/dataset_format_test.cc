@@ -71,6 +71,7 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
   m.config.scenes = 3;
   m.config.split = Split::kTest;
   m.config.templates_fingerprint = "abc";
+  m.config.catalogue_fingerprint = "0123456789abcdef";
   m.complete = true;
   m.episodes = {"s000000_q0"};
   const Manifest back = ManifestFromJson(ToJson(m));
@@ -88,14 +89,25 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
         return std::string();
       }(),
       HasSubstr("'scenes'"));
-  EXPECT_EQ(back.version, 3);
+  EXPECT_EQ(back.version, 4);
+  EXPECT_EQ(back.config.catalogue_fingerprint, "0123456789abcdef");
   j = ToJson(m);
-  EXPECT_EQ(j.at("version"), 3);
-  j["version"] = 1;  // version-1 and -2 datasets stay readable
+  EXPECT_EQ(j.at("version"), 4);
+  // Another catalogue is another dataset: a rerun into the directory is refused on this field.
+  Manifest other = m;
+  other.config.catalogue_fingerprint = "fedcba9876543210";
+  EXPECT_EQ(ConfigDifference(other.config, m.config), "catalogue_fingerprint");
+  // Version 4 requires the field; versions 1 to 3 had none and stay readable.
+  j.erase("catalogue_fingerprint");
+  EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
+  j["version"] = 1;
   EXPECT_EQ(ManifestFromJson(j).version, 1);
   j["version"] = 2;
   EXPECT_EQ(ManifestFromJson(j).version, 2);
-  j["version"] = 4;
+  j["version"] = 3;
+  EXPECT_EQ(ManifestFromJson(j).version, 3);
+  EXPECT_EQ(ManifestFromJson(j).config.catalogue_fingerprint, "");
+  j["version"] = 5;
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
   j["version"] = 0;
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include "components/common/catalogue/catalogue.h"
 #include "simulation/scene/test/hand_built.h"
 
 namespace mqa::sim {
@@ -201,6 +204,61 @@ TEST_F(RendererTest, NoiseIsSeededAndOptional) {
   EXPECT_NEAR(std::sqrt(sum2 / 140), 0.002, 0.001);
   EXPECT_NEAR(sum / 140, 0.0, 0.001);
   EXPECT_EQ(fa.ids.data, frame_.ids.data);  // ids are never noisy
+}
+
+// The fraction of object `id`'s pixels whose colour is more than 40 levels (max over channels)
+// away from the object's median colour: 0 for a plain slab of one colour.
+double DetailFraction(const RenderedFrame& f, int id) {
+  std::vector<int> r, g, b;
+  std::vector<std::array<int, 3>> px;
+  for (int v = 0; v < f.ids.height; ++v) {
+    for (int u = 0; u < f.ids.width; ++u) {
+      if (f.ids.at(u, v) != id) continue;
+      const auto& c = f.rgb.at(u, v);
+      px.push_back({c.r, c.g, c.b});
+    }
+  }
+  if (px.empty()) return 0.0;
+  std::array<int, 3> median{};
+  for (int k = 0; k < 3; ++k) {
+    std::vector<int> ch;
+    for (const auto& p : px) ch.push_back(p[k]);
+    std::nth_element(ch.begin(), ch.begin() + ch.size() / 2, ch.end());
+    median[k] = ch[ch.size() / 2];
+  }
+  int detail = 0;
+  for (const auto& p : px) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(p[k] - median[k]));
+    detail += d > 40;
+  }
+  return double(detail) / px.size();
+}
+
+TEST_F(RendererTest, FaceDownObjectsShowTheirUnderside) {
+  // Issue 9: a keyboard, phone, calculator, clock, book or notebook lying face down is not a
+  // plain slab: its underside (feet, labels, camera, battery cover, back cover) is drawn.
+  const Catalogue cat = Catalogue::LoadFile(DefaultCataloguePath());
+  // Eight seeds: every body/accent colour of the palettes is drawn at least once in practice.
+  for (const char* name : {"book", "notebook", "keyboard", "calculator", "phone", "clock"}) {
+    for (uint64_t seed = 1; seed <= 8; ++seed) {
+      Rng rng(seed);
+      ObjectGeometry g = cat.Instantiate(name, rng, 1);
+      renderer_.SetObjects({g});
+      Eigen::Isometry3d X_WO = PoseAt(0.0, 0.0, g.half_extents_m.z());
+      X_WO.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      renderer_.Render({X_WO}, &frame_);
+      const double down = DetailFraction(frame_, 1);
+      // The same instance with its visual details removed: the plain slab the issue complains of.
+      ObjectGeometry plain = g;
+      std::erase_if(plain.shapes, [](const Shape& s) { return s.visual_only; });
+      renderer_.SetObjects({plain});
+      renderer_.Render({X_WO}, &frame_);
+      const double slab = DetailFraction(frame_, 1);
+      EXPECT_GE(down, 0.04) << name << " (seed " << seed << ") face down shows almost no detail";
+      EXPECT_GT(down, slab + 0.03) << name << " (seed " << seed << ")";
+    }
+  }
 }
 
 TEST_F(RendererTest, RejectsBadInput) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -71,6 +72,45 @@ TEST(CatalogueTest, InstancesAreSeededAndVary) {
   EXPECT_EQ(ga.shapes[0].color, gb.shapes[0].color);
   const ObjectGeometry gc = cat.Instantiate("book", a, 2);
   EXPECT_NE(ga.half_extents_m.x(), gc.half_extents_m.x());
+}
+
+TEST(CatalogueTest, FlatObjectsThatLandFaceDownHaveAnUnderside) {
+  // Issue 9: a category that rests face up or face down and whose real underside differs (feet,
+  // labels, a camera, a battery cover, a back cover) has printed detail on its bottom face, so
+  // a camera can still tell it face down. Bottom face: the body's lowest point along O's z.
+  const Catalogue cat = Catalogue::LoadFile(DefaultCataloguePath());
+  for (const char* name : {"book", "notebook", "keyboard", "calculator", "phone", "clock"}) {
+    const CategorySpec& c = cat.Get(name);
+    double bottom_z = 0.0;
+    for (const ShapeSpec& s : c.shapes) {
+      if (!s.shape.visual_only)
+        bottom_z = std::min(bottom_z, s.shape.X_OS.translation().z() - s.shape.size.z());
+    }
+    int on_bottom = 0;
+    for (const ShapeSpec& s : c.shapes) {
+      if (!s.shape.visual_only) continue;
+      const double low = s.shape.X_OS.translation().z() -
+                         (s.shape.kind == ShapeKind::kSphere ? s.shape.size.x() : s.shape.size.z());
+      on_bottom += low <= bottom_z;
+    }
+    EXPECT_GE(on_bottom, 2) << name << ": no underside detail below z = " << bottom_z;
+  }
+}
+
+TEST(CatalogueTest, FingerprintFollowsEveryParsedFieldNotComments) {
+  const Catalogue pen = Catalogue::FromYaml(kPen);
+  EXPECT_EQ(pen.Fingerprint().size(), 16u);
+  EXPECT_EQ(pen.Fingerprint(),
+            Catalogue::FromYaml(std::string("# a comment\n") + kPen).Fingerprint());
+  EXPECT_NE(pen.Fingerprint(),
+            Catalogue::FromYaml(Replace(kPen, "radius: 0.005", "radius: 0.006")).Fingerprint());
+  EXPECT_NE(pen.Fingerprint(),
+            Catalogue::FromYaml(Replace(kPen, "[0.1, 0.2, 0.7]", "[0.1, 0.2, 0.8]")).Fingerprint());
+  EXPECT_NE(pen.Fingerprint(),
+            Catalogue::FromYaml(Replace(kPen, "color: body}",
+                                        "color: body, visual_only: true}\n"
+                                        "      - {kind: sphere, radius: 0.01, color: body}"))
+                .Fingerprint());
 }
 
 TEST(CatalogueTest, MinimalCatalogueParses) {

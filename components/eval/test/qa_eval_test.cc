@@ -1,0 +1,107 @@
+#include "components/eval/qa_eval.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "components/common/config/deploy_path.h"
+#include "components/planner/learned/planner_trainer.h"
+#include "simulation/dataset/dataset_generator.h"
+#include "simulation/questions/question_templates.h"
+
+namespace mqa::eval {
+namespace {
+using ::testing::HasSubstr;
+
+// A toy-test split (the 2.5-D stand-in of the dataset tests), written once per process.
+const std::string& ToySplit() {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "/qa_eval_test/toy";
+    std::filesystem::remove_all(d);
+    const auto templates =
+        questions::QuestionTemplates::Load(DeployPath("question_templates.yaml"));
+    dataset::GenerateOptions o;
+    o.config.split = dataset::Split::kTest;
+    o.config.difficulty = dataset::Difficulty::kEasy;
+    o.config.scenes = 4;
+    o.config.questions_per_scene = 2;
+    o.config.seed = 5;
+    o.config.backend = "toy-test";
+    o.config.templates_fingerprint = templates.Fingerprint();
+    o.out_dir = d;
+    o.progress = false;
+    dataset::Generate(o, templates);
+    return d;
+  }();
+  return dir;
+}
+
+// A tiny model of `encoder` trained on the toy split in a second or two.
+std::string TinyPlanner(const std::string& encoder) {
+  planner::learned::TrainPlannerOptions t;
+  t.data_dirs = {ToySplit()};
+  t.encoder = encoder;
+  t.seed = 1;
+  t.epochs = 2;
+  t.resume = false;
+  t.out = ::testing::TempDir() + "/qa_eval_test/tiny_" + encoder + ".pt";
+  planner::learned::TrainPlanner(t);
+  return t.out;
+}
+
+TEST(QaEvalTest, SameSplitSameOptionsSameJson) {
+  QaEvalOptions o;
+  o.planner = "graph";
+  const QaEvalReport a = RunQaEval(ToySplit(), o);
+  ASSERT_EQ(a.episodes.size(), 8u);
+  EXPECT_EQ(ToJson(a), ToJson(RunQaEval(ToySplit(), o)));
+  // Every episode got an answer or names why not; the scores count every episode.
+  for (const EpisodeResult& e : a.episodes) EXPECT_TRUE(!e.answer.empty() || !e.error.empty());
+  EXPECT_EQ(a.by_type.at("ALL").episodes, 8);
+}
+
+TEST(QaEvalTest, TheLearnedPlannerRunsClosedLoopFromItsModelFile) {
+  QaEvalOptions o;
+  o.planner = "gru";
+  o.planner_model = TinyPlanner("gru");
+  const QaEvalReport a = RunQaEval(ToySplit(), o);
+  ASSERT_EQ(a.episodes.size(), 8u);
+  for (const EpisodeResult& e : a.episodes) EXPECT_LE(e.pushes, o.max_steps);
+  EXPECT_EQ(ToJson(a), ToJson(RunQaEval(ToySplit(), o)));  // deterministic
+  EXPECT_THAT(ToJson(a), HasSubstr("\"planner\": \"gru\""));
+  // max steps 0 answers from the first frame: no push at all.
+  o.max_steps = 0;
+  for (const EpisodeResult& e : RunQaEval(ToySplit(), o).episodes) EXPECT_EQ(e.pushes, 0);
+}
+
+TEST(QaEvalTest, BadOptionsGiveClearErrors) {
+  QaEvalOptions o;
+  o.planner = "telepathy";
+  try {
+    RunQaEval(ToySplit(), o);
+    FAIL() << "unknown planner accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'telepathy'"));
+    EXPECT_THAT(e.what(), HasSubstr("gru"));
+  }
+  // A model of another encoder than the one asked for.
+  o.planner = "gru";
+  o.planner_model = TinyPlanner("lstm");
+  try {
+    RunQaEval(ToySplit(), o);
+    FAIL() << "an lstm model ran as gru";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("lstm"));
+  }
+  o.planner_model = "/nonexistent/planner.pt";
+  EXPECT_THROW(RunQaEval(ToySplit(), o), std::runtime_error);
+  o.planner = "graph";
+  o.max_steps = -1;
+  EXPECT_THROW(RunQaEval(ToySplit(), o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mqa::eval
