@@ -16,6 +16,9 @@ expect unknown-command 2 "unknown command" -- "$mqa" frobnicate
 expect unknown-option 2 "unknown option '--colour'" -- "$mqa" graph --colour
 expect no-graph 3 "no scene graph" -- "$mqa" graph --timeout 0.5
 expect no-driver 3 "no robot driver" -- "$mqa" push 1 2 3 --timeout 0.5
+expect bench-episode-no-system 3 "no simulation or QA service" -- "$mqa" bench episode --timeout 1
+expect bench-episode-bad-launch 2 "--launch" -- "$mqa" bench episode --launch /nonexistent/launch.yaml
+expect bench-episode-bad-difficulty 2 "--difficulty" -- "$mqa" bench episode --difficulty medium
 expect bad-push-args 2 "GX: Value one not in range 0 to 27" -- "$mqa" push one 2 3
 # Issue 8: 4294967306 used to be accepted and wrapped to cell 10.
 expect push-out-of-range 2 "GX: Value 4294967306 not in range 0 to 27" -- "$mqa" push 4294967306 14 2
@@ -34,8 +37,8 @@ expect parse-usage 2 "QUESTION is required" -- "$mqa" parse
 # (exit 2) naming it. The list must hold every command word of `mqa --help`.
 commands=("topic" "topic list" "topic echo" "topic hz" "ask" "parse" "graph" "graph episodes"
   "reset" "push" "launch" "bench" "bench dds" "bench sim" "bench graph" "bench perception"
-  "bench planner" "sim" "sim snapshot" "sim push" "dataset" "dataset generate" "dataset stats"
-  "dataset show" "dataset bench" "eval" "eval qa" "eval graph" "eval all" "eval perception"
+  "bench planner" "bench episode" "sim" "sim snapshot" "sim push" "dataset" "dataset generate"
+  "dataset stats" "dataset show" "dataset bench" "eval" "eval qa" "eval graph" "eval all" "eval perception"
   "eval planner" "train" "train perception" "train planner" "perceive" "tune"
   "tune perception" "watch")
 groups=" bench sim train tune "  # command words that only lead to a subcommand

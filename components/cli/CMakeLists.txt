@@ -22,6 +22,13 @@ mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_com
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
   DEPS mqa_dds mqa_cli11_parse nlohmann_json::nlohmann_json
   PRIVATE_DEPS mqa_percentile)
+# `mqa bench episode`: question -> answer over DDS, and where the time goes (bench_timeline.h).
+mqa_cc_library(NAME mqa_bench_timeline SRCS bench_timeline.cc HDRS bench_timeline.h)
+mqa_cc_test(NAME bench_timeline_test SRCS test/bench_timeline_test.cc DEPS mqa_bench_timeline)
+mqa_cc_library(NAME mqa_bench_episode_command SRCS bench_episode_command.cc
+  HDRS bench_episode_command.h
+  DEPS mqa_dds mqa_cli11_parse
+  PRIVATE_DEPS mqa_bench_timeline mqa_percentile mqa_launch_file nlohmann_json::nlohmann_json)
 
 # `mqa parse`: the QA service's question parser (components/qa/core), no DDS.
 mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
@@ -35,7 +42,7 @@ mqa_cc_binary(NAME mqa SRCS main.cc
   DEPS mqa_topic_command mqa_ask_command mqa_episode_command mqa_bench_dds_command
   mqa_parse_command mqa_eval_command mqa_graph_command mqa_bench_graph_command mqa_watch_command)
 target_link_libraries(mqa PRIVATE mqa_launch_command mqa_snapshot_command mqa_push_command
-  mqa_bench_sim_command mqa_dataset_command)
+  mqa_bench_sim_command mqa_dataset_command mqa_bench_episode_command)
 
 # The simulation's front-ends: `mqa sim snapshot|push`, `mqa bench sim`, `mqa dataset`.
 mqa_cc_library(NAME mqa_snapshot_command SRCS snapshot_command.cc HDRS snapshot_command.h

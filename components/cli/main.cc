@@ -24,6 +24,7 @@
 
 #include "components/cli/ask_command.h"
 #include "components/cli/bench_dds_command.h"
+#include "components/cli/bench_episode_command.h"
 #include "components/cli/bench_graph_command.h"
 #include "components/cli/bench_planner_command.h"
 #include "components/cli/bench_sim_command.h"
@@ -68,6 +69,7 @@ void Usage() {
       "  train planner --data DIR --encoder E --seed S --out MODEL   train the planner\n"
       "  eval planner --data DIR --model MODEL | --ablation ...   Table III errors\n"
       "  bench planner [--model MODEL]     learned planning step time (1 and 2 threads)\n"
+      "  bench episode [--launch FILE]     question -> answer over DDS, where the time goes\n"
       "  watch --out DIR                   a picture per step while the system runs\n");
 }
 
@@ -106,6 +108,7 @@ int Dispatch(const std::vector<std::string>& args) {
   }
   if (cmd == "bench" && sub == "dds") return mqa::cli::RunBenchDdsCommand(rest_after(2));
   if (cmd == "bench" && sub == "graph") return mqa::cli::RunBenchGraphCommand(rest_after(2));
+  if (cmd == "bench" && sub == "episode") return mqa::cli::RunBenchEpisodeCommand(rest_after(2));
   if (cmd == "bench" && sub == "sim") {
     return mqa::cli::RunBenchSimCommand(rest_after(2));
   }
