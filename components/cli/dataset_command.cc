@@ -102,6 +102,10 @@ int RunDatasetCommand(const std::vector<std::string>& args) {
   gen->add_option("--seed", seed, "base seed (< 2^24)")->required();
   gen->add_option("--workers", g.workers, "worker processes")->check(CLI::Range(1, 256));
   gen->add_option("--out", g.out_dir, "output directory")->required();
+  gen->add_option("--oracle-trials", g.config.oracle_trials,
+                  "pushes the oracle tries in the simulator per step (0: geometric plan only, "
+                  "~8x faster, for perception frames)")
+      ->check(CLI::Range(0, 64));
   gen->add_option("--max-steps", g.config.max_steps, "push budget per episode")
       ->check(CLI::NonNegativeNumber);
   gen->add_option("--backend", g.config.backend, kBackendHelp);

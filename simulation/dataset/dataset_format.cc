@@ -59,6 +59,7 @@ json ToJson(const Manifest& m) {
               {"questions_per_scene", c.questions_per_scene},
               {"seed", c.seed},
               {"max_steps", c.max_steps},
+              {"oracle_trials", c.oracle_trials},
               {"seen_threshold", c.seen_threshold},
               {"backend", c.backend},
               {"templates_fingerprint", c.templates_fingerprint},
@@ -105,6 +106,7 @@ Manifest ManifestFromJson(const json& j) {
   c.questions_per_scene = Field<int>(j, "questions_per_scene");
   c.seed = Field<uint64_t>(j, "seed");
   c.max_steps = Field<int>(j, "max_steps");
+  if (version >= 4) c.oracle_trials = Field<int>(j, "oracle_trials");
   c.seen_threshold = Field<double>(j, "seen_threshold");
   c.backend = Field<std::string>(j, "backend");
   c.templates_fingerprint = Field<std::string>(j, "templates_fingerprint");
@@ -112,7 +114,7 @@ Manifest ManifestFromJson(const json& j) {
   c.block_scenes = Field<int>(j, "block_scenes");
   m.complete = Field<bool>(j, "complete");
   m.episodes = Field<std::vector<std::string>>(j, "episodes");
-  if (c.scenes < 0 || c.questions_per_scene < 0 || c.block_scenes < 1) {
+  if (c.scenes < 0 || c.questions_per_scene < 0 || c.block_scenes < 1 || c.oracle_trials < 0) {
     throw std::runtime_error(
         "manifest: field 'scenes', 'questions_per_scene' or 'block_scenes' out of range");
   }
@@ -145,6 +147,7 @@ std::string ConfigDifference(const GenerateConfig& a, const GenerateConfig& b) {
   if (a.questions_per_scene != b.questions_per_scene) return "questions_per_scene";
   if (a.seed != b.seed) return "seed";
   if (a.max_steps != b.max_steps) return "max_steps";
+  if (a.oracle_trials != b.oracle_trials) return "oracle_trials";
   if (a.seen_threshold != b.seen_threshold) return "seen_threshold";
   if (a.backend != b.backend) return "backend";
   if (a.templates_fingerprint != b.templates_fingerprint) return "templates_fingerprint";

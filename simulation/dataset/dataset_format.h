@@ -45,6 +45,10 @@ struct GenerateConfig {
   int questions_per_scene = 0;
   uint64_t seed = 0;
   int max_steps = 5;
+  // Pushes the oracle tries in the simulator per step (OracleOptions::trials_per_step; version 4,
+  // 8 before): 0 plans geometrically only, about 8x faster, for frames where the demonstrations
+  // do not matter (perception training).
+  int oracle_trials = 8;
   double seen_threshold = questions::kDefaultSeenThreshold;
   std::string backend = "sim";  // make_episode_world.h
   std::string templates_fingerprint;

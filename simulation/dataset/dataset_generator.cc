@@ -51,6 +51,7 @@ void WriteEpisode(const std::string& out_dir, const GenerateConfig& c, int scene
   questions::SeenHistory seen(c.seen_threshold);
   oracle::OracleOptions oo;
   oo.max_steps = c.max_steps;
+  oo.trials_per_step = c.oracle_trials;
   oo.seen_threshold = c.seen_threshold;
   auto on_obs = [&](int step) {
     const Frame& f = world.LastFrame();
@@ -264,6 +265,7 @@ GenerateSummary Generate(const GenerateOptions& o, const questions::QuestionTemp
   if (o.workers < 1)
     throw std::invalid_argument("--workers must be >= 1, got " + std::to_string(o.workers));
   if (c.max_steps < 0) throw std::invalid_argument("--max-steps must be >= 0");
+  if (c.oracle_trials < 0) throw std::invalid_argument("--oracle-trials must be >= 0");
   if (c.seed > kMaxBaseSeed) throw std::invalid_argument("--seed must be < 2^24");
   if (o.out_dir.empty()) throw std::invalid_argument("--out is required");
   std::error_code ec;

@@ -97,6 +97,10 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
   Manifest other = m;
   other.config.catalogue_fingerprint = "fedcba9876543210";
   EXPECT_EQ(ConfigDifference(other.config, m.config), "catalogue_fingerprint");
+  other = m;
+  other.config.oracle_trials = 0;
+  EXPECT_EQ(ConfigDifference(other.config, m.config), "oracle_trials");
+  EXPECT_EQ(ManifestFromJson(ToJson(other)).config.oracle_trials, 0);
   // Version 4 requires the field; versions 1 to 3 had none and stay readable.
   j.erase("catalogue_fingerprint");
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
