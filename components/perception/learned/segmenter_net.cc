@@ -36,9 +36,10 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c) {
   d1 = register_module("d1", ConvBnRelu(3 * c + c, 2 * c));
   head_sem = register_module("head_sem", ConvBnRelu(2 * c, 2 * c));
   head_inst = register_module("head_inst", ConvBnRelu(2 * c, 2 * c));
-  refine = register_module("refine", ConvBnRelu(2 * c + c0, c));
+  // Full resolution is 4x the pixels of 1/2: the refinement stays narrow (c0 channels).
+  refine = register_module("refine", ConvBnRelu(2 * c + c0, c0));
   sem_out =
-      register_module("sem_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(c, classes + 1, 1)));
+      register_module("sem_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(c0, classes + 1, 1)));
   centre_out =
       register_module("centre_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
   offset_out =
