@@ -26,7 +26,12 @@ check eval-overlay compgen -G "$work/eval/overlay_easy_000_*.png"
 frame_dir=$(ls -d "$work"/data/episodes/*/ | head -1)
 expect perceive 0 "detections:" -- "$mqa" perceive --rgb "$frame_dir/rgb_0.png" \
   --depth "$frame_dir/depth_0.png" --model "$work/tiny.pt" --out "$work/perceive"
-check perceive-json grep -q '"mask_runs"' "$work/perceive/detections.json"
+# The JSON has its detections list and the mask encoding; a tiny 2-epoch model may find nothing
+# on this frame (what it finds when trained is perception_trainer_test's business), but every
+# detection it writes carries its run-length mask.
+check perceive-json grep -q '"mask_encoding": "run lengths' "$work/perceive/detections.json"
+check perceive-detections-have-masks bash -c \
+  "grep -q '\"detections\": \[\]' '$work/perceive/detections.json' || grep -q '\"mask_runs\"' '$work/perceive/detections.json'"
 check perceive-overlay test -s "$work/perceive/overlay.png"
 expect tune 0 "best grouping written to $work/tuned.pt" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/tuned.pt"

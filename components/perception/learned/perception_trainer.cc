@@ -437,7 +437,11 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
     log << buf << std::flush;
 
     // The best model so far, the checkpoint, the curve.
-    const double score = split.val.empty() ? -rec.train_loss : rec.val_recall + rec.val_precision;
+    // Validation recall + precision; the validation loss breaks ties (a tiny or early model that
+    // finds nothing yet still keeps its best epoch, not its first).
+    const double score = split.val.empty()
+                             ? -rec.train_loss
+                             : rec.val_recall + rec.val_precision - 1e-6 * rec.val_loss;
     if (score > best_score) {
       best_score = score;
       report.best_epoch = epoch;
