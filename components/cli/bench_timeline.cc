@@ -24,8 +24,8 @@ std::string StageOfTopic(const std::string& topic) {
       {"rt/mqa/exploration/status", "planner"},
       {"rt/mqa/push_action", "planner"},
       {"rt/mqa/joint_trajectory", "driver"},
-      {"rt/mqa/action_result", "arm motion (sim)"},
-      {"rt/mqa/observation", "settle + render (sim)"},
+      {"rt/mqa/action_result", "driver"},
+      {"rt/mqa/observation", "sim (push, settle, render)"},
       {"rt/mqa/detections", "perception"},
       {"rt/mqa/scene_graph", "graph store"}};
   const auto it = kStages.find(topic);

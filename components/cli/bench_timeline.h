@@ -3,9 +3,10 @@
 // (`mqa bench episode`). Every message of the episode written between the question and its
 // answer is an event (its writer's source timestamp); the gap before each event is charged to
 // the stage that wrote it: a gap ending at a Detections is perception, at a SceneGraph the
-// graph store, at a PushAction or an ExplorationStatus the planner, at a JointTrajectory the
-// driver (push planning and IK), at an ActionResult the arm's motion in the simulator, at an
-// Observation settling and rendering, at an ExplorationRequest or the Answer the QA service.
+// graph store, at a PushAction or an ExplorationStatus the planner, at a JointTrajectory or an
+// ActionResult the driver (push planning and IK; the result once the sim reported the motion
+// done), at an Observation the simulator (the push played on the arm, the settle and the
+// render), at an ExplorationRequest or the Answer the QA service.
 // Every hop's DDS latency is inside the gap of the message it delivers. On one host the clocks
 // agree; across hosts the split is only as good as their synchronisation.
 

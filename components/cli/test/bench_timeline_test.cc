@@ -21,9 +21,8 @@ TEST(BenchTimelineTest, EachGapGoesToTheStageThatEndsIt) {
           {s - 5'000'000'000, StageOfTopic("rt/mqa/scene_graph")}});  // before the question
   EXPECT_NEAR(gaps.at("qa"), 0.1 + 0.02, 1e-9);
   EXPECT_NEAR(gaps.at("planner"), 0.1 + 0.02, 1e-9);
-  EXPECT_NEAR(gaps.at("driver"), 0.1, 1e-9);
-  EXPECT_NEAR(gaps.at("arm motion (sim)"), 0.6, 1e-9);
-  EXPECT_NEAR(gaps.at("settle + render (sim)"), 0.5, 1e-9);
+  EXPECT_NEAR(gaps.at("driver"), 0.1 + 0.6, 1e-9);  // the trajectory, then the result
+  EXPECT_NEAR(gaps.at("sim (push, settle, render)"), 0.5, 1e-9);
   EXPECT_NEAR(gaps.at("perception"), 0.05, 1e-9);
   EXPECT_NEAR(gaps.at("graph store"), 0.01, 1e-9);
   double total = 0;
