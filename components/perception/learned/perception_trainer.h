@@ -20,10 +20,10 @@
 // Checkpoints: OUT.ckpt/ (model, optimiser, state.json) after every epoch; a run
 // with the same options and data resumes from it (epochs are the unit: the data
 // order and augmentation of epoch e depend only on (seed, e)). The best model by
-// validation (recall + precision; ties: the lower validation loss) is written to OUT, a curve to OUT.curve.png and
-// the per-epoch history to OUT.history.json.
-// Reproducibility: the same seed, data and thread count give the same weights;
-// a different thread count may change the float summation order.
+// validation (recall + precision; ties: the lower validation loss) is written to OUT, a curve to
+// OUT.curve.png and the per-epoch history to OUT.history.json. Reproducibility: the same seed, data
+// and thread count give the same weights; a different thread count may change the float summation
+// order.
 
 #include <cstdint>
 #include <iosfwd>
