@@ -234,28 +234,16 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     while (r.pushes < options.max_steps && options.planner != "none") {
       oracle::PushAction action;
       int pushed_node = 0;
+      planner::learned::PlannerAction learned_push;
       if (learned) {
         // The frame and the question only (LearnedPlanner re-plans the same frame after a
         // refusal without running the model again).
         const dataset::Frame& f = world->LastFrame();
         const planner::learned::LearnedPlan plan = learned->Plan(f.rgb, f.depth_m);
         if (plan.stop) break;
+        learned_push = plan.push;
         action = {plan.push.grid_x, plan.push.grid_y, plan.push.direction, false};
-        const oracle::PushResult result = world->Push(action);
-        if (!result.accepted) {
-          learned->Refused(plan.push);
-          if (++r.rejected > options.max_rejections) break;
-          continue;
-        }
-        learned->Accepted(plan.push);
-        ++r.pushes;
-        ++step;
-        obs = world->Observe();
-        seen.Add(obs.truth);
-        perceive(graph_store::PushCore{action.grid_x, action.grid_y, action.direction, true});
-        continue;
-      }
-      if (options.planner == "graph") {
+      } else if (options.planner == "graph") {
         const planner::PlanStep plan =
             planner::PlanGraphStep(question.program, graph.graph(), memory);
         if (plan.stop) break;
@@ -268,14 +256,23 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
         action = plan->action;
         pushed_node = plan->occluder;
       }
+      // The push; each planner hears whether it was refused (it then proposes another).
       const oracle::PushResult result = world->Push(action);
       if (!result.accepted) {
-        memory.failed.insert({pushed_node, action.direction});
-        oracle_failed.insert({pushed_node, action.direction});
+        if (learned) {
+          learned->Refused(learned_push);
+        } else {
+          memory.failed.insert({pushed_node, action.direction});
+          oracle_failed.insert({pushed_node, action.direction});
+        }
         if (++r.rejected > options.max_rejections) break;
         continue;
       }
-      memory.pushed.insert(pushed_node);
+      if (learned) {
+        learned->Accepted(learned_push);
+      } else {
+        memory.pushed.insert(pushed_node);
+      }
       ++r.pushes;
       ++step;
       obs = world->Observe();
