@@ -19,6 +19,9 @@ expect no-driver 3 "no robot driver" -- "$mqa" push 1 2 3 --timeout 0.5
 expect bench-episode-no-system 3 "no simulation or QA service" -- "$mqa" bench episode --timeout 1
 expect bench-episode-bad-launch 2 "--launch" -- "$mqa" bench episode --launch /nonexistent/launch.yaml
 expect bench-episode-bad-difficulty 2 "--difficulty" -- "$mqa" bench episode --difficulty medium
+expect eval-perception-no-data 2 "/nonexistent/manifest.json" -- "$mqa" eval perception --data /nonexistent
+expect bench-perception-no-model 2 "'/nonexistent.pt' not found" -- "$mqa" bench perception --model /nonexistent.pt
+expect train-perception-no-data 2 "/nonexistent/manifest.json" -- "$mqa" train perception --data /nonexistent --seed 1 --out /tmp/mqa_cli_test_unused.pt
 expect bad-push-args 2 "GX: Value one not in range 0 to 27" -- "$mqa" push one 2 3
 # Issue 8: 4294967306 used to be accepted and wrapped to cell 10.
 expect push-out-of-range 2 "GX: Value 4294967306 not in range 0 to 27" -- "$mqa" push 4294967306 14 2

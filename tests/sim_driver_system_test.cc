@@ -513,17 +513,11 @@ TEST(SimDriverSystemTest, TheSimRefusesBadConfigsNamingFileLineAndKey) {
 }
 
 // Issue 8: 20 concurrent `mqa push` callers each get an answer (accepted, or rejected busy);
-// none is told that no robot driver subscribes while the driver runs. It failed about one run
-// in three (5 of 20 callers in one run here): processes started at once took the same ports on
-// SHM and UDP (two callers bound one UDP port), so some never discovered the driver; and a
-// result written before the caller's reader matched was lost. Both are addressed (each
-// participant reserves its own participant id, participant.cc; results are kept, the result
-// profile), but the test stays DISABLED because it still fails: on a clean build of 513c284
-// (the std::bad_alloc `mqa push` once showed came from a stale object in a shared build folder,
-// not from the code) caller 14 of 20 was still told "no robot driver subscribes" after its 240 s
-// timeout, so one caller in twenty can still miss discovery. Run it with
-// --gtest_also_run_disabled_tests.
-TEST(SimDriverSystemTest, DISABLED_TwentyConcurrentMqaPushCallersAllGetAnAnswer) {
+// none is told that no robot driver subscribes while the driver runs. Two causes were found:
+// processes started at once took the same ports (each participant now reserves its own id,
+// participant.cc), and with SHM and UDP both carrying discovery some callers never matched the
+// driver (discovery now goes over UDP only, participant.cc UseUdpForDiscovery).
+TEST(SimDriverSystemTest, TwentyConcurrentMqaPushCallersAllGetAnAnswer) {
   setenv("MQA_DOMAIN_ID", "164", 1);
   systest::CellClient client("planner-stand-in");
   Process sim("mqa-sim-node");

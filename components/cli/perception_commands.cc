@@ -93,7 +93,13 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
     std::cerr << "train perception: loading frames of " << dirs.size() << " dataset(s)\n";
     perception::FrameDatasetOptions fo;
     fo.max_frames = max_frames;
-    const std::vector<perception::LabelledFrame> frames = perception::LoadLabelledFrames(dirs, fo);
+    std::vector<perception::LabelledFrame> frames;
+    try {
+      frames = perception::LoadLabelledFrames(dirs, fo);
+    } catch (const std::exception& e) {  // a missing or malformed dataset is bad usage
+      std::cerr << "mqa train perception: " << e.what() << "\n";
+      return 2;
+    }
     const perception::PerceptionTrainReport r = perception::TrainPerception(frames, o, std::cerr);
     if (r.history.empty()) {
       std::cerr << "train perception: nothing trained\n";
@@ -143,7 +149,7 @@ int RunEvalPerceptionCommand(const std::vector<std::string>& args) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "mqa eval perception: " << e.what() << "\n";
-    return 1;
+    return 2;  // a missing or unreadable model, dataset or image
   }
 }
 
@@ -226,7 +232,7 @@ int RunPerceiveCommand(const std::vector<std::string>& args) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "mqa perceive: " << e.what() << "\n";
-    return 1;
+    return 2;  // a missing or unreadable model, dataset or image
   }
 }
 
@@ -370,7 +376,7 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "mqa bench perception: " << e.what() << "\n";
-    return 1;
+    return 2;  // a missing or unreadable model, dataset or image
   }
 }
 
@@ -402,7 +408,7 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "mqa tune perception: " << e.what() << "\n";
-    return 1;
+    return 2;  // a missing or unreadable model, dataset or image
   }
 }
 

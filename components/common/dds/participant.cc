@@ -131,6 +131,35 @@ void AddDiscoveryServer(const std::string& address, fdds::DomainParticipantQos& 
   discovery.m_DiscoveryServers.push_back(server);
 }
 
+// With SHM and UDP together, discovery goes over UDP only (SPDP to the multicast group, SEDP
+// to this participant's own unicast port); user data still goes over SHM on one host. Fast DDS
+// 2.9 with both transports announcing metatraffic lost discovery for good when many processes
+// started at once: of 20 `mqa push` callers started together, 2-8 never matched the driver's
+// reader within 45-240 s in 4 of 6 runs, while UDP alone or SHM alone lost none in 6 runs each
+// (the cause inside Fast DDS is not known). With this, 0 of 20 in every run
+// (sim_driver_system_test TwentyConcurrentMqaPushCallersAllGetAnAnswer). The unicast locator
+// is 0.0.0.0 (every interface) at the port the participant id gives (ReserveParticipantId).
+void UseUdpForDiscovery(int domain_id, int participant_id, fdds::DomainParticipantQos& qos) {
+  auto& builtin = qos.wire_protocol().builtin;
+  if (!builtin.metatrafficUnicastLocatorList.empty() ||
+      !builtin.metatrafficMulticastLocatorList.empty()) {
+    return;  // an XML profile chose its own
+  }
+  const auto& port = qos.wire_protocol().port;
+  const uint32_t base = port.portBase + port.domainIDGain * static_cast<uint32_t>(domain_id);
+  rtps::Locator_t multicast;
+  multicast.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(multicast, 239, 255, 0, 1);
+  multicast.port = base + port.offsetd0;
+  builtin.metatrafficMulticastLocatorList.push_back(multicast);
+  rtps::Locator_t unicast;
+  unicast.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(unicast, 0, 0, 0, 0);
+  unicast.port =
+      base + port.offsetd1 + port.participantIDGain * static_cast<uint32_t>(participant_id);
+  builtin.metatrafficUnicastLocatorList.push_back(unicast);
+}
+
 int ParseUdpMaxMessageSize(const std::string& text, const std::string& origin) {
   int value = 0;
   size_t used = 0;
@@ -239,6 +268,9 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
     qos.transport().user_transports.push_back(udp);
   }
   if (!server.empty()) AddDiscoveryServer(server, qos);
+  if (transport == Transport::kShmAndUdp && server.empty() && participant_id_ >= 0) {
+    UseUdpForDiscovery(domain_id_, participant_id_, qos);
+  }
   for (const auto& [name, value] : security_properties) {
     qos.properties().properties().emplace_back(name, value);
   }
