@@ -13,11 +13,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
 #include "mqa/msg/AnswerPubSubTypes.h"
+#include "mqa/msg/ComponentHealthPubSubTypes.h"
+#include "mqa/msg/DetectionsPubSubTypes.h"
 #include "mqa/msg/QuestionPubSubTypes.h"
 #include "mqa/msg/SceneGraphPubSubTypes.h"
 #include "tests/cell_client.h"
@@ -42,6 +45,33 @@ mqa::msg::Question Ask(const std::string& id, const std::string& text, uint32_t 
   return q;
 }
 
+// What reached this test along sim -> perception -> graph store, and each component's last
+// health: where the chain broke when a graph does not come.
+std::string DescribeChain(systest::CellClient& cell, Latest<mqa::msg::Detections>& detections,
+                          Latest<mqa::msg::SceneGraph>& graphs,
+                          Latest<mqa::msg::ComponentHealth>& health) {
+  std::ostringstream out;
+  const auto step_of = [](const auto& v) {
+    return v.empty() ? std::string("none")
+                     : "'" + v.back().episode_id() + "' step " + std::to_string(v.back().step());
+  };
+  const auto obs = cell.observations.All();
+  const auto truths = cell.truths.All();
+  const auto dets = detections.All();
+  const auto gs = graphs.All();
+  out << "observations " << obs.size() << " (last " << step_of(obs) << "), truths "
+      << truths.size() << " (last " << step_of(truths) << "), detections " << dets.size()
+      << " (last " << step_of(dets) << "), graphs " << gs.size() << " (last " << step_of(gs)
+      << ")\n";
+  std::map<std::string, mqa::msg::ComponentHealth> last;
+  for (const auto& h : health.All()) last[h.component_name()] = h;
+  for (const auto& [name, h] : last) {
+    out << "  " << name << ": state " << int(h.state()) << " in " << h.messages_in() << " out "
+        << h.messages_out() << " errors " << h.errors() << " '" << h.message() << "'\n";
+  }
+  return out.str();
+}
+
 TEST(QaSystemTest, AnswersQuestionsOverDdsAgainstTheTruth) {
   setenv("MQA_DOMAIN_ID", "78", 1);
   const std::filesystem::path data =
@@ -61,6 +91,14 @@ TEST(QaSystemTest, AnswersQuestionsOverDdsAgainstTheTruth) {
       cell.participant, dds::topics::kSceneGraph,
       [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo&) { graphs.Set(g); });
   dds::Publisher<mqa::msg::QuestionPubSubType> ask(cell.participant, dds::topics::kQuestion);
+  Latest<mqa::msg::Detections> detections;
+  Latest<mqa::msg::ComponentHealth> health;
+  dds::Subscriber<mqa::msg::DetectionsPubSubType> detections_sub(
+      cell.participant, dds::topics::kDetections,
+      [&](const mqa::msg::Detections& d, const dds::ReceiveInfo&) { detections.Set(d); });
+  dds::Subscriber<mqa::msg::ComponentHealthPubSubType> health_sub(
+      cell.participant, dds::topics::kHealth,
+      [&](const mqa::msg::ComponentHealth& h, const dds::ReceiveInfo&) { health.Set(h); });
 
   Process sim("mqa-sim-node", {"--config", Source("deploy/sim.yaml")});
   Process driver("mqa-ur-driver-node", {"--config", Source("deploy/ur_driver.yaml")});
@@ -73,10 +111,10 @@ TEST(QaSystemTest, AnswersQuestionsOverDdsAgainstTheTruth) {
 
   // A seeded easy scene; its first frame's truth is what the answers are checked against.
   auto truth = cell.Reset("e2e", 3, mqa::msg::DIFFICULTY_EASY);
-  ASSERT_TRUE(truth.has_value());
+  ASSERT_TRUE(truth.has_value()) << DescribeChain(cell, detections, graphs, health);
   auto graph0 = graphs.WaitFor(
       [](const mqa::msg::SceneGraph& g) { return g.episode_id() == "e2e" && g.step() == 0; }, 60);
-  ASSERT_TRUE(graph0.has_value());
+  ASSERT_TRUE(graph0.has_value()) << DescribeChain(cell, detections, graphs, health);
 
   // A category whose every instance shows at least half in the first frame: COUNT must be
   // exact whatever the planner does. And one the catalogue has but the scene lacks.

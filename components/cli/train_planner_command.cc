@@ -44,6 +44,9 @@ int RunTrainPlannerCommand(const std::vector<std::string>& args) {
                  "x/y targets: Gaussian over neighbouring cells, std in cells (0: one-hot)")
       ->check(CLI::Range(0.0, 28.0))
       ->capture_default_str();
+  app.add_option("--stop-weight", o.stop_weight,
+                 "weight of the stop class in the direction loss (1: the paper's loss)")
+      ->check(CLI::Range(1e-3, 1e3));
   app.add_option("--patience", o.patience, "early stopping: epochs without a better val loss")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

@@ -145,6 +145,18 @@ SimNode::SimNode(SimNodeOptions options)
                   "EpisodeControl reset");
   }
 
+  // The initial scene is queued before the control subscription exists, so a reset that comes
+  // in at once runs after it and is the scene that stays (qa_system_test failed 2 runs in 8 when
+  // a reset sent as soon as the control reader matched ran first, and 'initial' replaced it).
+  if (options_.initial_reset) {
+    const InitialReset r = *options_.initial_reset;
+    work_.Post([this, r] {
+      DoReset(kInitialEpisode, r.seed,
+              r.difficulty == sim::Difficulty::kHard ? mqa::msg::DIFFICULTY_HARD
+                                                     : mqa::msg::DIFFICULTY_EASY,
+              InitialSceneText(r) + " (the simulator (re)started; any earlier episode is lost)");
+    });
+  }
   // Subscriptions only post work; the worker owns the core.
   control_sub_ = std::make_unique<dds::Subscriber<mqa::msg::EpisodeControlPubSubType>>(
       participant(), dds::topics::kEpisodeControl,
@@ -164,15 +176,6 @@ SimNode::SimNode(SimNodeOptions options)
         health().CountIn();
         work_.Post([this, t] { DoTrajectory(t); });
       });
-  if (options_.initial_reset) {
-    const InitialReset r = *options_.initial_reset;
-    work_.Post([this, r] {
-      DoReset(kInitialEpisode, r.seed,
-              r.difficulty == sim::Difficulty::kHard ? mqa::msg::DIFFICULTY_HARD
-                                                     : mqa::msg::DIFFICULTY_EASY,
-              InitialSceneText(r) + " (the simulator (re)started; any earlier episode is lost)");
-    });
-  }
   health().SetState(HealthState::kOk);
 }
 

@@ -256,12 +256,15 @@ struct PlannerModel::Impl {
     return out;
   }
 
+  // Cross entropy over the masked steps; `weight` (per class, or undefined) weighs the classes.
   static torch::Tensor MaskedCe(const torch::Tensor& logits, const torch::Tensor& target,
-                                const torch::Tensor& mask) {
+                                const torch::Tensor& mask, const torch::Tensor& weight = {}) {
     auto m = mask.flatten();
     if (m.sum().item<int64_t>() == 0) return torch::zeros({});
     auto l = logits.flatten(0, 1).index({m});
-    return torch::nn::functional::cross_entropy(l, target.flatten().index({m}));
+    auto options = torch::nn::functional::CrossEntropyFuncOptions();
+    if (weight.defined()) options.weight(weight);
+    return torch::nn::functional::cross_entropy(l, target.flatten().index({m}), options);
   }
 
   // Cross entropy against a Gaussian over the cells around the target (sigma in cells).
@@ -278,10 +281,16 @@ struct PlannerModel::Impl {
     return -(q * torch::log_softmax(l, 1)).sum(1).mean();
   }
 
-  std::pair<torch::Tensor, LossParts> LossOf(const Outputs& o, double cell_sigma) {
+  std::pair<torch::Tensor, LossParts> LossOf(const Outputs& o, double cell_sigma,
+                                             double stop_weight) {
     auto lx = MaskedSoftCe(o.x, o.tx, o.push, cell_sigma);
     auto ly = MaskedSoftCe(o.y, o.ty, o.push, cell_sigma);
-    auto lo = MaskedCe(o.o, o.to, o.valid);
+    torch::Tensor class_weight;  // undefined at 1: the paper's unweighted loss
+    if (stop_weight != 1.0) {
+      class_weight = torch::ones({kDirectionClasses});
+      class_weight[kStopClass] = stop_weight;
+    }
+    auto lo = MaskedCe(o.o, o.to, o.valid, class_weight);
     auto total = kLossWeightX * lx + kLossWeightY * ly + kLossWeightDirection * lo;
     LossParts p;
     p.total = total.item<double>();
@@ -536,11 +545,11 @@ std::vector<std::vector<StepPrediction>> PlannerModel::PredictBatch(
   return out;
 }
 
-LossParts PlannerModel::Loss(const std::vector<const PlannerSample*>& batch,
-                             double cell_sigma) const {
+LossParts PlannerModel::Loss(const std::vector<const PlannerSample*>& batch, double cell_sigma,
+                             double stop_weight) const {
   torch::NoGradGuard no_grad;
   impl_->net->eval();
-  return impl_->LossOf(impl_->Forward(batch), cell_sigma).second;
+  return impl_->LossOf(impl_->Forward(batch), cell_sigma, stop_weight).second;
 }
 
 LossParts PlannerModel::TrainStep(const std::vector<const PlannerSample*>& batch,
@@ -548,7 +557,7 @@ LossParts PlannerModel::TrainStep(const std::vector<const PlannerSample*>& batch
   impl_->EnsureOptimizer(hyper);
   impl_->net->train();
   impl_->optimizer->zero_grad();
-  auto [loss, parts] = impl_->LossOf(impl_->Forward(batch), hyper.cell_sigma);
+  auto [loss, parts] = impl_->LossOf(impl_->Forward(batch), hyper.cell_sigma, hyper.stop_weight);
   loss.backward();
   impl_->optimizer->step();
   return parts;

@@ -84,6 +84,10 @@ struct TrainHyper {
   // deviation in cells (a near miss costs less than a far one; still a cross entropy).
   double cell_sigma = 0;
   double weight_decay = 1e-5;
+  // Weight of the stop class in the direction loss (1: the paper's loss). Below 1 a push
+  // costs less to predict than a stop: most oracle steps are stops (an episode ends with one,
+  // most need no push), and a model trained at 1 learns to stop at once.
+  double stop_weight = 1.0;
 };
 
 // Sets torch's intra-op thread count (every binary calls this before running a model).
@@ -108,7 +112,8 @@ class PlannerModel {
   std::vector<StepPrediction> Predict(const PlannerSample& sample) const;
   std::vector<std::vector<StepPrediction>> PredictBatch(
       const std::vector<const PlannerSample*>& batch) const;
-  LossParts Loss(const std::vector<const PlannerSample*>& batch, double cell_sigma = 0) const;
+  LossParts Loss(const std::vector<const PlannerSample*>& batch, double cell_sigma = 0,
+                 double stop_weight = 1.0) const;
   // One Adam step on the batch; returns the loss before the step.
   LossParts TrainStep(const std::vector<const PlannerSample*>& batch, const TrainHyper& hyper);
 

@@ -28,7 +28,7 @@ void Shuffle(std::vector<T>& v, Rng& rng) {
 }
 
 nlohmann::json Fingerprint(const TrainPlannerOptions& o, size_t episodes) {
-  return {{"data", o.data_dirs},
+  nlohmann::json f = {{"data", o.data_dirs},
           {"encoder", o.encoder},
           {"seed", o.seed},
           {"batch_size", o.batch_size},
@@ -38,6 +38,9 @@ nlohmann::json Fingerprint(const TrainPlannerOptions& o, size_t episodes) {
           {"val_fraction", o.val_fraction},
           {"augment", o.augment},
           {"episodes", episodes}};
+  // Only when set, so checkpoints written before the option existed still resume.
+  if (o.stop_weight != 1.0) f["stop_weight"] = o.stop_weight;
+  return f;
 }
 
 nlohmann::json HistoryJson(const std::vector<EpochRecord>& h) {
@@ -195,6 +198,9 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
   if (o.patience < 1) throw std::invalid_argument("--patience: must be at least 1");
   if (!(o.learning_rate > 0)) throw std::invalid_argument("--lr: must be positive");
   if (!(o.cell_sigma >= 0)) throw std::invalid_argument("--cell-sigma: must not be negative");
+  if (!(o.stop_weight > 0) || !(o.stop_weight <= 1e3)) {
+    throw std::invalid_argument("--stop-weight: must be in (0, 1000]");
+  }
   SetTorchThreads(o.threads);
 
   const auto load_start = Clock::now();
@@ -280,6 +286,7 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
   hyper.learning_rate = o.learning_rate;
   hyper.cell_sigma = o.cell_sigma;
   hyper.weight_decay = o.weight_decay;
+  hyper.stop_weight = o.stop_weight;
   const auto run_start = Clock::now();
   auto elapsed = [&] {
     return prior_seconds + std::chrono::duration<double>(Clock::now() - run_start).count();
@@ -322,7 +329,7 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
       for (size_t i = 0; i < val_ptrs.size(); i += 64) {
         const std::vector<const PlannerSample*> part(
             val_ptrs.begin() + i, val_ptrs.begin() + std::min(val_ptrs.size(), i + 64));
-        vl += model->Loss(part, o.cell_sigma).total * part.size();
+        vl += model->Loss(part, o.cell_sigma, o.stop_weight).total * part.size();
         n += part.size();
       }
       rec.val_loss = vl / n;
