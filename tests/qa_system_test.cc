@@ -59,10 +59,9 @@ std::string DescribeChain(systest::CellClient& cell, Latest<mqa::msg::Detections
   const auto truths = cell.truths.All();
   const auto dets = detections.All();
   const auto gs = graphs.All();
-  out << "observations " << obs.size() << " (last " << step_of(obs) << "), truths "
-      << truths.size() << " (last " << step_of(truths) << "), detections " << dets.size()
-      << " (last " << step_of(dets) << "), graphs " << gs.size() << " (last " << step_of(gs)
-      << ")\n";
+  out << "observations " << obs.size() << " (last " << step_of(obs) << "), truths " << truths.size()
+      << " (last " << step_of(truths) << "), detections " << dets.size() << " (last "
+      << step_of(dets) << "), graphs " << gs.size() << " (last " << step_of(gs) << ")\n";
   std::map<std::string, mqa::msg::ComponentHealth> last;
   for (const auto& h : health.All()) last[h.component_name()] = h;
   for (const auto& [name, h] : last) {

@@ -29,15 +29,15 @@ void Shuffle(std::vector<T>& v, Rng& rng) {
 
 nlohmann::json Fingerprint(const TrainPlannerOptions& o, size_t episodes) {
   nlohmann::json f = {{"data", o.data_dirs},
-          {"encoder", o.encoder},
-          {"seed", o.seed},
-          {"batch_size", o.batch_size},
-          {"learning_rate", o.learning_rate},
-          {"weight_decay", o.weight_decay},
-          {"cell_sigma", o.cell_sigma},
-          {"val_fraction", o.val_fraction},
-          {"augment", o.augment},
-          {"episodes", episodes}};
+                      {"encoder", o.encoder},
+                      {"seed", o.seed},
+                      {"batch_size", o.batch_size},
+                      {"learning_rate", o.learning_rate},
+                      {"weight_decay", o.weight_decay},
+                      {"cell_sigma", o.cell_sigma},
+                      {"val_fraction", o.val_fraction},
+                      {"augment", o.augment},
+                      {"episodes", episodes}};
   // Only when set, so checkpoints written before the option existed still resume.
   if (o.stop_weight != 1.0) f["stop_weight"] = o.stop_weight;
   return f;

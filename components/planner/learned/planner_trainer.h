@@ -30,7 +30,7 @@ struct TrainPlannerOptions {
   int batch_size = 16;
   double learning_rate = 1e-3;
   double weight_decay = 1e-5;
-  double cell_sigma = 0;  // TrainHyper::cell_sigma (0: the paper's one-hot targets)
+  double cell_sigma = 0;     // TrainHyper::cell_sigma (0: the paper's one-hot targets)
   double stop_weight = 1.0;  // TrainHyper::stop_weight (1: the paper's loss)
   double val_fraction = 0.1;
   int patience = 25;  // epochs without a better validation loss before stopping

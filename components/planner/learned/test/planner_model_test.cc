@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -139,6 +141,36 @@ TEST(PlannerModelTest, LossIsWeightedQuarterQuarterHalf) {
   EXPECT_GT(soft.x, 0.0);
   EXPECT_NE(soft.x, l.x);
   EXPECT_NEAR(soft.total, CombinedLoss(soft.x, soft.y, soft.direction), 1e-6);
+}
+
+// The stop weight w weighs the stop class in loss_o: sum_t w_t * ce_t / sum_t w_t, computed
+// here by hand from the logits; w = 1 is the paper's unweighted mean.
+TEST(PlannerModelTest, StopWeightWeighsTheStopClassInTheDirectionLoss) {
+  SetTorchThreads(1);
+  PlannerModel model(Small("gru"), 3);
+  const PlannerSample a = RandomSample(model.config(), 4, 8);  // 3 pushes, then a stop
+  const std::vector<StepPrediction> p = model.Predict(a);
+  const auto ce = [&](int t) {
+    const auto& l = p[t].direction;
+    const double m = *std::max_element(l.begin(), l.end());
+    double z = 0;
+    for (float v : l) z += std::exp(v - m);
+    const int target = a.actions[t].stop ? kStopClass : a.actions[t].direction;
+    return -(l[target] - m - std::log(z));
+  };
+  for (const double w : {1.0, 0.25, 4.0}) {
+    double num = 0, den = 0;
+    for (int t = 0; t < 4; ++t) {
+      const double wt = a.actions[t].stop ? w : 1.0;
+      num += wt * ce(t);
+      den += wt;
+    }
+    const LossParts l = model.Loss({&a}, 0, w);
+    EXPECT_NEAR(l.direction, num / den, 1e-4) << "stop weight " << w;
+    EXPECT_NEAR(l.total, CombinedLoss(l.x, l.y, l.direction), 1e-6);
+  }
+  EXPECT_EQ(model.Loss({&a}).direction, model.Loss({&a}, 0, 1.0).direction);
+  EXPECT_NE(model.Loss({&a}, 0, 0.25).direction, model.Loss({&a}).direction);
 }
 
 TEST(PlannerModelTest, CausalTransformerCannotSeeTheFuture) {
@@ -281,6 +313,10 @@ TEST(PlannerTrainerTest, BadInputGivesClearErrors) {
   TrainPlannerOptions o = TinyTraining(dir, dir + "/m.pt", 1);
   EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { TrainPlanner(o); }),
               HasSubstr("holds no episode"));
+  o.stop_weight = 0;
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { TrainPlanner(o); }),
+              HasSubstr("--stop-weight: must be in (0, 1000]"));
+  o.stop_weight = 1;
   o.encoder = "bert";
   EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { TrainPlanner(o); }), HasSubstr("encoder"));
   EXPECT_THAT(ErrorOf<std::runtime_error>([&] { PlannerModel::Load(dir + "/missing.pt"); }),
