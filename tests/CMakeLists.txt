@@ -51,6 +51,13 @@ mqa_cc_test(NAME qa_system_test SRCS qa_system_test.cc DEPS mqa_dds LABELS "dds;
 add_dependencies(qa_system_test mqa-sim-node mqa-ur-driver-node mqa-perception-node
   mqa-graph-store-node mqa-planner-node mqa-qa-node)
 
+# `mqa eval qa --over-dds` against the in-process evaluation (six processes); serial.
+mqa_cc_test(NAME eval_over_dds_test SRCS eval_over_dds_test.cc
+  DEPS mqa_qa_eval_over_dds mqa_qa_eval mqa_dataset_generator mqa_question_templates mqa_deploy_path
+  LABELS "dds;system" TIMEOUT 900 SERIAL)
+add_dependencies(eval_over_dds_test mqa-sim-node mqa-ur-driver-node mqa-perception-node
+  mqa-graph-store-node mqa-planner-node mqa-qa-node)
+
 # DDS Security: certificates made at test time (deploy/security/make_certs.sh, openssl).
 mqa_cc_test(NAME security_test SRCS security_test.cc DEPS mqa_dds mqa_node LABELS dds)
 

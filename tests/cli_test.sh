@@ -22,6 +22,19 @@ expect bench-episode-bad-difficulty 2 "--difficulty" -- "$mqa" bench episode --d
 expect eval-perception-no-data 2 "/nonexistent/manifest.json" -- "$mqa" eval perception --data /nonexistent
 expect bench-perception-no-model 2 "'/nonexistent.pt' not found" -- "$mqa" bench perception --model /nonexistent.pt
 expect train-perception-no-data 2 "/nonexistent/manifest.json" -- "$mqa" train perception --data /nonexistent --seed 1 --out /tmp/mqa_cli_test_unused.pt
+# eval qa --over-dds: its options, and no system on the domain.
+toy=$(mktemp -d)
+trap 'rm -rf "$toy"' EXIT
+"$mqa" dataset generate --backend toy-test --split test --difficulty easy --scenes 1 \
+  --questions-per-scene 1 --seed 3 --out "$toy/data" --no-progress >/dev/null 2>&1
+expect eval-over-dds-no-system 3 "no simulation or QA service on domain 77 within 1 s" -- \
+  "$mqa" eval qa --data "$toy/data" --over-dds --timeout 1
+expect eval-over-dds-bad-launch 2 "--launch: /nonexistent/launch.yaml" -- \
+  "$mqa" eval qa --data "$toy/data" --over-dds --launch /nonexistent/launch.yaml
+expect eval-launch-needs-over-dds 2 "--launch requires --over-dds" -- \
+  "$mqa" eval qa --data "$toy/data" --launch deploy/launch/local.yaml
+expect eval-over-dds-excludes-planner 2 "--planner excludes --over-dds" -- \
+  "$mqa" eval qa --data "$toy/data" --over-dds --planner graph
 expect bad-push-args 2 "GX: Value one not in range 0 to 27" -- "$mqa" push one 2 3
 # Issue 8: 4294967306 used to be accepted and wrapped to cell 10.
 expect push-out-of-range 2 "GX: Value 4294967306 not in range 0 to 27" -- "$mqa" push 4294967306 14 2
@@ -61,7 +74,7 @@ done
 # With a peer publishing every kind of message.
 "$peer" all >/dev/null 2>&1 &
 peer_pid=$!
-trap 'kill -TERM $peer_pid 2>/dev/null; wait $peer_pid 2>/dev/null' EXIT
+trap 'kill -TERM $peer_pid 2>/dev/null; wait $peer_pid 2>/dev/null; rm -rf "$toy"' EXIT
 expect echo-question 0 'text="Is there a pen under the notebook?"' -- "$mqa" topic echo /mqa/question --count 1 --timeout 30
 expect echo-image 0 "224x224 rgb8" -- "$mqa" topic echo rt/camera/color/image_raw --count 1 --timeout 30
 expect hz 0 "average rate" -- "$mqa" topic hz rt/mqa/health --duration 3

@@ -25,17 +25,25 @@ mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_d
 # `mqa bench episode`: question -> answer over DDS, and where the time goes (bench_timeline.h).
 mqa_cc_library(NAME mqa_bench_timeline SRCS bench_timeline.cc HDRS bench_timeline.h)
 mqa_cc_test(NAME bench_timeline_test SRCS test/bench_timeline_test.cc DEPS mqa_bench_timeline)
+# `mqa launch FILE` as a child process, for the commands that need the whole system.
+mqa_cc_library(NAME mqa_launched_system SRCS launched_system.cc HDRS launched_system.h
+  PRIVATE_DEPS mqa_launch_file)
 mqa_cc_library(NAME mqa_bench_episode_command SRCS bench_episode_command.cc
   HDRS bench_episode_command.h
   DEPS mqa_dds mqa_cli11_parse
-  PRIVATE_DEPS mqa_bench_timeline mqa_percentile mqa_launch_file nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS mqa_bench_timeline mqa_percentile mqa_launched_system nlohmann_json::nlohmann_json)
+# `mqa eval qa --over-dds`: a dataset's episodes through the launched components.
+mqa_cc_library(NAME mqa_qa_eval_over_dds SRCS qa_eval_over_dds.cc HDRS qa_eval_over_dds.h
+  DEPS mqa_qa_eval
+  PRIVATE_DEPS mqa_dds mqa_launched_system)
 
 # `mqa parse`: the QA service's question parser (components/qa/core), no DDS.
 mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
   DEPS mqa_question_parser mqa_cli11_parse mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
 
 mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
-  PRIVATE_DEPS mqa_qa_eval mqa_results_report mqa_graph_eval mqa_eval_planner_command)
+  PRIVATE_DEPS mqa_qa_eval mqa_qa_eval_over_dds mqa_results_report mqa_graph_eval
+  mqa_eval_planner_command)
 mqa_cc_library(NAME mqa_watch_command SRCS watch_command.cc HDRS watch_command.h
   PRIVATE_DEPS mqa_dds mqa_scene_graph_wire mqa_graph_picture mqa_signals mqa::opencv)
 mqa_cc_binary(NAME mqa SRCS main.cc

@@ -1,9 +1,5 @@
 #include "components/cli/bench_episode_command.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,10 +15,10 @@
 
 #include "components/cli/bench_timeline.h"
 #include "components/cli/cli11_parse.h"
+#include "components/cli/launched_system.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
 #include "components/common/stats/percentile.h"
-#include "components/launch/launch_file.h"
 #include "mqa/msg/ActionResultPubSubTypes.h"
 #include "mqa/msg/AnswerPubSubTypes.h"
 #include "mqa/msg/DetectionsPubSubTypes.h"
@@ -33,8 +30,6 @@
 #include "mqa/msg/QuestionPubSubTypes.h"
 #include "mqa/msg/SceneGraphPubSubTypes.h"
 #include "mqa/msg/SimStatusPubSubTypes.h"
-
-extern char** environ;
 
 namespace mqa::cli {
 namespace {
@@ -153,37 +148,23 @@ int RunBenchEpisodeCommand(const std::vector<std::string>& args) {
 
   // The components, when asked to start them: `mqa launch FILE` in its own process.
   dds::ParticipantOptions po = dds::ParticipantOptions::Named("mqa-bench-episode");
-  pid_t launcher = -1;
+  std::unique_ptr<LaunchedSystem> launched;
   if (!launch_path.empty()) {
     try {
-      po.domain_id = launch::ParseLaunchFile(launch_path).domain_id;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "mqa bench episode: --launch: %s\n", e.what());
+      launched = std::make_unique<LaunchedSystem>(launch_path, "/tmp/mqa-bench-episode-launch.log");
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "mqa bench episode: %s\n", e.what());
       return 2;
-    }
-    const std::string log = "/tmp/mqa-bench-episode-launch.log";
-    std::vector<const char*> argv = {"mqa", "launch", launch_path.c_str(), nullptr};
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    const int rc = posix_spawn(&launcher, "/proc/self/exe", &actions, nullptr,
-                               const_cast<char* const*>(argv.data()), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-      std::fprintf(stderr, "mqa bench episode: cannot start `mqa launch %s`\n",
-                   launch_path.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mqa bench episode: %s\n", e.what());
       return 3;
     }
+    po.domain_id = launched->domain_id();
     std::fprintf(stderr, "bench episode: started `mqa launch %s` (domain %d, log %s)\n",
-                 launch_path.c_str(), po.domain_id, log.c_str());
+                 launch_path.c_str(), po.domain_id, launched->log_path().c_str());
   }
   const auto stop_launcher = [&] {
-    if (launcher <= 0) return;
-    kill(launcher, SIGINT);
-    waitpid(launcher, nullptr, 0);
-    launcher = -1;
+    if (launched) launched->Stop();
   };
 
   std::vector<Sample> samples;

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "components/cli/eval_planner_command.h"
+#include "components/cli/qa_eval_over_dds.h"
 #include "components/eval/graph_eval.h"
 #include "components/eval/qa_eval.h"
 #include "components/eval/results_report.h"
@@ -45,6 +46,22 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(0, 1000000));
   qa->add_option("--json", json_path, "write the report as JSON to this file");
   qa->add_flag("--quiet", quiet, "no progress on stderr");
+  bool over_dds = false;
+  OverDdsOptions dds_options;
+  CLI::Option* over_dds_flag = qa->add_flag(
+      "--over-dds", over_dds,
+      "through the components over DDS (perception and planner as launched), not in one process");
+  qa->add_option("--launch", dds_options.launch,
+                 "with --over-dds: start these components first (e.g. deploy/launch/local.yaml)")
+      ->needs(over_dds_flag);
+  qa->add_option("--timeout", dds_options.timeout_s,
+                 "with --over-dds: seconds to wait for each reset and each answer")
+      ->check(CLI::Range(1.0, 86400.0))
+      ->needs(over_dds_flag);
+  for (const char* in_process :
+       {"--perception", "--model", "--planner", "--planner-model", "--alignment", "--relations"}) {
+    over_dds_flag->excludes(qa->get_option(in_process));
+  }
 
   CLI::App* gr = app.add_subcommand(
       "graph", "the dynamic scene graph over a dataset's recorded frames against its truth");
@@ -158,9 +175,11 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   o.graph.alignment = graph_store::ParseAlignmentMode(alignment);
   o.graph.relations.mode = graph::ParseRelationMode(relations);
   try {
-    const eval::QaEvalReport report = eval::RunQaEval(data, o, [&](int done, int total) {
+    const auto show = [&](int done, int total) {
       if (!quiet) std::fprintf(stderr, "\r[eval qa] %d/%d episodes", done, total);
-    });
+    };
+    const eval::QaEvalReport report =
+        over_dds ? RunQaEvalOverDds(data, o, dds_options, show) : eval::RunQaEval(data, o, show);
     if (!quiet) std::fprintf(stderr, "\n");
     std::printf("%s", eval::ToMarkdown(report).c_str());
     if (!json_path.empty()) {
@@ -170,6 +189,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "mqa eval qa: %s\n", e.what());
     return 2;
+  } catch (const NoSystemError& e) {
+    std::fprintf(stderr, "mqa eval qa: %s\n", e.what());
+    return 3;
   }
   return 0;
 }

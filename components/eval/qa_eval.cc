@@ -156,14 +156,11 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
   }
   if (options.max_steps < 0) throw std::invalid_argument("--max-steps must be >= 0");
   const dataset::Manifest manifest = dataset::ReadManifest(data_dir);
-  if (!manifest.complete) {
-    throw std::invalid_argument(data_dir + ": the dataset is not complete (manifest)");
-  }
-
   QaEvalReport report;
   report.options = options;
   report.data_dir = data_dir;
-  report.difficulty = std::string(dataset::DifficultyName(manifest.config.difficulty));
+  const std::vector<QaEpisodeSpec> specs =
+      ReadQaEpisodes(data_dir, options.limit, &report.difficulty);
 
   // The cores, built once.
   const sim::Catalogue catalogue = sim::Catalogue::LoadFile(sim::DefaultCataloguePath());
@@ -193,23 +190,14 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     }
   }
 
-  std::vector<std::string> ids = manifest.episodes;
-  if (options.limit > 0 && static_cast<int>(ids.size()) > options.limit) ids.resize(options.limit);
   int done = 0;
-  for (const std::string& id : ids) {
-    const json ep = dataset::ReadJsonFile(data_dir + "/episodes/" + id + "/episode.json");
-    const questions::Question question = dataset::QuestionFromJson(ep.at("question"));
-    EpisodeResult r;
-    r.id = id;
-    r.difficulty = ep.at("difficulty").get<std::string>();
-    r.type = std::string(questions::TypeName(question.program.type));
-    r.text = question.text;
-    r.truth = question.answer;
-    r.needs_manipulation = !ep.at("frames").at(0).at("answerable").get<bool>();
+  for (const QaEpisodeSpec& spec : specs) {
+    const std::string& id = spec.id;
+    EpisodeResult r = ResultOf(spec);
+    const questions::Question& question = spec.question;
 
     // Frame 0.
-    world->Reset(ep.at("scene_seed").get<uint64_t>(),
-                 dataset::ParseDifficulty(ep.at("difficulty").get<std::string>()));
+    world->Reset(spec.scene_seed, dataset::ParseDifficulty(spec.difficulty));
     oracle::Observation obs = world->Observe();
     const sim::FrameTruth initial = obs.truth;
     questions::SeenHistory seen;
@@ -291,16 +279,53 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     }
     r.correct = r.error.empty() && r.answer == r.truth;
     report.episodes.push_back(std::move(r));
-    if (progress) progress(++done, static_cast<int>(ids.size()));
+    if (progress) progress(++done, static_cast<int>(specs.size()));
   }
+  ScoreReport(report);
+  return report;
+}
 
+std::vector<QaEpisodeSpec> ReadQaEpisodes(const std::string& data_dir, int limit,
+                                          std::string* difficulty) {
+  const dataset::Manifest manifest = dataset::ReadManifest(data_dir);
+  if (!manifest.complete) {
+    throw std::invalid_argument(data_dir + ": the dataset is not complete (manifest)");
+  }
+  if (difficulty) *difficulty = std::string(dataset::DifficultyName(manifest.config.difficulty));
+  std::vector<std::string> ids = manifest.episodes;
+  if (limit > 0 && static_cast<int>(ids.size()) > limit) ids.resize(limit);
+  std::vector<QaEpisodeSpec> specs;
+  for (const std::string& id : ids) {
+    const json ep = dataset::ReadJsonFile(data_dir + "/episodes/" + id + "/episode.json");
+    QaEpisodeSpec s;
+    s.id = id;
+    s.difficulty = ep.at("difficulty").get<std::string>();
+    s.scene_seed = ep.at("scene_seed").get<uint64_t>();
+    s.question = dataset::QuestionFromJson(ep.at("question"));
+    s.needs_manipulation = !ep.at("frames").at(0).at("answerable").get<bool>();
+    specs.push_back(std::move(s));
+  }
+  return specs;
+}
+
+EpisodeResult ResultOf(const QaEpisodeSpec& spec) {
+  EpisodeResult r;
+  r.id = spec.id;
+  r.difficulty = spec.difficulty;
+  r.type = std::string(questions::TypeName(spec.question.program.type));
+  r.text = spec.question.text;
+  r.truth = spec.question.answer;
+  r.needs_manipulation = spec.needs_manipulation;
+  return r;
+}
+
+void ScoreReport(QaEvalReport& report) {
   report.by_type = ScoreByType(report.episodes);
   std::vector<EpisodeResult> needs;
   for (const auto& e : report.episodes) {
     if (e.needs_manipulation) needs.push_back(e);
   }
   report.by_type_needs_manipulation = ScoreByType(needs);
-  return report;
 }
 
 std::string ToJson(const QaEvalReport& report) {
@@ -308,8 +333,12 @@ std::string ToJson(const QaEvalReport& report) {
   j["data"] = report.data_dir;
   j["difficulty"] = report.difficulty;
   j["max_steps"] = report.options.max_steps;
-  j["perception"] = report.options.perception;
-  j["planner"] = report.options.planner;
+  if (!report.over_dds.empty()) {
+    j["over_dds"] = report.over_dds;  // perception and planner: as launched
+  } else {
+    j["perception"] = report.options.perception;
+    j["planner"] = report.options.planner;
+  }
   if (!report.options.planner_model.empty()) j["planner_model"] = report.options.planner_model;
   j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
   j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));

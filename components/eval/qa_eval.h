@@ -18,12 +18,14 @@
 // Every figure is also given on the needs-manipulation subset: episodes whose question
 // was not answerable at frame 0 by the dataset's rule (frames[0].answerable false).
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "components/graph_store/core/dynamic_graph.h"
+#include "simulation/questions/question.h"
 
 namespace mqa::eval {
 
@@ -72,10 +74,35 @@ struct QaEvalReport {
   // Keyed by type name, plus "SPATIAL" (union) and "ALL".
   std::map<std::string, Scores> by_type;
   std::map<std::string, Scores> by_type_needs_manipulation;
+  // Not empty when the episodes went through launched components over DDS (`--over-dds`):
+  // what ran them (the launch file, or the domain of a running system). Perception and
+  // planner are then the launched ones, not options.perception and options.planner.
+  std::string over_dds;
 };
 
 // Progress: (episodes done, total).
 using Progress = std::function<void(int, int)>;
+
+// One episode of a dataset as the evaluation asks it: the scene, the question, the truth.
+struct QaEpisodeSpec {
+  std::string id;
+  std::string difficulty;  // easy | hard
+  uint64_t scene_seed = 0;
+  questions::Question question;  // text, program (the oracle's and graph planner's) and answer
+  bool needs_manipulation = false;
+};
+
+// The first `limit` episodes (0: all) of a complete dataset, in the manifest's order; the
+// difficulty of the split in *difficulty. Throws std::invalid_argument for a directory that
+// is not a complete dataset.
+std::vector<QaEpisodeSpec> ReadQaEpisodes(const std::string& data_dir, int limit,
+                                          std::string* difficulty = nullptr);
+
+// An EpisodeResult of `spec` before it is answered (id, type, text, truth, the subset).
+EpisodeResult ResultOf(const QaEpisodeSpec& spec);
+
+// Fills by_type and by_type_needs_manipulation from report.episodes.
+void ScoreReport(QaEvalReport& report);
 
 // Throws std::invalid_argument for an unknown planner/perception or a directory that is
 // not a complete dataset.
