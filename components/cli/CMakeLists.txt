@@ -4,13 +4,14 @@
 # The CLI11 front-ends' one parse step (header only; CLI11 is header only too).
 mqa_cc_library(NAME mqa_cli11_parse HDRS cli11_parse.h)
 mqa_cc_library(NAME mqa_mailbox HDRS mailbox.h DEPS Threads::Threads)
+mqa_cc_library(NAME mqa_wall_clock HDRS wall_clock.h)
 mqa_cc_library(NAME mqa_wire_format SRCS wire_format.cc HDRS wire_format.h
   DEPS mqa_idl nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_typed_echo SRCS typed_echo.cc HDRS typed_echo.h DEPS mqa_dds mqa_wire_format)
 mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
   DEPS mqa_typed_echo mqa_cli11_parse mqa_signals)
 mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox)
+  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox mqa_wall_clock)
 mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
   DEPS mqa_dds mqa_wire_format mqa_mailbox
   PRIVATE_DEPS mqa_scene_graph_wire mqa_graph_db mqa_graph_picture mqa_deploy_path yaml-cpp
@@ -31,7 +32,8 @@ mqa_cc_library(NAME mqa_launched_system SRCS launched_system.cc HDRS launched_sy
 mqa_cc_library(NAME mqa_bench_episode_command SRCS bench_episode_command.cc
   HDRS bench_episode_command.h
   DEPS mqa_dds mqa_cli11_parse
-  PRIVATE_DEPS mqa_bench_timeline mqa_percentile mqa_launched_system nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS mqa_bench_timeline mqa_percentile mqa_launched_system mqa_wall_clock
+  nlohmann_json::nlohmann_json)
 # `mqa eval qa --over-dds`: a dataset's episodes through the launched components.
 mqa_cc_library(NAME mqa_qa_eval_over_dds SRCS qa_eval_over_dds.cc HDRS qa_eval_over_dds.h
   DEPS mqa_qa_eval

@@ -11,6 +11,7 @@
 
 #include "components/cli/cli11_parse.h"
 #include "components/cli/mailbox.h"
+#include "components/cli/wall_clock.h"
 #include "components/cli/wire_format.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
@@ -24,12 +25,6 @@
 namespace mqa::cli {
 
 namespace {
-int64_t WallNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 // Unique per process and call; not random (nothing depends on its value).
 std::string MakeQuestionId() {
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(

@@ -16,6 +16,7 @@
 #include "components/cli/bench_timeline.h"
 #include "components/cli/cli11_parse.h"
 #include "components/cli/launched_system.h"
+#include "components/cli/wall_clock.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
 #include "components/common/stats/percentile.h"
@@ -35,12 +36,6 @@ namespace mqa::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-int64_t WallNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 // What the DDS callbacks saw, per episode: the timeline events, the settle, the step-0 graph
 // and the answers (by question id). One lock, one condition variable.
@@ -253,7 +248,7 @@ int RunBenchEpisodeCommand(const std::vector<std::string>& args) {
           q.episode_id(s.episode);
           q.text(s.question);
           q.max_steps(max_steps);
-          const int64_t asked_ns = WallNs();
+          const int64_t asked_ns = WallNowNs();
           const auto t3 = Clock::now();
           ask.Publish(q);
           const std::optional<mqa::msg::Answer> a = rec.WaitAnswer(q.question_id(), timeout_s);
