@@ -65,7 +65,7 @@ for q in "${questions[@]}"; do
   echo "answer: ${answer:-none}"
   [ $rc -eq 0 ] || failed=$((failed + 1))
   "$mqa" --domain-id $domain graph --format dot --timeout 5 >"$out/graph_q$i.dot" 2>/dev/null || true
-  rows+="<tr><td>$q</td><td><b>${answer:-no answer}</b></td><td><pre>$(grep -E '^\(|push' "$out/q$i.trace" | sed 's/</\&lt;/g')</pre></td></tr>"
+  rows+="<tr><td>$q</td><td><b>${answer:-no answer}</b></td><td><pre>$(grep -E '^\(|^note|^EXIST|push' "$out/q$i.trace" | sed 's/</\&lt;/g')</pre></td></tr>"
 done
 sleep 1  # the last graph's picture
 kill -INT "$watcher" 2>/dev/null || true

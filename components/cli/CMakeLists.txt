@@ -11,7 +11,8 @@ mqa_cc_library(NAME mqa_typed_echo SRCS typed_echo.cc HDRS typed_echo.h DEPS mqa
 mqa_cc_library(NAME mqa_topic_command SRCS topic_command.cc HDRS topic_command.h
   DEPS mqa_typed_echo mqa_cli11_parse mqa_signals)
 mqa_cc_library(NAME mqa_ask_command SRCS ask_command.cc HDRS ask_command.h
-  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox mqa_wall_clock)
+  DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox mqa_wall_clock
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
   DEPS mqa_dds mqa_wire_format mqa_mailbox
   PRIVATE_DEPS mqa_scene_graph_wire mqa_graph_db mqa_graph_picture mqa_deploy_path yaml-cpp

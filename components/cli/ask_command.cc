@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 
@@ -131,19 +132,39 @@ int RunAskCommand(const std::vector<std::string>& raw) {
   for (int32_t id : answer->evidence_object_ids()) {
     evidence += (evidence.empty() ? "" : ", ") + std::to_string(id);
   }
+  const bool ok = answer->status() == mqa::msg::ANSWER_STATUS_OK;
   if (json) {
-    std::printf(
-        "{\"question_id\": \"%s\", \"episode_id\": \"%s\", \"status\": \"%s\", "
-        "\"type\": \"%s\", \"answer\": \"%s\", \"steps\": %u, \"evidence\": [%s], "
-        "\"error\": \"%s\"}\n",
-        answer->question_id().c_str(), answer->episode_id().c_str(),
-        answer->status() == mqa::msg::ANSWER_STATUS_OK ? "OK" : "ERROR",
-        answer->question_type().c_str(), answer->answer_text().c_str(), answer->steps_used(),
-        evidence.c_str(), answer->error_message().c_str());
-  } else if (answer->status() == mqa::msg::ANSWER_STATUS_OK) {
+    nlohmann::json j = {{"question_id", answer->question_id()},
+                        {"episode_id", answer->episode_id()},
+                        {"status", ok ? "OK" : "ERROR"},
+                        {"type", answer->question_type()},
+                        {"program", answer->program()},
+                        {"answer", answer->answer_text()},
+                        {"steps", answer->steps_used()},
+                        {"graph_step", answer->graph_step()},
+                        {"evidence", answer->evidence_object_ids()},
+                        {"note", answer->note()},
+                        {"error", answer->error_message()}};
+    if (answer->exist_checked()) {
+      j["exist"] = {{"bfs", answer->exist_by_bfs()},
+                    {"lookup", answer->exist_by_lookup()},
+                    {"key_node", answer->key_node_id()}};
+    }
+    std::printf("%s\n", j.dump().c_str());
+  } else if (ok) {
     std::printf("%s\n", answer->answer_text().c_str());
-    std::fprintf(stderr, "(%s, %u pushes, evidence: scene-graph nodes [%s])\n",
-                 answer->question_type().c_str(), answer->steps_used(), evidence.c_str());
+    std::fprintf(
+        stderr, "(%s, %u pushes, graph step %u, evidence: scene-graph nodes [%s])\n",
+        answer->program().empty() ? answer->question_type().c_str() : answer->program().c_str(),
+        answer->steps_used(), answer->graph_step(), evidence.c_str());
+    if (!answer->note().empty()) std::fprintf(stderr, "note: %s\n", answer->note().c_str());
+    if (answer->exist_checked() && answer->exist_by_bfs() != answer->exist_by_lookup()) {
+      std::fprintf(stderr,
+                   "EXIST: the paper's breadth-first search from key node %d says %s, the "
+                   "lookup says %s (the answer)\n",
+                   answer->key_node_id(), answer->exist_by_bfs() ? "yes" : "no",
+                   answer->exist_by_lookup() ? "yes" : "no");
+    }
   } else {
     std::fprintf(stderr, "mqa ask: error: %s\n", answer->error_message().c_str());
   }

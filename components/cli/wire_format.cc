@@ -80,8 +80,14 @@ std::string Format(const mqa::msg::Answer& m) {
   std::ostringstream s;
   s << "Answer id=" << m.question_id() << " episode=" << m.episode_id();
   if (m.status() == mqa::msg::ANSWER_STATUS_OK) {
-    s << " type=" << m.question_type() << " answer=\"" << m.answer_text()
-      << "\" steps=" << m.steps_used() << " evidence=" << List(m.evidence_object_ids());
+    s << " type=" << m.question_type() << " program=" << m.program() << " answer=\""
+      << m.answer_text() << "\" steps=" << m.steps_used() << " graph_step=" << m.graph_step()
+      << " evidence=" << List(m.evidence_object_ids());
+    if (m.exist_checked()) {
+      s << " bfs=" << (m.exist_by_bfs() ? "yes" : "no")
+        << " lookup=" << (m.exist_by_lookup() ? "yes" : "no") << " key_node=" << m.key_node_id();
+    }
+    if (!m.note().empty()) s << " note=\"" << m.note() << "\"";
   } else {
     s << " ERROR: " << m.error_message();
   }

@@ -66,6 +66,7 @@ mqa::msg::Answer ErrorAnswer(const mqa::msg::Question& question, const std::stri
   a.status(mqa::msg::ANSWER_STATUS_ERROR);
   a.error_message(message);
   a.steps_used(0);
+  a.key_node_id(-1);
   return a;
 }
 
@@ -324,6 +325,13 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
   a.answer_text(r.answer);
   a.steps_used(status.pushes_used());
   a.evidence_object_ids(std::vector<int32_t>(r.evidence_ids.begin(), r.evidence_ids.end()));
+  a.program(job.program.Key());
+  a.graph_step(static_cast<uint32_t>(r.graph_step));
+  a.note(r.note);
+  a.exist_checked(r.exist_by_bfs.has_value() && r.exist_by_lookup.has_value());
+  a.exist_by_bfs(r.exist_by_bfs.value_or(false));
+  a.exist_by_lookup(r.exist_by_lookup.value_or(false));
+  a.key_node_id(a.exist_checked() ? r.key_node_id : -1);
   Log().info("{} {} -> {} (graph step {}, {} pushes){}{}", q.question_id(), job.program.Key(),
              r.answer, r.graph_step, status.pushes_used(), r.note.empty() ? "" : "; ", r.note);
   return a;

@@ -105,7 +105,7 @@ ask() {
   fi
   out=$(cat "$work/ask.out")
   grep -q '"status": "OK"' <<<"$out" || { echo "$out"; fail "$who: answer not OK"; }
-  say "$who: answered in $(since "$t") s: $(grep -o '"answer": "[^"]*"' <<<"$out" || echo "$out")"
+  say "$who: answered in $(since "$t") s: $(grep -o '"answer": *"[^"]*"' <<<"$out" || echo "$out")"
 }
 
 # 2. one pod, every component

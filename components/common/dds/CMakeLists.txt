@@ -16,3 +16,4 @@ mqa_cc_test(NAME discovery_server_test SRCS test/discovery_server_test.cc DEPS m
 mqa_cc_test(NAME xml_profile_test SRCS test/xml_profile_test.cc DEPS mqa_dds LABELS dds)
 mqa_cc_library(NAME mqa_scene_graph_wire SRCS scene_graph_wire.cc HDRS scene_graph_wire.h
   DEPS mqa_scene_graph mqa_idl PRIVATE_DEPS mqa_mask_rle)
+mqa_cc_test(NAME scene_graph_wire_test SRCS test/scene_graph_wire_test.cc DEPS mqa_scene_graph_wire)

@@ -65,6 +65,11 @@ graph::SceneGraph FromWire(const mqa::msg::SceneGraph& w) {
     c.last_step = static_cast<int>(n.last_step());
     c.seen = n.seen();
     c.visible_now = n.visible_now();
+    for (const auto& p : n.placements()) {
+      c.placements.push_back({static_cast<int>(p.step()),
+                              FromWire(p.bbox()),
+                              {p.p_WO().x(), p.p_WO().y(), p.p_WO().z()}});
+    }
     g.nodes.push_back(std::move(c));
   }
   for (const auto& e : w.edges()) {
@@ -95,6 +100,13 @@ mqa::msg::SceneGraph ToWire(const graph::SceneGraph& g) {
     n.last_step(static_cast<uint32_t>(c.last_step));
     n.seen(c.seen);
     n.visible_now(c.visible_now);
+    for (const auto& p : c.placements) {
+      mqa::msg::ScenePlacement wp;
+      wp.step(static_cast<uint32_t>(p.step));
+      wp.bbox(ToWire(p.bbox));
+      wp.p_WO(ToWire(p.p_W));
+      n.placements().push_back(wp);
+    }
     w.nodes().push_back(std::move(n));
   }
   for (const auto& c : g.edges) {

@@ -226,8 +226,8 @@ TEST(GraphStoreNodeTest, FrameInGraphOutLateJoinerAndRestart) {
   ASSERT_EQ(steps.size(), 2u);
   EXPECT_EQ(steps[0].step, 0);
   EXPECT_EQ(steps[1].step, 2);
-  // The store keeps the nodes' placements (JSON version 2); the wire type carries none
-  // (idl/, not yet extended), so compare without them, and check the book's relocation.
+  // The store keeps the nodes' placements (JSON version 2), and so does the wire
+  // (SceneNode.placements): the published graph is the stored one, the book's move included.
   std::optional<graph::SceneGraph> stored = reader.LoadLatest();
   ASSERT_TRUE(stored.has_value());
   const graph::Node* stored_book = stored->FindNode(book);
@@ -235,7 +235,7 @@ TEST(GraphStoreNodeTest, FrameInGraphOutLateJoinerAndRestart) {
   ASSERT_EQ(stored_book->placements.size(), 2u);
   EXPECT_EQ(stored_book->placements[1].step, 2);
   EXPECT_EQ(stored_book->placements[1].bbox.x, 92);
-  for (graph::Node& n : stored->nodes) n.placements.clear();
+  EXPECT_EQ(g2->FindNode(book)->placements, stored_book->placements);
   EXPECT_EQ(*stored, *g2);
 }
 

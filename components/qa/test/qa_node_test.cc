@@ -211,6 +211,9 @@ TEST(QaNodeTest, CountAnsweredFromTheSceneGraphWithEvidence) {
   EXPECT_THAT(a->evidence_object_ids(), ElementsAre(3, 8));
   EXPECT_EQ(a->steps_used(), 2u);
   EXPECT_EQ(a->episode_id(), "ep-7");
+  EXPECT_EQ(a->program(), "COUNT(pen)");
+  EXPECT_FALSE(a->exist_checked());  // not an EXIST question
+  EXPECT_EQ(a->key_node_id(), -1);
   // The planner was asked with the program, the text and the latest graph's episode.
   ASSERT_EQ(h.requests.size(), 1u);
   const mqa::msg::ExplorationRequest r = h.requests.items()[0];
@@ -262,6 +265,13 @@ TEST(QaNodeTest, TwoQuestionsInFlightAreBothAnsweredInTurn) {
   ASSERT_TRUE(first && second);
   EXPECT_EQ(first->answer_text(), "yes");
   EXPECT_EQ(second->answer_text(), "1");
+  // The cup 9 has no edge: the paper's search from the key node (the book 5, the most edges)
+  // does not reach it, the lookup finds it; the answer is the lookup's and says both.
+  EXPECT_TRUE(first->exist_checked());
+  EXPECT_FALSE(first->exist_by_bfs());
+  EXPECT_TRUE(first->exist_by_lookup());
+  EXPECT_EQ(first->key_node_id(), 5);
+  EXPECT_EQ(first->graph_step(), 2u);
 }
 
 TEST(QaNodeTest, FullQueueRefusedWithAReason) {

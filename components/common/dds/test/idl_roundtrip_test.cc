@@ -90,6 +90,13 @@ TEST(IdlRoundTripTest, QuestionAnswerAction) {
   a.answer_text("3");
   a.steps_used(2);
   a.evidence_object_ids({4, 9, 11});
+  a.program("EXIST(cup)");
+  a.graph_step(4);
+  a.note("the cup was seen at step 2");
+  a.exist_checked(true);
+  a.exist_by_bfs(false);
+  a.exist_by_lookup(true);
+  a.key_node_id(5);
   EXPECT_EQ(RoundTrip<mqa::msg::AnswerPubSubType>(a), a);
 
   mqa::msg::PushAction p;
