@@ -39,15 +39,17 @@ check tuned-written test -s "$work/tuned.pt"
 expect bench 0 "threads 2: network" -- "$mqa" bench perception --model "$work/tiny.pt" --quick
 
 expect train-no-data 2 "--data is required" -- "$mqa" train perception --seed 1 --out "$work/x.pt"
-expect train-missing-dir 1 "manifest" -- "$mqa" train perception --data "$work/nope" --seed 1 \
+# Bad input files (a missing dataset or model, a corrupt model, the wrong image) are bad usage:
+# exit 2, as the README's exit-code table says.
+expect train-missing-dir 2 "manifest" -- "$mqa" train perception --data "$work/nope" --seed 1 \
   --out "$work/x.pt"
-expect eval-missing-model 1 "model file '$work/missing.pt' not found" -- "$mqa" eval perception \
+expect eval-missing-model 2 "model file '$work/missing.pt' not found" -- "$mqa" eval perception \
   --data "$work/data" --model "$work/missing.pt"
 echo "not a model" > "$work/corrupt.pt"
-expect perceive-corrupt-model 1 "cannot load model file '$work/corrupt.pt'" -- "$mqa" perceive \
+expect perceive-corrupt-model 2 "cannot load model file '$work/corrupt.pt'" -- "$mqa" perceive \
   --rgb "$frame_dir/rgb_0.png" --depth "$frame_dir/depth_0.png" --model "$work/corrupt.pt" \
   --out "$work/p2"
-expect perceive-colour-as-depth 1 "is not a one-channel 16-bit or 32-bit float image" -- "$mqa" \
+expect perceive-colour-as-depth 2 "is not a one-channel 16-bit or 32-bit float image" -- "$mqa" \
   perceive --rgb "$frame_dir/rgb_0.png" --depth "$frame_dir/rgb_0.png" --model "$work/tiny.pt" \
   --out "$work/p3"
 

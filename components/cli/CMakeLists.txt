@@ -5,6 +5,7 @@
 mqa_cc_library(NAME mqa_cli11_parse HDRS cli11_parse.h)
 mqa_cc_library(NAME mqa_mailbox HDRS mailbox.h DEPS Threads::Threads)
 mqa_cc_library(NAME mqa_wall_clock HDRS wall_clock.h)
+mqa_cc_library(NAME mqa_episode_replies HDRS episode_replies.h DEPS mqa_idl Threads::Threads)
 mqa_cc_library(NAME mqa_wire_format SRCS wire_format.cc HDRS wire_format.h
   DEPS mqa_idl nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_typed_echo SRCS typed_echo.cc HDRS typed_echo.h DEPS mqa_dds mqa_wire_format)
@@ -33,12 +34,12 @@ mqa_cc_library(NAME mqa_launched_system SRCS launched_system.cc HDRS launched_sy
 mqa_cc_library(NAME mqa_bench_episode_command SRCS bench_episode_command.cc
   HDRS bench_episode_command.h
   DEPS mqa_dds mqa_cli11_parse
-  PRIVATE_DEPS mqa_bench_timeline mqa_percentile mqa_launched_system mqa_wall_clock
+  PRIVATE_DEPS mqa_bench_timeline mqa_percentile mqa_launched_system mqa_wall_clock mqa_episode_replies
   nlohmann_json::nlohmann_json)
 # `mqa eval qa --over-dds`: a dataset's episodes through the launched components.
 mqa_cc_library(NAME mqa_qa_eval_over_dds SRCS qa_eval_over_dds.cc HDRS qa_eval_over_dds.h
   DEPS mqa_qa_eval
-  PRIVATE_DEPS mqa_dds mqa_launched_system)
+  PRIVATE_DEPS mqa_dds mqa_launched_system mqa_episode_replies)
 
 # `mqa parse`: the QA service's question parser (components/qa/core), no DDS.
 mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h

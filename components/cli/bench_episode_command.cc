@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -15,6 +14,7 @@
 
 #include "components/cli/bench_timeline.h"
 #include "components/cli/cli11_parse.h"
+#include "components/cli/episode_replies.h"
 #include "components/cli/launched_system.h"
 #include "components/cli/wall_clock.h"
 #include "components/common/dds/publisher.h"
@@ -37,48 +37,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// What the DDS callbacks saw, per episode: the timeline events, the settle, the step-0 graph
-// and the answers (by question id). One lock, one condition variable.
+// The timeline events the DDS callbacks saw, per episode (the replies: EpisodeReplies).
 class Recorder {
  public:
   void Event(const std::string& episode, const std::string& topic, int64_t t_ns) {
     const std::string stage = StageOfTopic(topic);
     std::lock_guard<std::mutex> lock(mutex_);
     if (!stage.empty()) events_[episode].push_back({t_ns, stage});
-  }
-  void Settled(const std::string& episode, bool ok) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    settled_[episode] = ok;
-    cv_.notify_all();
-  }
-  void Graph(const std::string& episode, uint32_t step) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (step == 0) ready_[episode] = true;
-    cv_.notify_all();
-  }
-  void Answer(const mqa::msg::Answer& a) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    answers_.emplace(a.question_id(), a);
-    cv_.notify_all();
-  }
-  std::optional<bool> WaitSettled(const std::string& episode, double timeout_s) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                 [&] { return settled_.count(episode) > 0; });
-    const auto it = settled_.find(episode);
-    return it == settled_.end() ? std::nullopt : std::optional<bool>(it->second);
-  }
-  bool WaitReady(const std::string& episode, double timeout_s) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                        [&] { return ready_.count(episode) > 0; });
-  }
-  std::optional<mqa::msg::Answer> WaitAnswer(const std::string& question_id, double timeout_s) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                 [&] { return answers_.count(question_id) > 0; });
-    const auto it = answers_.find(question_id);
-    return it == answers_.end() ? std::nullopt : std::optional<mqa::msg::Answer>(it->second);
   }
   std::vector<TimelineEvent> EventsOf(const std::string& episode) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -87,11 +52,7 @@ class Recorder {
 
  private:
   std::mutex mutex_;
-  std::condition_variable cv_;
   std::map<std::string, std::vector<TimelineEvent>> events_;
-  std::map<std::string, bool> settled_;
-  std::map<std::string, bool> ready_;
-  std::map<std::string, mqa::msg::Answer> answers_;
 };
 
 // A subscriber that records each message of `topic` as an event of its episode.
@@ -166,6 +127,7 @@ int RunBenchEpisodeCommand(const std::vector<std::string>& args) {
   int unanswered = 0;
   {
     Recorder rec;
+    EpisodeReplies replies;
     dds::Participant participant(po);
     // Every message on an answer's path, and the replies the bench waits for.
     auto s1 = Record<mqa::msg::ExplorationRequestPubSubType>(participant,
@@ -184,19 +146,19 @@ int RunBenchEpisodeCommand(const std::vector<std::string>& args) {
         [&](const mqa::msg::SceneGraph& g, const dds::ReceiveInfo& info) {
           rec.Event(g.episode_id(), std::string(dds::topics::kSceneGraph),
                     info.source_timestamp_ns);
-          rec.Graph(g.episode_id(), g.step());
+          replies.Graph(g.episode_id(), g.step());
         });
     dds::Subscriber<mqa::msg::AnswerPubSubType> answers(
         participant, dds::topics::kAnswer,
         [&](const mqa::msg::Answer& a, const dds::ReceiveInfo& info) {
           rec.Event(a.episode_id(), std::string(dds::topics::kAnswer), info.source_timestamp_ns);
-          rec.Answer(a);
+          replies.Answer(a);
         });
     dds::Subscriber<mqa::msg::SimStatusPubSubType> status(
         participant, dds::topics::kSimStatus,
         [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) {
-          if (s.state() == mqa::msg::SIM_SETTLED) rec.Settled(s.episode_id(), true);
-          if (s.state() == mqa::msg::SIM_ERROR) rec.Settled(s.episode_id(), false);
+          if (s.state() == mqa::msg::SIM_SETTLED) replies.Settled(s.episode_id(), true);
+          if (s.state() == mqa::msg::SIM_ERROR) replies.Settled(s.episode_id(), false);
         });
     dds::Publisher<mqa::msg::EpisodeControlPubSubType> control(participant,
                                                                dds::topics::kEpisodeControl);
@@ -228,9 +190,9 @@ int RunBenchEpisodeCommand(const std::vector<std::string>& args) {
                                                 : mqa::msg::DIFFICULTY_EASY);
           const auto t0 = Clock::now();
           control.Publish(reset);
-          const std::optional<bool> settled = rec.WaitSettled(s.episode, timeout_s);
+          const std::optional<bool> settled = replies.WaitSettled(s.episode, timeout_s);
           const auto t1 = Clock::now();
-          const bool ready = settled && *settled && rec.WaitReady(s.episode, timeout_s);
+          const bool ready = settled && *settled && replies.WaitReady(s.episode, timeout_s);
           const auto t2 = Clock::now();
           s.reset_s = std::chrono::duration<double>(t1 - t0).count();
           s.ready_s = std::chrono::duration<double>(t2 - t1).count();
@@ -251,7 +213,7 @@ int RunBenchEpisodeCommand(const std::vector<std::string>& args) {
           const int64_t asked_ns = WallNowNs();
           const auto t3 = Clock::now();
           ask.Publish(q);
-          const std::optional<mqa::msg::Answer> a = rec.WaitAnswer(q.question_id(), timeout_s);
+          const std::optional<mqa::msg::Answer> a = replies.WaitAnswer(q.question_id(), timeout_s);
           s.answer_s = std::chrono::duration<double>(Clock::now() - t3).count();
           if (!a || a->status() != mqa::msg::ANSWER_STATUS_OK) {
             std::fprintf(stderr, "bench episode: %s: %s\n", s.episode.c_str(),

@@ -4,13 +4,11 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 
+#include "components/cli/episode_replies.h"
 #include "components/cli/launched_system.h"
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
@@ -21,55 +19,6 @@
 #include "mqa/msg/SimStatusPubSubTypes.h"
 
 namespace mqa::cli {
-namespace {
-
-// What came back, per episode and per question id; one lock, one condition variable.
-class Replies {
- public:
-  void Settled(const std::string& episode, bool ok) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    settled_.emplace(episode, ok);
-    cv_.notify_all();
-  }
-  void Graph(const std::string& episode, uint32_t step) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (step == 0) ready_[episode] = true;
-    cv_.notify_all();
-  }
-  void Answer(const mqa::msg::Answer& a) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    answers_.emplace(a.question_id(), a);
-    cv_.notify_all();
-  }
-  std::optional<bool> WaitSettled(const std::string& episode, double timeout_s) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                 [&] { return settled_.count(episode) > 0; });
-    const auto it = settled_.find(episode);
-    return it == settled_.end() ? std::nullopt : std::optional<bool>(it->second);
-  }
-  bool WaitReady(const std::string& episode, double timeout_s) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                        [&] { return ready_.count(episode) > 0; });
-  }
-  std::optional<mqa::msg::Answer> WaitAnswer(const std::string& question_id, double timeout_s) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                 [&] { return answers_.count(question_id) > 0; });
-    const auto it = answers_.find(question_id);
-    return it == answers_.end() ? std::nullopt : std::optional<mqa::msg::Answer>(it->second);
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::map<std::string, bool> settled_;
-  std::map<std::string, bool> ready_;
-  std::map<std::string, mqa::msg::Answer> answers_;
-};
-
-}  // namespace
 
 eval::QaEvalReport RunQaEvalOverDds(const std::string& data_dir, const eval::QaEvalOptions& options,
                                     const OverDdsOptions& over_dds,
@@ -94,7 +43,7 @@ eval::QaEvalReport RunQaEvalOverDds(const std::string& data_dir, const eval::QaE
     if (report.over_dds.empty()) {
       report.over_dds = "the system running on domain " + std::to_string(participant.domain_id());
     }
-    Replies replies;
+    EpisodeReplies replies;
     dds::Subscriber<mqa::msg::SimStatusPubSubType> status(
         participant, dds::topics::kSimStatus,
         [&](const mqa::msg::SimStatus& s, const dds::ReceiveInfo&) {
