@@ -65,13 +65,23 @@ Scores ScoreOf(const std::vector<const EpisodeResult*>& rs, bool yes_no) {
   Scores s;
   s.episodes = static_cast<int>(rs.size());
   if (rs.empty()) return s;
-  int correct = 0, pushes = 0;
+  int correct = 0, pushes = 0, answerable = 0, known = 0;
+  std::vector<int> each;
   for (const auto* r : rs) {
     correct += r->correct;
     pushes += r->pushes;
+    each.push_back(r->pushes);
+    if (r->answerable.has_value()) {
+      ++known;
+      answerable += *r->answerable;
+    }
   }
   s.accuracy = Ratio(correct, s.episodes);
   s.mean_pushes = static_cast<double>(pushes) / s.episodes;
+  std::sort(each.begin(), each.end());
+  const size_t mid = each.size() / 2;
+  s.median_pushes = each.size() % 2 ? each[mid] : 0.5 * (each[mid - 1] + each[mid]);
+  if (known > 0) s.answerable_rate = Ratio(answerable, known);
   if (yes_no) {
     // Positive class: yes.
     int tp = 0, predicted = 0, actual = 0;
@@ -108,7 +118,9 @@ json ToJson(const Scores& s) {
           {"accuracy", s.accuracy},
           {"precision", s.precision},
           {"recall", s.recall},
-          {"mean_pushes", s.mean_pushes}};
+          {"mean_pushes", s.mean_pushes},
+          {"median_pushes", s.median_pushes},
+          {"answerable_rate", s.answerable_rate >= 0 ? json(s.answerable_rate) : json(nullptr)}};
 }
 
 }  // namespace
@@ -278,6 +290,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       r.error = e.what();
     }
     r.correct = r.error.empty() && r.answer == r.truth;
+    r.answerable = questions::IsAnswerable(question.program, initial, seen);
     report.episodes.push_back(std::move(r));
     if (progress) progress(++done, static_cast<int>(specs.size()));
   }
@@ -358,6 +371,7 @@ std::string ToJson(const QaEvalReport& report) {
                         {"pushes", e.pushes},
                         {"rejected", e.rejected},
                         {"needs_manipulation", e.needs_manipulation},
+                        {"answerable", e.answerable ? json(*e.answerable) : json(nullptr)},
                         {"evidence", e.evidence}});
   }
   j["episodes"] = episodes;
@@ -370,22 +384,33 @@ std::string ToMarkdown(const QaEvalReport& report) {
   out.precision(3);
   const auto table = [&](const std::map<std::string, Scores>& scores, const char* title) {
     out << "\n"
-        << title << "\n\n| type | episodes | accuracy | precision | recall | pushes |\n"
-        << "|---|---|---|---|---|---|\n";
+        << title
+        << "\n\n| type | episodes | accuracy | precision | recall | pushes | median pushes | "
+           "answerable at the end |\n"
+        << "|---|---|---|---|---|---|---|---|\n";
     for (const std::string t :
          {"EXIST", "COUNT", "SPATIAL_YESNO", "SPATIAL_WHAT", "SPATIAL", "ALL"}) {
       auto it = scores.find(t);
       if (it == scores.end()) continue;
       const Scores& s = it->second;
       out << "| " << t << " | " << s.episodes << " | " << s.accuracy << " | " << s.precision
-          << " | " << s.recall << " | " << s.mean_pushes << " |\n";
+          << " | " << s.recall << " | " << s.mean_pushes << " | " << s.median_pushes << " | ";
+      if (s.answerable_rate >= 0) {
+        out << s.answerable_rate << " |\n";
+      } else {
+        out << "- |\n";
+      }
     }
   };
-  out << "mqa eval qa: " << report.data_dir << " (" << report.difficulty << "), perception "
-      << report.options.perception << ", planner " << report.options.planner << ", relations "
-      << graph::RelationModeName(report.options.graph.relations.mode) << ", alignment "
-      << graph_store::AlignmentModeName(report.options.graph.alignment) << ", max steps "
-      << report.options.max_steps << "\n";
+  out << "mqa eval qa: " << report.data_dir << " (" << report.difficulty << "), ";
+  if (!report.over_dds.empty()) {
+    out << "over DDS (" << report.over_dds << ")";
+  } else {
+    out << "perception " << report.options.perception << ", planner " << report.options.planner
+        << ", relations " << graph::RelationModeName(report.options.graph.relations.mode)
+        << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment);
+  }
+  out << ", max steps " << report.options.max_steps << "\n";
   table(report.by_type, "All episodes:");
   table(report.by_type_needs_manipulation, "Needs manipulation (not answerable at frame 0):");
   return out.str();

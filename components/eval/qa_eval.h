@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct EpisodeResult {
   int pushes = 0;
   int rejected = 0;
   bool needs_manipulation = false;
+  // In one process: whether the question was answerable by the dataset's strict rule from
+  // what the camera had shown by the end (the truth's seen history; the closed-loop figure
+  // of a planner). Unknown over DDS (the evaluation reads no truth there).
+  std::optional<bool> answerable;
   std::vector<int> evidence;
 };
 
@@ -64,6 +69,8 @@ struct Scores {
   double precision = 0;
   double recall = 0;
   double mean_pushes = 0;
+  double median_pushes = 0;
+  double answerable_rate = -1;  // over the episodes where it is known; -1: none known
 };
 
 struct QaEvalReport {

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -61,6 +63,34 @@ TEST(QaEvalTest, SameSplitSameOptionsSameJson) {
   // Every episode got an answer or names why not; the scores count every episode.
   for (const EpisodeResult& e : a.episodes) EXPECT_TRUE(!e.answer.empty() || !e.error.empty());
   EXPECT_EQ(a.by_type.at("ALL").episodes, 8);
+}
+
+// The closed-loop figure of a planner: answerable by the strict rule at the end. With no
+// push it is what frame 0 shows; the truth-reading oracle pushes until the evidence is seen,
+// so it ends answerable at least as often; the median of the pushes
+// is a median. (On the toy-test split the eval's frame 0 of scene 3 is not the generator's: 2
+// of its 8 flags differ from frames[0].answerable; on the sim's test splits none of 120 do.)
+TEST(QaEvalTest, AnswerableAtTheEndIsThePlannersClosedLoopFigure) {
+  QaEvalOptions o;
+  o.planner = "none";
+  const QaEvalReport none = RunQaEval(ToySplit(), o);
+  int answerable = 0;
+  for (const EpisodeResult& e : none.episodes) {
+    ASSERT_TRUE(e.answerable.has_value()) << e.id;
+    answerable += *e.answerable;
+    EXPECT_EQ(e.pushes, 0);
+  }
+  EXPECT_DOUBLE_EQ(none.by_type.at("ALL").answerable_rate, answerable / 8.0);
+  EXPECT_LT(answerable, 8);  // the split has a question frame 0 cannot answer
+  EXPECT_EQ(none.by_type.at("ALL").median_pushes, 0);
+  o.planner = "oracle";
+  const QaEvalReport oracle = RunQaEval(ToySplit(), o);
+  EXPECT_GE(oracle.by_type.at("ALL").answerable_rate, none.by_type.at("ALL").answerable_rate);
+  std::vector<int> pushes;
+  for (const EpisodeResult& e : oracle.episodes) pushes.push_back(e.pushes);
+  std::sort(pushes.begin(), pushes.end());
+  EXPECT_DOUBLE_EQ(oracle.by_type.at("ALL").median_pushes, 0.5 * (pushes[3] + pushes[4]));
+  EXPECT_THAT(ToMarkdown(oracle), HasSubstr("| median pushes | answerable at the end |"));
 }
 
 TEST(QaEvalTest, TheLearnedPlannerRunsClosedLoopFromItsModelFile) {
