@@ -135,8 +135,8 @@ void AddDiscoveryServer(const std::string& address, fdds::DomainParticipantQos& 
 // to this participant's own unicast port); user data still goes over SHM on one host. Fast DDS
 // 2.9 with both transports announcing metatraffic lost discovery for good when many processes
 // started at once: of 20 `mqa push` callers started together, 2-8 never matched the driver's
-// reader within 45-240 s in 4 of 6 runs, while UDP alone or SHM alone lost none in 6 runs each
-// (the cause inside Fast DDS is not known). With this, 0 of 20 in every run
+// reader within 45-240 s in 4 of 5 runs, while UDP alone or SHM alone lost none in 3 runs each
+// (the cause inside Fast DDS is not known). With this, 0 of 20 in 5 of 5 runs
 // (sim_driver_system_test TwentyConcurrentMqaPushCallersAllGetAnAnswer). The unicast locator
 // is 0.0.0.0 (every interface) at the port the participant id gives (ReserveParticipantId).
 void UseUdpForDiscovery(int domain_id, int participant_id, fdds::DomainParticipantQos& qos) {
