@@ -20,6 +20,7 @@
 #include "simulation/dataset/make_episode_world.h"
 #include "simulation/oracle/oracle.h"
 #include "simulation/questions/answerability.h"
+#include "simulation/questions/question_templates.h"
 
 namespace mqa::eval {
 namespace {
@@ -175,9 +176,10 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       ReadQaEpisodes(data_dir, options.limit, &report.difficulty);
 
   // The cores, built once.
-  const sim::Catalogue catalogue = sim::Catalogue::LoadFile(sim::DefaultCataloguePath());
-  std::vector<std::string> categories;
-  for (const auto& c : catalogue.categories()) categories.push_back(c.name);
+  // The world is built as the dataset tool builds it, from the question templates' categories
+  // (with the catalogue's, the toy-test world drew other scenes from the same seeds).
+  const std::vector<std::string> categories =
+      questions::QuestionTemplates::Load(DeployPath("question_templates.yaml")).Categories();
   const qa::QuestionParser parser(
       qa::LoadVocabulary(DeployPath("question_vocabulary.yaml"), sim::DefaultCataloguePath()));
   std::unique_ptr<dataset::EpisodeWorld> world =

@@ -66,10 +66,9 @@ TEST(QaEvalTest, SameSplitSameOptionsSameJson) {
 }
 
 // The closed-loop figure of a planner: answerable by the strict rule at the end. With no
-// push it is what frame 0 shows; the truth-reading oracle pushes until the evidence is seen,
-// so it ends answerable at least as often; the median of the pushes
-// is a median. (On the toy-test split the eval's frame 0 of scene 3 is not the generator's: 2
-// of its 8 flags differ from frames[0].answerable; on the sim's test splits none of 120 do.)
+// push it is what frame 0 shows, the dataset's own frames[0] flag (the eval's world draws the
+// generator's scenes); the truth-reading oracle pushes until the evidence is seen, so it ends
+// answerable at least as often; the median of the pushes is a median.
 TEST(QaEvalTest, AnswerableAtTheEndIsThePlannersClosedLoopFigure) {
   QaEvalOptions o;
   o.planner = "none";
@@ -77,6 +76,7 @@ TEST(QaEvalTest, AnswerableAtTheEndIsThePlannersClosedLoopFigure) {
   int answerable = 0;
   for (const EpisodeResult& e : none.episodes) {
     ASSERT_TRUE(e.answerable.has_value()) << e.id;
+    EXPECT_EQ(*e.answerable, !e.needs_manipulation) << e.id;
     answerable += *e.answerable;
     EXPECT_EQ(e.pushes, 0);
   }
