@@ -11,6 +11,7 @@
 
 #include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
+#include "components/common/stats/percentile.h"
 #include "components/perception/backends/backend_registry.h"
 #include "components/planner/core/graph_planner.h"
 #include "components/planner/learned/learned_planner.h"
@@ -67,7 +68,7 @@ Scores ScoreOf(const std::vector<const EpisodeResult*>& rs, bool yes_no) {
   s.episodes = static_cast<int>(rs.size());
   if (rs.empty()) return s;
   int correct = 0, pushes = 0, answerable = 0, known = 0;
-  std::vector<int> each;
+  std::vector<double> each;
   for (const auto* r : rs) {
     correct += r->correct;
     pushes += r->pushes;
@@ -79,9 +80,7 @@ Scores ScoreOf(const std::vector<const EpisodeResult*>& rs, bool yes_no) {
   }
   s.accuracy = Ratio(correct, s.episodes);
   s.mean_pushes = static_cast<double>(pushes) / s.episodes;
-  std::sort(each.begin(), each.end());
-  const size_t mid = each.size() / 2;
-  s.median_pushes = each.size() % 2 ? each[mid] : 0.5 * (each[mid - 1] + each[mid]);
+  s.median_pushes = stats::Median(std::move(each));
   if (known > 0) s.answerable_rate = Ratio(answerable, known);
   if (yes_no) {
     // Positive class: yes.
