@@ -54,7 +54,7 @@ int RunBenchPlannerCommand(const std::vector<std::string>& args) {
     Rng rng(1);
     std::vector<std::vector<float>> frames(8);
     for (auto& f : frames) {
-      f.resize(pl::kImageChannels * side * side);
+      f.resize(static_cast<size_t>(model->config().InputChannels()) * side * side);
       for (float& v : f) v = static_cast<float>(rng.Uniform(-0.5, 0.5));
     }
     cv::Mat rgb(224, 224, CV_8UC3, cv::Scalar(90, 120, 150));

@@ -47,6 +47,10 @@ int RunTrainPlannerCommand(const std::vector<std::string>& args) {
   app.add_option("--stop-weight", o.stop_weight,
                  "weight of the stop class in the direction loss (1: the paper's loss)")
       ->check(CLI::Range(1e-3, 1e3));
+  bool question_channels = false;
+  app.add_flag("--question-channels", question_channels,
+               "also give the learner where the detector saw the question's objects (three "
+               "more input channels; the paper's learner has the frame only)");
   app.add_option("--patience", o.patience, "early stopping: epochs without a better val loss")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -58,6 +62,7 @@ int RunTrainPlannerCommand(const std::vector<std::string>& args) {
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.data_dirs = data;
   o.augment = !no_augment;
+  o.model.question_channels = question_channels ? pl::kQuestionChannels : 0;
   o.resume = !no_resume;
   try {
     const pl::TrainPlannerReport r = pl::TrainPlanner(o, [](const std::string& line) {

@@ -231,16 +231,17 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     // Explore.
     planner::PlannerMemory memory;
     std::set<std::pair<int, int>> oracle_failed;
-    if (learned) learned->Begin(question.text);
+    if (learned) learned->Begin(question.text, question.program.a, question.program.b);
     while (r.pushes < options.max_steps && options.planner != "none") {
       oracle::PushAction action;
       int pushed_node = 0;
       planner::learned::PlannerAction learned_push;
       if (learned) {
-        // The frame and the question only (LearnedPlanner re-plans the same frame after a
-        // refusal without running the model again).
+        // The frame, the question and what the perception detected in the frame (LearnedPlanner
+        // re-plans the same frame after a refusal without running the model again).
         const dataset::Frame& f = world->LastFrame();
-        const planner::learned::LearnedPlan plan = learned->Plan(f.rgb, f.depth_m);
+        const planner::learned::LearnedPlan plan =
+            learned->Plan(f.rgb, f.depth_m, planner::learned::DetectedNow(graph.graph()));
         if (plan.stop) break;
         learned_push = plan.push;
         action = {plan.push.grid_x, plan.push.grid_y, plan.push.direction, false};

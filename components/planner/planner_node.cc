@@ -276,7 +276,7 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
 
   PlannerMemory memory;
   int rejections = 0;
-  if (IsLearned(planner)) learned_->Begin(request.text());
+  if (IsLearned(planner)) learned_->Begin(request.text(), program.a, program.b);
   while (out.pushes < request.max_steps()) {
     // Decide on the graph of the current step.
     PlanStep plan;
@@ -291,7 +291,8 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
                     "' within " + std::to_string(options_.graph_timeout_s) + " s",
                 out.step, out.pushes};
       }
-      const learned::LearnedPlan lp = learned_->Plan(frame->rgb, frame->depth_m);
+      const learned::LearnedPlan lp =
+          learned_->Plan(frame->rgb, frame->depth_m, learned::DetectedNow(*g));
       plan.stop = lp.stop;
       plan.reason = lp.reason;
       plan.push.grid_x = lp.push.grid_x;

@@ -1,6 +1,7 @@
 #include "components/planner/learned/episode_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -37,9 +38,24 @@ PlannerEpisode ReadEpisode(const fs::path& dir, const std::string& data_dir) {
     ep.scene_key = data_dir + "#" + std::to_string(j.at("scene_index").get<int>());
     ep.question_type = j.at("question").value("type", "");
     ep.question_text = j.at("question").at("text").get<std::string>();
+    const auto& args = j.at("question").value("args", nlohmann::json::array());
+    if (args.size() > 0) ep.question_a = args[0].get<std::string>();
+    if (args.size() > 1) ep.question_b = args[1].get<std::string>();
     for (const auto& f : j.at("frames")) {
       ep.rgb_paths.push_back((dir / f.at("rgb").get<std::string>()).string());
       ep.depth_paths.push_back((dir / f.at("depth").get<std::string>()).string());
+      // What the ground-truth backend reports: every object with a visible pixel.
+      std::vector<SeenBox> boxes;
+      if (f.contains("truth")) {
+        for (const auto& o : f.at("truth").at("objects")) {
+          if (o.value("visible_pixels", 0) <= 0) continue;
+          const auto& bb = o.at("bbox");
+          boxes.push_back({o.at("category").get<std::string>(), bb.at(0).get<int>(),
+                           bb.at(1).get<int>(), bb.at(2).get<int>(), bb.at(3).get<int>(),
+                           o.value("visible_fraction", 0.0)});
+        }
+      }
+      ep.boxes.push_back(std::move(boxes));
     }
     for (const auto& a : j.at("actions")) {
       PlannerAction act;
@@ -132,6 +148,36 @@ std::vector<float> FrameFeatures(const cv::Mat& rgb, const cv::Mat& depth_m, int
       const size_t i = static_cast<size_t>(r) * size + c;
       for (int ch = 0; ch < 3; ++ch) out[ch * plane + i] = p[c][ch] / 255.0f - 0.5f;
       out[3 * plane + i] = h[c];
+    }
+  }
+  return out;
+}
+
+std::vector<float> QuestionChannels(const std::vector<SeenBox>& boxes, const std::string& a,
+                                    const std::string& b, int image_px, int size) {
+  if (size <= 0 || image_px <= 0) throw std::invalid_argument("image size must be positive");
+  std::vector<float> out(static_cast<size_t>(kQuestionChannels) * size * size, 0.f);
+  const size_t plane = static_cast<size_t>(size) * size;
+  const double scale = static_cast<double>(size) / image_px;
+  for (const SeenBox& box : boxes) {
+    if (box.w <= 0 || box.h <= 0) continue;
+    // The cells the box covers (at least one).
+    const int c0 = std::clamp(static_cast<int>(std::floor(box.x * scale)), 0, size - 1);
+    const int r0 = std::clamp(static_cast<int>(std::floor(box.y * scale)), 0, size - 1);
+    const int c1 =
+        std::clamp(static_cast<int>(std::ceil((box.x + box.w) * scale)) - 1, c0, size - 1);
+    const int r1 =
+        std::clamp(static_cast<int>(std::ceil((box.y + box.h) * scale)) - 1, r0, size - 1);
+    const float vis = static_cast<float>(std::clamp(box.visible_fraction, 0.0, 1.0));
+    const float values[kQuestionChannels] = {
+        box.category == a ? vis : 0.f, !b.empty() && box.category == b ? vis : 0.f, 1.f - vis};
+    for (int ch = 0; ch < kQuestionChannels; ++ch) {
+      if (values[ch] <= 0.f) continue;
+      for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c) {
+          float& v = out[ch * plane + static_cast<size_t>(r) * size + c];
+          v = std::max(v, values[ch]);
+        }
     }
   }
   return out;

@@ -4,7 +4,8 @@
 // frames' RGB-D pictures, downsampled into the learner's image input.
 //
 // The learner's inputs are only what the robot has: the frame (rgb, depth), the question text
-// and its own previous actions. Nothing here reads the truth of a frame.
+// and its own previous actions, and (question channels) what the detector reported in the
+// frame. The truth of a frame is read only as the ground-truth detector's output (SeenBox).
 
 #include <string>
 #include <vector>
@@ -28,6 +29,29 @@ struct PlannerAction {
   int DirectionClass() const { return stop ? kStopClass : direction; }
 };
 
+// One object as the detector reports it in a frame: its category, its box (pixels of the
+// camera image, x y w h) and its estimated visible fraction. At run time these are the scene
+// graph's nodes detected in the frame (whatever the perception backend); in a dataset they are
+// what the ground-truth backend reports: every object with a visible pixel, from the frame's
+// truth (the stand-in for a detector during training, as the detector's own labels are).
+struct SeenBox {
+  std::string category;
+  int x = 0, y = 0, w = 0, h = 0;
+  double visible_fraction = 0;
+};
+
+// The question channels (a model with PlannerModelConfig::question_channels = 3 appends them
+// to the frame's four): the boxes of the question's first object (value: visible fraction),
+// of its second (the reference of SPATIAL_YESNO; zero otherwise), and of every object (value:
+// 1 - visible fraction: where things are covered). Maxima where boxes overlap. The paper's
+// learner has only the frame; without these ours never learnt to push at frame 0 (README).
+inline constexpr int kQuestionChannels = 3;
+inline constexpr int kCameraImagePx = 224;  // the camera's image side (setup::kImagePx)
+// kQuestionChannels x size x size floats, channel-major; boxes in pixels of an image_px-wide
+// square image (224).
+std::vector<float> QuestionChannels(const std::vector<SeenBox>& boxes, const std::string& a,
+                                    const std::string& b, int image_px, int size);
+
 struct PlannerEpisode {
   std::string id;         // "s000012_q3"
   std::string dir;        // DIR/episodes/<id>
@@ -37,6 +61,9 @@ struct PlannerEpisode {
   std::vector<std::string> rgb_paths;    // frame k
   std::vector<std::string> depth_paths;  // frame k
   std::vector<PlannerAction> actions;    // action k follows frame k; the last one is a stop
+  std::string question_a;                // the program's arguments (question.args)
+  std::string question_b;
+  std::vector<std::vector<SeenBox>> boxes;  // frame k's detections (ground-truth backend)
 };
 
 // Every whole episode of DIR (DIR/episodes/*/episode.json, sorted by id; ".tmp-*" skipped).

@@ -41,16 +41,37 @@ PlannerAction BestPush(const StepPrediction& p,
 LearnedPlanner::LearnedPlanner(const std::string& model_path)
     : path_(model_path), model_(PlannerModel::Load(model_path)) {}
 
-void LearnedPlanner::Begin(const std::string& question_text) {
+std::vector<SeenBox> DetectedNow(const graph::SceneGraph& graph) {
+  std::vector<SeenBox> out;
+  for (const graph::Node& n : graph.nodes) {
+    if (!n.visible_now) continue;
+    out.push_back({n.category, static_cast<int>(std::lround(n.bbox.x)),
+                   static_cast<int>(std::lround(n.bbox.y)), static_cast<int>(std::lround(n.bbox.w)),
+                   static_cast<int>(std::lround(n.bbox.h)), n.visible_fraction});
+  }
+  return out;
+}
+
+void LearnedPlanner::Begin(const std::string& question_text, const std::string& a,
+                           const std::string& b) {
   session_ = std::make_unique<PlannerSession>(model_, question_text);
+  a_ = a;
+  b_ = b;
   have_prediction_ = false;
   refused_.clear();
 }
 
-LearnedPlan LearnedPlanner::Plan(const cv::Mat& rgb, const cv::Mat& depth_m) {
+LearnedPlan LearnedPlanner::Plan(const cv::Mat& rgb, const cv::Mat& depth_m,
+                                 const std::vector<SeenBox>& detected) {
   if (!session_) throw std::logic_error("LearnedPlanner: Plan before Begin");
   if (!have_prediction_) {
-    prediction_ = session_->Step(FrameFeatures(rgb, depth_m, model_.config().image_size));
+    const PlannerModelConfig& c = model_.config();
+    std::vector<float> input = FrameFeatures(rgb, depth_m, c.image_size);
+    if (c.question_channels > 0) {
+      const std::vector<float> q = QuestionChannels(detected, a_, b_, rgb.cols, c.image_size);
+      input.insert(input.end(), q.begin(), q.end());
+    }
+    prediction_ = session_->Step(input);
     have_prediction_ = true;
     refused_.clear();
   }

@@ -3,7 +3,9 @@
 // exploration = Begin(question text), then per settled frame Plan(rgb, depth) -> push or stop;
 // Accepted(push) after the driver accepted it (the next step's last action), Refused(push)
 // after it refused it (Plan on the same frame then proposes the best push not refused yet).
-// Its inputs are the frame, the question text and its own previous actions: never the truth.
+// Its inputs are the frame, the question text and its own previous actions, and for a model
+// with question channels the objects the perception detected in the frame (the scene graph's
+// nodes detected now): never the truth.
 
 #include <memory>
 #include <set>
@@ -12,6 +14,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "components/common/scene_graph/scene_graph.h"
 #include "components/planner/learned/planner_model.h"
 
 namespace mqa::planner::learned {
@@ -30,21 +33,29 @@ class LearnedPlanner {
   const PlannerModel& model() const { return model_; }
   const std::string& model_path() const { return path_; }
 
-  void Begin(const std::string& question_text);
-  // rgb: CV_8UC3 RGB; depth: CV_32FC1 metres. Calling it again before Accepted() re-plans the
-  // same frame (after a refusal) without running the model again.
-  LearnedPlan Plan(const cv::Mat& rgb, const cv::Mat& depth_m);
+  // `a`, `b`: the parsed program's arguments (b empty unless SPATIAL_YESNO).
+  void Begin(const std::string& question_text, const std::string& a = "",
+             const std::string& b = "");
+  // rgb: CV_8UC3 RGB; depth: CV_32FC1 metres; `detected`: what the perception detected in this
+  // frame (read only by a model with question channels). Calling it again before Accepted()
+  // re-plans the same frame (after a refusal) without running the model again.
+  LearnedPlan Plan(const cv::Mat& rgb, const cv::Mat& depth_m,
+                   const std::vector<SeenBox>& detected = {});
   void Accepted(const PlannerAction& push);
   void Refused(const PlannerAction& push);
 
  private:
   std::string path_;
+  std::string a_, b_;
   PlannerModel model_;
   std::unique_ptr<PlannerSession> session_;
   bool have_prediction_ = false;
   StepPrediction prediction_;
   std::set<std::tuple<int, int, int>> refused_;  // on the current frame
 };
+
+// The nodes of `graph` detected in its frame (visible_now), as the learner's boxes.
+std::vector<SeenBox> DetectedNow(const graph::SceneGraph& graph);
 
 // The best push of a step's logits (sum of the x, y and direction log-probabilities over the
 // eight directions) that is not in `refused`.

@@ -6,23 +6,31 @@
 
 namespace mqa::planner::learned {
 
-PlannerSample MakeSample(const PlannerEpisode& episode, const Vocabulary& vocabulary,
-                         int image_size) {
+PlannerSample MakeSample(const PlannerEpisode& episode, const PlannerModelConfig& config) {
   PlannerSample s;
-  s.tokens = vocabulary.Encode(episode.question_text);
+  s.tokens = config.vocabulary.Encode(episode.question_text);
   s.actions = episode.actions;
-  for (size_t k = 0; k < episode.rgb_paths.size(); ++k)
-    s.frames.push_back(LoadFrameFeatures(episode.rgb_paths[k], episode.depth_paths[k], image_size));
+  for (size_t k = 0; k < episode.rgb_paths.size(); ++k) {
+    std::vector<float> f =
+        LoadFrameFeatures(episode.rgb_paths[k], episode.depth_paths[k], config.image_size);
+    if (config.question_channels > 0) {
+      const std::vector<float> q = QuestionChannels(
+          k < episode.boxes.size() ? episode.boxes[k] : std::vector<SeenBox>{}, episode.question_a,
+          episode.question_b, kCameraImagePx, config.image_size);
+      f.insert(f.end(), q.begin(), q.end());
+    }
+    s.frames.push_back(std::move(f));
+  }
   return s;
 }
 
 std::vector<PlannerSample> MakeSamples(const std::vector<PlannerEpisode>& episodes,
-                                       const Vocabulary& vocabulary, int image_size,
+                                       const PlannerModelConfig& config,
                                        const ProgressFn& progress) {
   std::vector<PlannerSample> out;
   out.reserve(episodes.size());
   for (size_t i = 0; i < episodes.size(); ++i) {
-    out.push_back(MakeSample(episodes[i], vocabulary, image_size));
+    out.push_back(MakeSample(episodes[i], config));
     if (progress && ((i + 1) % 50 == 0 || i + 1 == episodes.size()))
       progress(static_cast<int>(i + 1), static_cast<int>(episodes.size()));
   }
@@ -66,7 +74,7 @@ PlannerEvalReport EvaluatePlannerOnDir(const PlannerModel& model, const std::str
   for (size_t i = 0; i < episodes.size(); i += chunk) {
     const std::vector<PlannerEpisode> part(episodes.begin() + i,
                                            episodes.begin() + std::min(episodes.size(), i + chunk));
-    const auto samples = MakeSamples(part, model.config().vocabulary, model.config().image_size);
+    const auto samples = MakeSamples(part, model.config());
     r.metrics.Merge(EvaluateImitation(model, samples));
     for (const auto& s : samples)
       for (const auto& a : s.actions) centre.Add(a, 13, 13, 0, true);

@@ -15,10 +15,9 @@ namespace mqa::planner::learned {
 using ProgressFn = std::function<void(int done, int total)>;
 
 // The episode's question tokens, frames (FrameFeatures of its PNGs) and oracle actions.
-PlannerSample MakeSample(const PlannerEpisode& episode, const Vocabulary& vocabulary,
-                         int image_size);
+PlannerSample MakeSample(const PlannerEpisode& episode, const PlannerModelConfig& config);
 std::vector<PlannerSample> MakeSamples(const std::vector<PlannerEpisode>& episodes,
-                                       const Vocabulary& vocabulary, int image_size,
+                                       const PlannerModelConfig& config,
                                        const ProgressFn& progress = {});
 
 // Teacher-forced: step t sees the oracle's actions before t as its last actions.

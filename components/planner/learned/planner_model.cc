@@ -31,7 +31,7 @@ struct NetImpl : torch::nn::Module {
     const int s = c.image_size;
     conv1 = register_module(
         "conv1", torch::nn::Conv2d(
-                     torch::nn::Conv2dOptions(kImageChannels + 2, 16, 5).stride(2).padding(2)));
+                     torch::nn::Conv2dOptions(c.InputChannels() + 2, 16, 5).stride(2).padding(2)));
     conv2 = register_module(
         "conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(16, 32, 3).stride(2).padding(1)));
     conv3 = register_module(
@@ -145,7 +145,7 @@ void CheckSample(const PlannerSample& s, const PlannerModelConfig& c) {
   if (s.frames.size() != s.actions.size())
     throw std::invalid_argument("sample: frames and actions differ in number");
   if (s.tokens.empty()) throw std::invalid_argument("sample: no question token");
-  const size_t n = static_cast<size_t>(kImageChannels) * c.image_size * c.image_size;
+  const size_t n = static_cast<size_t>(c.InputChannels()) * c.image_size * c.image_size;
   for (const auto& f : s.frames)
     if (f.size() != n)
       throw std::invalid_argument("sample: frame has " + std::to_string(f.size()) +
@@ -197,8 +197,8 @@ struct PlannerModel::Impl {
       n += s->frames.size();
     }
     const int64_t side = cfg.image_size;
-    const int64_t plane = kImageChannels * side * side;
-    auto images = torch::empty({n, kImageChannels, side, side});
+    const int64_t plane = cfg.InputChannels() * side * side;
+    auto images = torch::empty({n, cfg.InputChannels(), side, side});
     auto where = torch::empty({n}, torch::kLong);
     auto tokens = torch::zeros({b, l_max}, torch::kLong);
     auto lengths = torch::empty({b}, torch::kLong);
@@ -311,7 +311,8 @@ std::string ConfigToJson(const PlannerModelConfig& c) {
   nlohmann::json j;
   j["encoder"] = c.encoder;
   j["image_size"] = c.image_size;
-  j["image_channels"] = kImageChannels;
+  j["image_channels"] = c.InputChannels();
+  j["question_channels"] = c.question_channels;
   j["image_dim"] = c.image_dim;
   j["word_dim"] = c.word_dim;
   j["question_dim"] = c.question_dim;
@@ -345,8 +346,16 @@ PlannerModelConfig ConfigFromJson(const std::string& text) {
     throw std::invalid_argument("meta: encoder: missing");
   c.encoder = j["encoder"].get<std::string>();
   CheckEncoderName(c.encoder);
-  if (get_int("image_channels", 1, 64) != kImageChannels)
-    throw std::invalid_argument("meta: image_channels: this build reads 4");
+  // Absent in the models written before the question channels: the frame only.
+  if (j.contains("question_channels")) {
+    c.question_channels = get_int("question_channels", 0, kQuestionChannels);
+    if (c.question_channels != 0 && c.question_channels != kQuestionChannels)
+      throw std::invalid_argument("meta: question_channels: 0 or " +
+                                  std::to_string(kQuestionChannels));
+  }
+  if (get_int("image_channels", 1, 64) != c.InputChannels())
+    throw std::invalid_argument("meta: image_channels: this build reads " +
+                                std::to_string(c.InputChannels()) + " (4 + question_channels)");
   c.image_size = get_int("image_size", 8, 224);
   c.image_dim = get_int("image_dim", 1, 4096);
   c.word_dim = get_int("word_dim", 1, 4096);
@@ -586,11 +595,11 @@ StepPrediction PlannerSession::Step(const std::vector<float>& frame) {
   torch::NoGradGuard no_grad;
   const PlannerModelConfig& c = model_->config();
   const int64_t side = c.image_size;
-  if (frame.size() != static_cast<size_t>(kImageChannels * side * side))
+  if (frame.size() != static_cast<size_t>(c.InputChannels() * side * side))
     throw std::invalid_argument("frame: wrong size for the model's image input");
   auto& net = model_->impl().net;
-  auto img =
-      torch::from_blob(const_cast<float*>(frame.data()), {1, kImageChannels, side, side}).clone();
+  auto img = torch::from_blob(const_cast<float*>(frame.data()), {1, c.InputChannels(), side, side})
+                 .clone();
   auto feat = net->Image(img).unsqueeze(1);  // [1, 1, D]
   if (!state_->states.empty() && !state_->committed)
     throw std::logic_error("PlannerSession: Commit the action taken after the previous Step");

@@ -38,7 +38,11 @@ inline double CombinedLoss(double loss_x, double loss_y, double loss_o) {
 
 struct PlannerModelConfig {
   std::string encoder = "gru";
-  int image_size = 56;    // the image input is kImageChannels x image_size x image_size
+  int image_size = 56;  // the image input is InputChannels() x image_size x image_size
+  // 0: the frame only (the paper's input); kQuestionChannels: the frame and the question
+  // channels (episode_reader.h: where the detector saw the question's objects).
+  int question_channels = 0;
+  int InputChannels() const { return kImageChannels + question_channels; }
   int image_dim = 128;    // CNN feature
   int word_dim = 32;      // word embedding
   int question_dim = 64;  // 2-layer LSTM hidden size

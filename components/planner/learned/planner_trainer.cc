@@ -102,7 +102,8 @@ PlannerSample FlipSample(const PlannerSample& in, bool horizontal, bool vertical
   for (size_t f = 0; f < in.frames.size(); ++f) {
     const std::vector<float>& src = in.frames[f];
     std::vector<float>& dst = out.frames[f];
-    for (int ch = 0; ch < kImageChannels; ++ch)
+    const int channels = static_cast<int>(src.size() / (static_cast<size_t>(s) * s));
+    for (int ch = 0; ch < channels; ++ch)
       for (int r = 0; r < s; ++r)
         for (int c = 0; c < s; ++c) {
           const int sr = vertical ? s - 1 - r : r, sc = horizontal ? s - 1 - c : c;
@@ -272,8 +273,8 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
       " validation, " + std::to_string(split.train_scenes) + " / " +
       std::to_string(split.val_scenes) + " scenes)");
   std::vector<PlannerSample> train, val;
-  for (int i : split.train) train.push_back(MakeSample(episodes[i], vocab, side));
-  for (int i : split.val) val.push_back(MakeSample(episodes[i], vocab, side));
+  for (int i : split.train) train.push_back(MakeSample(episodes[i], model->config()));
+  for (int i : split.val) val.push_back(MakeSample(episodes[i], model->config()));
   for (const auto& s : train) rep.train_steps += static_cast<int>(s.actions.size());
   rep.load_seconds = std::chrono::duration<double>(Clock::now() - load_start).count();
   log("loaded in " + Fmt("%.1f", rep.load_seconds) + " s; " + std::to_string(rep.train_steps) +

@@ -58,6 +58,44 @@ TEST(EpisodeReaderTest, ReadsTheToyTestDatasetOfTheGenerator) {
   }
   EXPECT_EQ(scenes.size(), 4u);
   EXPECT_EQ(eps[0].id, "s000000_q0");  // sorted
+  // The ground-truth backend's boxes of every frame, and the program's arguments.
+  for (const auto& e : eps) {
+    EXPECT_FALSE(e.question_a.empty()) << e.id;
+    ASSERT_EQ(e.boxes.size(), e.rgb_paths.size()) << e.id;
+    ASSERT_FALSE(e.boxes[0].empty()) << e.id;
+    for (const SeenBox& b : e.boxes[0]) {
+      EXPECT_FALSE(b.category.empty());
+      EXPECT_GT(b.w, 0);
+      EXPECT_GT(b.visible_fraction, 0.0);
+      EXPECT_LE(b.visible_fraction, 1.0);
+    }
+  }
+}
+
+TEST(QuestionChannelsTest, BoxesOfTheQuestionsObjectsAndWhereThingsAreCovered) {
+  // A half-visible pen at pixels [8, 24) x [16, 20), a fully visible notebook, a clock a
+  // quarter visible; at size 28 one feature pixel is 8 image pixels.
+  const std::vector<SeenBox> boxes = {{"pen", 8, 16, 16, 4, 0.5},
+                                      {"notebook", 160, 160, 32, 24, 1.0},
+                                      {"clock", 100, 0, 8, 8, 0.25}};
+  const auto q = QuestionChannels(boxes, "pen", "notebook", 224, 28);
+  ASSERT_EQ(q.size(), 3u * 28 * 28);
+  const size_t plane = 28 * 28;
+  auto at = [&](int ch, int r, int c) { return q[ch * plane + static_cast<size_t>(r) * 28 + c]; };
+  EXPECT_FLOAT_EQ(at(0, 2, 1), 0.5f);  // the pen's box, its visible fraction
+  EXPECT_FLOAT_EQ(at(0, 2, 2), 0.5f);
+  EXPECT_FLOAT_EQ(at(0, 2, 3), 0.0f);  // beyond it
+  EXPECT_FLOAT_EQ(at(0, 20, 20), 0.0f);
+  EXPECT_FLOAT_EQ(at(1, 20, 20), 1.0f);  // the notebook is the second object
+  EXPECT_FLOAT_EQ(at(1, 2, 1), 0.0f);
+  EXPECT_FLOAT_EQ(at(2, 2, 1), 0.5f);    // covered: 1 - visible fraction
+  EXPECT_FLOAT_EQ(at(2, 20, 20), 0.0f);  // the notebook is not covered
+  EXPECT_FLOAT_EQ(at(2, 0, 12), 0.75f);
+  // No second object: its channel stays empty; an unknown category marks nothing of its own.
+  const auto e = QuestionChannels(boxes, "key", "", 224, 28);
+  for (size_t i = 0; i < 2 * plane; ++i) ASSERT_EQ(e[i], 0.0f) << i;
+  EXPECT_FLOAT_EQ(e[2 * plane + 2 * 28 + 1], 0.5f);
+  EXPECT_THROW(QuestionChannels(boxes, "pen", "", 224, 0), std::invalid_argument);
 }
 
 TEST(EpisodeReaderTest, FeaturesAreChannelMajorRgbThenHeight) {

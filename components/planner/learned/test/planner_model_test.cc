@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "components/common/random/random.h"
 #include "components/planner/learned/learned_planner.h"
@@ -44,7 +45,7 @@ PlannerSample RandomSample(const PlannerModelConfig& c, int steps, uint64_t seed
   PlannerSample s;
   s.tokens = c.vocabulary.Encode("How many pens are in the bin?");
   for (int t = 0; t < steps; ++t) {
-    std::vector<float> f(kImageChannels * c.image_size * c.image_size);
+    std::vector<float> f(static_cast<size_t>(c.InputChannels()) * c.image_size * c.image_size);
     for (float& v : f) v = static_cast<float>(rng.Uniform(-0.5, 0.5));
     s.frames.push_back(f);
     PlannerAction a;
@@ -269,7 +270,7 @@ TEST(PlannerTrainerTest, TinyOverfitRunLossFalls) {
   // It learned the rule of the toy: direction from the question, stop on the empty frame.
   const PlannerModel m = PlannerModel::Load(dir + "/m.pt");
   const auto eps = ReadPlannerEpisodes(dir + "/data");
-  const auto samples = MakeSamples(eps, m.config().vocabulary, m.config().image_size);
+  const auto samples = MakeSamples(eps, m.config());
   const ImitationMetrics im = EvaluateImitation(m, samples);
   EXPECT_GT(im.stop_accuracy(), 0.9);
   EXPECT_GT(im.direction_accuracy(), 0.9);
@@ -341,6 +342,61 @@ TEST(PlannerTrainerTest, BadInputGivesClearErrors) {
   PlannerSample s = RandomSample(m.config(), 2, 1);
   s.frames[0].resize(10);
   EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { m.Predict(s); }), HasSubstr("frame has 10"));
+}
+
+// The question channels carry what the frame alone cannot: in this toy, every frame looks the
+// same and the question's object is either seen (its channel marked: stop) or not (push).
+TEST(QuestionChannelsModelTest, LearnsToStopWhenTheQuestionsObjectIsSeen) {
+  SetTorchThreads(1);
+  PlannerModelConfig c = Small("gru");
+  c.question_channels = kQuestionChannels;
+  EXPECT_EQ(ConfigFromJson(ConfigToJson(c)).question_channels, kQuestionChannels);
+  PlannerModel model(c, 2);
+  const int side = c.image_size;
+  const size_t plane = static_cast<size_t>(side) * side;
+  auto sample = [&](bool seen) {
+    PlannerSample s;
+    s.tokens = c.vocabulary.Encode("Is there a key in the bin?");
+    std::vector<float> f(static_cast<size_t>(c.InputChannels()) * plane, 0.f);
+    const std::vector<SeenBox> boxes = {{seen ? "key" : "pen", 40, 40, 60, 60, 0.9}};
+    const auto q = QuestionChannels(boxes, "key", "", 224, side);
+    std::copy(q.begin(), q.end(), f.begin() + static_cast<std::ptrdiff_t>(kImageChannels * plane));
+    s.frames.push_back(f);
+    PlannerAction a;
+    a.stop = seen;
+    if (!seen) a = {20, 6, 3, false};
+    s.actions.push_back(a);
+    return s;
+  };
+  const PlannerSample seen = sample(true), hidden = sample(false);
+  // (At 3e-3 this toy stalls at loss_o = ln 2 for most channels and seeds: the image
+  // pathway's ReLUs die.)
+  TrainHyper h;
+  h.learning_rate = 1e-3;
+  for (int i = 0; i < 400; ++i) model.TrainStep({&seen, &hidden}, h);
+  EXPECT_TRUE(model.Predict(seen)[0].Stop());
+  const StepPrediction p = model.Predict(hidden)[0];
+  EXPECT_FALSE(p.Stop());
+  EXPECT_EQ(p.BestDirection(), 3);
+  // The learned planner builds the same input from the detections it is given.
+  const std::string dir = Tmp("question_channels");
+  model.Save(dir + "/m.pt");
+  LearnedPlanner planner(dir + "/m.pt");
+  EXPECT_EQ(planner.model().config().question_channels, kQuestionChannels);
+  const cv::Mat rgb(224, 224, CV_8UC3, cv::Scalar(0, 0, 0));
+  const cv::Mat depth(224, 224, CV_32FC1, cv::Scalar(0.0f));
+  planner.Begin("Is there a key in the bin?", "key");
+  EXPECT_TRUE(planner.Plan(rgb, depth, {{"key", 40, 40, 60, 60, 0.9}}).stop);
+  planner.Begin("Is there a key in the bin?", "key");
+  EXPECT_FALSE(planner.Plan(rgb, depth, {{"pen", 40, 40, 60, 60, 0.9}}).stop);
+  // A model file of the frame-only learner (no "question_channels" in its meta) still loads.
+  nlohmann::json old = nlohmann::json::parse(ConfigToJson(Small("gru")));
+  old.erase("question_channels");
+  EXPECT_EQ(ConfigFromJson(old.dump()).question_channels, 0);
+  old["question_channels"] = 2;
+  old["image_channels"] = 6;
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { ConfigFromJson(old.dump()); }),
+              HasSubstr("question_channels"));
 }
 
 TEST(LearnedPlannerTest, PlansFromFramesAndNeverRepeatsARefusedPush) {
