@@ -17,4 +17,4 @@ mqa_cc_library(NAME mqa_perception_trainer SRCS perception_trainer.cc HDRS perce
 
 mqa_cc_test(NAME segmenter_input_test SRCS test/segmenter_input_test.cc DEPS mqa_segmenter_input)
 mqa_cc_test(NAME perception_trainer_test SRCS test/perception_trainer_test.cc
-  DEPS mqa_perception_trainer mqa_learned_detector mqa_segmenter mqa::opencv)
+  DEPS mqa_perception_trainer mqa_learned_detector mqa_segmenter mqa::opencv mqa::torch)

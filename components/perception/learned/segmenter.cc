@@ -22,7 +22,7 @@ using nlohmann::json;
 std::string MetaJson(const SegmenterInfo& info) {
   json j;
   j["format"] = "mqa-segmenter";
-  j["version"] = kSegmenterModelVersion;
+  j["version"] = info.version;
   j["categories"] = info.categories;
   j["width"] = info.width;
   j["height"] = info.height;
@@ -79,9 +79,11 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       throw std::runtime_error("not a segmenter model (format '" +
                                j.at("format").get<std::string>() + "')");
     }
-    if (j.at("version").get<int>() != kSegmenterModelVersion) {
-      throw std::runtime_error("segmenter model version " +
-                               std::to_string(j.at("version").get<int>()) + " (this build reads " +
+    info.version = j.at("version").get<int>();
+    if (info.version < kOldestSegmenterModelVersion || info.version > kSegmenterModelVersion) {
+      throw std::runtime_error("segmenter model version " + std::to_string(info.version) +
+                               " (this build reads " +
+                               std::to_string(kOldestSegmenterModelVersion) + " to " +
                                std::to_string(kSegmenterModelVersion) + ")");
     }
     info.categories = j.at("categories").get<std::vector<std::string>>();
@@ -99,7 +101,8 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
         info.height <= 0 || info.base_channels <= 0 || info.stride != 2) {
       throw std::runtime_error("invalid segmenter metadata");
     }
-    net::SegmenterNet model(static_cast<int>(info.categories.size()), info.base_channels);
+    net::SegmenterNet model(static_cast<int>(info.categories.size()), info.base_channels,
+                            info.version >= 3);
     model->load(archive);
     info.parameters = 0;
     for (const torch::Tensor& p : model->parameters()) info.parameters += p.numel();

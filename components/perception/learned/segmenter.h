@@ -23,6 +23,7 @@ struct SegmenterInfo {
   int width = 224, height = 224;        // the only input size
   int stride = 2;                       // head resolution = input / stride
   int base_channels = 16;
+  int version = 3;  // of the model file (segmenter_io.h); training writes the newest
   int64_t parameters = 0;
   // The grouping the model was tuned with (`mqa tune perception`; defaults otherwise).
   GroupingOptions grouping;

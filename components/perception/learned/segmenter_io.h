@@ -10,8 +10,10 @@
 
 namespace mqa::perception {
 
-// 2: the semantic head at full resolution (segmenter_net.h); version-1 files are refused.
-inline constexpr int kSegmenterModelVersion = 2;
+// 2: the semantic head at full resolution (segmenter_net.h); 3: that head residual over
+// logits at 1/2 (written now). Versions 2 and 3 are read; version-1 files are refused.
+inline constexpr int kSegmenterModelVersion = 3;
+inline constexpr int kOldestSegmenterModelVersion = 2;
 
 void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,
                         const std::string& path);

@@ -19,7 +19,7 @@ torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) {
   return torch::relu(bn->forward(conv->forward(x)));
 }
 
-SegmenterNetImpl::SegmenterNetImpl(int classes, int c) {
+SegmenterNetImpl::SegmenterNetImpl(int classes, int c, bool residual_semantic) {
   const int c0 = std::max(8, c / 2);  // width of the full-resolution stem
   stem = register_module("stem", ConvBnRelu(4, c0));
   e1a = register_module("e1a", ConvBnRelu(4, c, 2));
@@ -40,6 +40,10 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c) {
   refine = register_module("refine", ConvBnRelu(2 * c + c0, c0));
   sem_out =
       register_module("sem_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(c0, classes + 1, 1)));
+  if (residual_semantic) {
+    sem_half = register_module("sem_half",
+                               torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, classes + 1, 1)));
+  }
   centre_out =
       register_module("centre_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
   offset_out =
@@ -75,6 +79,8 @@ SegmenterOut SegmenterNetImpl::forward(const torch::Tensor& x) {
   SegmenterOut out;
   // Semantic at full resolution: the 1/2 features upsampled, refined with the stem's edges.
   out.semantic = sem_out->forward(refine->forward(torch::cat({UpTo(hs, x), stem->forward(x)}, 1)));
+  // Version 3: plus the wide features' own logits, upsampled (the refinement corrects them).
+  if (sem_half) out.semantic = out.semantic + UpTo(sem_half->forward(hs), x);
   out.centre = centre_out->forward(hi);
   out.offset = offset_out->forward(hi);
   out.visible = torch::sigmoid(visible_out->forward(hi));

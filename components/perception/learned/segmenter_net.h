@@ -9,6 +9,9 @@
 // and the visible fraction (sigmoid). The semantic head refines the upsampled 1/2
 // features with a full-resolution stem over the input (model version 2): a pen or a
 // key is 3-5 px wide, one or two pixels at 1/2, and its mask needs its own edges.
+// Model version 3 makes that head residual: semantic logits from the wide 1/2 features
+// (upsampled) plus the full-resolution correction, so the categories come from the 1/2
+// features and the edges from the stem (version 2's narrow refinement named objects worse).
 
 #include <torch/torch.h>
 
@@ -32,8 +35,9 @@ struct SegmenterOut {
 };
 
 struct SegmenterNetImpl : torch::nn::Module {
-  // classes: object categories (background is extra); c: base width.
-  SegmenterNetImpl(int classes, int c);
+  // classes: object categories (background is extra); c: base width; residual_semantic:
+  // model version 3's semantic head (false: version 2).
+  SegmenterNetImpl(int classes, int c, bool residual_semantic = true);
   SegmenterOut forward(const torch::Tensor& x);
 
   ConvBnRelu stem{nullptr};                             // 1/1
@@ -45,6 +49,7 @@ struct SegmenterNetImpl : torch::nn::Module {
   ConvBnRelu head_sem{nullptr}, head_inst{nullptr}, refine{nullptr};
   torch::nn::Conv2d sem_out{nullptr}, centre_out{nullptr}, offset_out{nullptr},
       visible_out{nullptr};
+  torch::nn::Conv2d sem_half{nullptr};  // version 3: logits at 1/2 from the wide features
 };
 TORCH_MODULE(SegmenterNet);
 

@@ -16,6 +16,8 @@
 #include "components/common/random/random.h"
 #include "components/perception/learned/learned_detector.h"
 #include "components/perception/learned/segmenter.h"
+#include "components/perception/learned/segmenter_io.h"
+#include "components/perception/learned/segmenter_net.h"
 
 namespace mqa::perception {
 namespace {
@@ -230,6 +232,46 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_EQ(info.grouping.nms_radius, 4);
   EXPECT_EQ(info.grouping.min_area_px, 50);
   EXPECT_EQ(LearnedDetector(TempPath("grouping_tuned.pt")).grouping().min_area_px, 50);
+}
+
+// Model files of version 2 (the narrow full-resolution semantic head) and 3 (that head
+// residual over logits at 1/2, what training writes now) are both read; others are refused.
+TEST(Segmenter, ReadsModelVersionsTwoAndThreeAndRefusesOthers) {
+  SegmenterInfo info;
+  info.categories = {"block", "puck"};
+  info.width = info.height = 64;
+  info.base_channels = 8;
+  info.version = 2;
+  net::SegmenterNet v2(2, 8, /*residual_semantic=*/false);
+  SaveSegmenterModel(v2, info, TempPath("v2.pt"));
+  info.version = 3;
+  net::SegmenterNet v3(2, 8, /*residual_semantic=*/true);
+  SaveSegmenterModel(v3, info, TempPath("v3.pt"));
+  const auto s2 = Segmenter::Load(TempPath("v2.pt"));
+  const auto s3 = Segmenter::Load(TempPath("v3.pt"));
+  EXPECT_EQ(s2->info().version, 2);
+  EXPECT_EQ(s3->info().version, 3);
+  EXPECT_EQ(s3->info().parameters - s2->info().parameters, 2 * 8 * 3 + 3);  // the 1 x 1 conv
+  const LabelledFrame f = SyntheticFrames(1, 4)[0];
+  SegmenterMaps m2, m3;
+  s2->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), m2);
+  s3->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), m3);
+  EXPECT_EQ(m2.semantic.size(), m3.semantic.size());
+  // A trained model is the newest version.
+  PerceptionTrainOptions o = TinyOptions(TempPath("newest.pt"));
+  o.epochs = 1;
+  std::ostringstream log;
+  TrainPerception(SyntheticFrames(4, 5), o, log);
+  EXPECT_EQ(Segmenter::Load(o.out)->info().version, kSegmenterModelVersion);
+  info.version = 4;
+  SaveSegmenterModel(v3, info, TempPath("v4.pt"));
+  try {
+    Segmenter::Load(TempPath("v4.pt"));
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("segmenter model version 4"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(LearnedDetector, RefusesFramesOfAnotherSize) {
