@@ -403,6 +403,14 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
       std::printf("%16.2f %10d %8d  %11.3f %14.3f\n", g.grouping.centre_threshold,
                   g.grouping.nms_radius, g.grouping.min_area_px, g.recall_seen, g.precision_seen);
     }
+    if (const auto& by = scores.front().grouping.min_area_px_by_category; !by.empty()) {
+      const std::vector<std::string> names = perception::Segmenter::Load(model)->info().categories;
+      std::printf(
+          "minimum area by category (the first row; tuned after its threshold and radius):");
+      for (size_t k = 0; k < by.size() && k < names.size(); ++k)
+        std::printf(" %s %d", names[k].c_str(), by[k]);
+      std::printf("\n");
+    }
     perception::WriteSegmenterGrouping(model, scores.front().grouping, out);
     std::printf("best grouping written to %s\n", out.c_str());
     return 0;

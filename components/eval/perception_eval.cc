@@ -220,6 +220,90 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   std::stable_sort(
       scores.begin(), scores.end(),
       [](const GroupingScore& a, const GroupingScore& b) { return a.score() > b.score(); });
+
+  // Per category: the best grouping's threshold and radius, then a minimum area of each
+  // category's own. An instance's category decides only its own threshold, and a match needs
+  // mask IoU >= 0.5 (one-to-one), so each category's matched, detected and mostly-hidden counts
+  // depend on its own minimum alone: coordinate ascent on the total score over the grid.
+  const GroupingScore& best = scores.front();
+  const int categories = static_cast<int>(detector.model_info().categories.size());
+  const std::vector<int> areas = {5, 10, 25, 50, 80, 120};
+  struct Counts {
+    int matched = 0, detections = 0, low_vis = 0;
+  };
+  std::vector<std::vector<Counts>> counts(areas.size(), std::vector<Counts>(categories));
+  int seen = 0;
+  for (size_t a = 0; a < areas.size(); ++a) {
+    perception::GroupingOptions g = best.grouping;
+    g.min_area_px = areas[a];
+    g.min_area_px_by_category.clear();
+    for (size_t k = 0; k < frames.size(); ++k) {
+      const perception::LabelledFrame& f = frames[k];
+      const std::vector<perception::GroupedInstance> inst = perception::GroupInstances(maps[k], g);
+      std::vector<const graph::Mask*> masks;
+      for (const auto& i : inst) masks.push_back(&i.mask);
+      std::vector<int> truth_ids;
+      for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
+      const perception::InstanceMatch m = perception::MatchInstances(
+          masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
+      if (a == 0) {
+        for (size_t t = 0; t < truth_ids.size(); ++t)
+          seen += m.truth_area[t] > 0 && f.objects[t].visible_fraction >= kSeen;
+      }
+      for (size_t d = 0; d < inst.size(); ++d) {
+        const int c = inst[d].category_index;
+        if (c < 0 || c >= categories) continue;
+        Counts& n = counts[a][c];
+        ++n.detections;
+        const int t = m.truth_of_detection[d];
+        if (t < 0) continue;
+        if (f.objects[t].visible_fraction < kSeen) {
+          ++n.low_vis;
+        } else {
+          ++n.matched;
+        }
+      }
+    }
+  }
+  const auto index_of = [&](int area) {
+    return static_cast<size_t>(std::find(areas.begin(), areas.end(), area) - areas.begin());
+  };
+  // Start from the best global minimum (one of the grid's), then improve category by category.
+  std::vector<size_t> choice(categories,
+                             std::min(index_of(best.grouping.min_area_px), areas.size() - 1));
+  const auto total = [&](const std::vector<size_t>& ch) {
+    int matched = 0, detections = 0, low = 0;
+    for (int c = 0; c < categories; ++c) {
+      matched += counts[ch[c]][c].matched;
+      detections += counts[ch[c]][c].detections;
+      low += counts[ch[c]][c].low_vis;
+    }
+    GroupingScore g;
+    g.recall_seen = Ratio(matched, seen);
+    g.precision_seen = Ratio(matched, detections - low);
+    return g;
+  };
+  for (int pass = 0; pass < 3; ++pass) {
+    for (int c = 0; c < categories; ++c) {
+      size_t best_a = choice[c];
+      double best_score = total(choice).score();
+      for (size_t a = 0; a < areas.size(); ++a) {
+        std::vector<size_t> trial = choice;
+        trial[c] = a;
+        const double s = total(trial).score();
+        if (s > best_score + 1e-12) {
+          best_score = s;
+          best_a = a;
+        }
+      }
+      choice[c] = best_a;
+    }
+  }
+  GroupingScore per = total(choice);
+  per.grouping = best.grouping;
+  for (int c = 0; c < categories; ++c)
+    per.grouping.min_area_px_by_category.push_back(areas[choice[c]]);
+  if (per.score() > best.score() + 1e-12) scores.insert(scores.begin(), per);
   return scores;
 }
 

@@ -121,7 +121,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
         best_class = static_cast<int>(c);
       }
     }
-    if (area < options.min_area_px || best_class == 0) continue;
+    if (best_class == 0 || area < options.MinAreaOf(best_class - 1)) continue;
     GroupedInstance g;
     g.category_index = best_class - 1;
     g.centre_u = cu[k];

@@ -50,6 +50,15 @@ struct GroupingOptions {
   int max_instances = 64;
   float max_vote_distance_px = 40.0f;
   int min_area_px = 10;
+  // Per category index (the model's category list): an instance of that category needs this
+  // many pixels instead of min_area_px (a key is about 80 px whole). Empty, or shorter than the
+  // list: min_area_px for the rest. `mqa tune perception` chooses them on validation frames.
+  std::vector<int> min_area_px_by_category;
+  int MinAreaOf(int category_index) const {
+    return category_index >= 0 && category_index < static_cast<int>(min_area_px_by_category.size())
+               ? min_area_px_by_category[category_index]
+               : min_area_px;
+  }
 };
 
 struct GroupedInstance {

@@ -32,6 +32,14 @@ std::string MetaJson(const SegmenterInfo& info) {
   j["grouping"] = {{"centre_threshold", info.grouping.centre_threshold},
                    {"nms_radius", info.grouping.nms_radius},
                    {"min_area_px", info.grouping.min_area_px}};
+  // By category name, so that the file says which is which.
+  if (!info.grouping.min_area_px_by_category.empty()) {
+    json by = json::object();
+    for (size_t k = 0;
+         k < info.grouping.min_area_px_by_category.size() && k < info.categories.size(); ++k)
+      by[info.categories[k]] = info.grouping.min_area_px_by_category[k];
+    j["grouping"]["min_area_px_by_category"] = by;
+  }
   return j.dump();
 }
 
@@ -96,6 +104,12 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       info.grouping.centre_threshold = g.at("centre_threshold").get<float>();
       info.grouping.nms_radius = g.at("nms_radius").get<int>();
       info.grouping.min_area_px = g.at("min_area_px").get<int>();
+      if (g.contains("min_area_px_by_category")) {
+        const json& by = g.at("min_area_px_by_category");
+        for (const std::string& c : j.at("categories").get<std::vector<std::string>>())
+          info.grouping.min_area_px_by_category.push_back(
+              by.contains(c) ? by.at(c).get<int>() : info.grouping.min_area_px);
+      }
     }
     if (info.categories.empty() || info.categories.size() > 250 || info.width <= 0 ||
         info.height <= 0 || info.base_channels <= 0 || info.stride != 2) {

@@ -92,6 +92,22 @@ TEST(InstanceGrouping, WeakPeaksAndTinyInstancesAreDropped) {
   EXPECT_TRUE(GroupInstances(m, o).empty());
 }
 
+TEST(InstanceGrouping, AMinimumAreaPerCategory) {
+  // Both squares have 64 px: a minimum of 65 for class 2 (index 1) drops B only; the other
+  // categories keep min_area_px.
+  GroupingOptions o;
+  o.min_area_px = 10;
+  o.min_area_px_by_category = {10, 65};
+  std::vector<GroupedInstance> out = GroupInstances(TwoSquares(1, 2), o);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].category_index, 0);
+  EXPECT_EQ(o.MinAreaOf(1), 65);
+  EXPECT_EQ(o.MinAreaOf(5), 10);              // beyond the list
+  out = GroupInstances(TwoSquares(3, 2), o);  // class 3 (index 2) is beyond it: kept
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].category_index, 2);
+}
+
 TEST(InstanceGrouping, NoPeaksNoInstances) {
   SegmenterMaps m = TwoSquares(1, 2);
   std::fill(m.centre.begin(), m.centre.end(), 0.0f);

@@ -226,11 +226,13 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   g.centre_threshold = 0.3f;
   g.nms_radius = 4;
   g.min_area_px = 50;
+  g.min_area_px_by_category = {20, 70};
   WriteSegmenterGrouping(o.out, g, TempPath("grouping_tuned.pt"));
   const SegmenterInfo info = Segmenter::Load(TempPath("grouping_tuned.pt"))->info();
   EXPECT_FLOAT_EQ(info.grouping.centre_threshold, 0.3f);
   EXPECT_EQ(info.grouping.nms_radius, 4);
   EXPECT_EQ(info.grouping.min_area_px, 50);
+  EXPECT_EQ(info.grouping.min_area_px_by_category, (std::vector<int>{20, 70}));
   EXPECT_EQ(LearnedDetector(TempPath("grouping_tuned.pt")).grouping().min_area_px, 50);
 }
 
