@@ -71,6 +71,10 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   gr->add_option("--data", graph_data, "dataset directory; repeat for easy and hard")->required();
   gr->add_option("--perception", go.perception, "perception backend")
       ->check(CLI::IsMember({"ground-truth", "learned"}));
+  gr->add_option("--model", go.model,
+                 "learned perception: the model file (default deploy/models/perception.pt)");
+  gr->add_option("--threads", go.threads, "learned perception: torch threads")
+      ->check(CLI::Range(1, 64));
   gr->add_option("--alignment", graph_alignment, "dynamic-graph alignment")
       ->check(CLI::IsMember({"paper", "tracked"}));
   gr->add_option("--relations", graph_relations, "relation rule of one frame")

@@ -6,13 +6,17 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "components/common/config/deploy_path.h"
 #include "components/common/scene_graph/relations.h"
 #include "components/graph_store/core/graph_db.h"
+#include "components/perception/backends/backend_registry.h"
 #include "components/perception/core/ground_truth_detector.h"
+#include "components/perception/core/instance_matching.h"
 #include "simulation/dataset/dataset_format.h"
 
 namespace mqa::eval {
@@ -459,13 +463,36 @@ AlignmentCounts ScoreAlignment(const std::vector<std::map<int, int>>& steps) {
   return a;
 }
 
+// Scoring a learned detector: each detection takes the id of the truth instance its mask
+// matches (IoU >= 0.5, one-to-one), an unmatched one an id above every truth id, so that the
+// scores below compare node and truth ids as they do for the ground-truth backend. The graph
+// never sees the truth: detection ids are only per-frame keys to it.
+void RelabelByTruth(const perception::SimTruth& truth, graph::FrameDetections* d) {
+  std::vector<const graph::Mask*> masks;
+  for (const auto& det : d->detections) masks.push_back(&det.mask);
+  std::vector<int> truth_ids;
+  int unmatched = 1;
+  for (const auto& o : truth.objects) {
+    truth_ids.push_back(o.id);
+    unmatched = std::max(unmatched, o.id + 1);
+  }
+  const perception::InstanceMatch m =
+      perception::MatchInstances(masks, truth.ids.data(), truth.width, truth.height, truth_ids);
+  unmatched = std::max(unmatched, 1 << 16);
+  for (size_t k = 0; k < d->detections.size(); ++k) {
+    const int t = m.truth_of_detection[k];
+    d->detections[k].id = t >= 0 ? truth_ids[t] : unmatched++;
+  }
+}
+
 GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions& options,
                              const GraphProgress& progress) {
-  if (options.perception != "ground-truth") {
-    throw std::invalid_argument("--perception: '" + options.perception +
-                                "' is not available (this release ships ground-truth only)");
-  }
   if (options.limit < 0) throw std::invalid_argument("--limit must be >= 0");
+  // The detector: the truth's instances, or the learned model on the recorded frames.
+  const std::unique_ptr<perception::Detector> detector = perception::MakeDetector(
+      options.perception,
+      {options.model.empty() ? DeployPath("models/perception.pt") : options.model,
+       options.threads});
   const dataset::Manifest manifest = dataset::ReadManifest(data_dir);
   if (!manifest.complete) {
     throw std::invalid_argument("--data: " + data_dir + ": the dataset is not complete (manifest)");
@@ -475,7 +502,6 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
   report.data_dir = data_dir;
   report.difficulty = std::string(dataset::DifficultyName(manifest.config.difficulty));
 
-  perception::GroundTruthDetector detector;
   std::optional<graph_store::GraphDb> db;
   if (!options.db_path.empty()) db.emplace(options.db_path);
   int64_t writes = 0;
@@ -509,7 +535,15 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
       frame.step = step;
       frame.color_width = ids_img.cols;
       frame.color_height = ids_img.rows;
-      frame.rgb.assign(static_cast<size_t>(ids_img.total()) * 3, 0);  // unused by this backend
+      if (detector->needs_truth()) {
+        frame.rgb.assign(static_cast<size_t>(ids_img.total()) * 3, 0);  // unused by the backend
+      } else {
+        const cv::Mat bgr =
+            ReadPng(dir + f.at("rgb").get<std::string>(), cv::IMREAD_COLOR, CV_8UC3);
+        cv::Mat rgb;
+        cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+        frame.rgb.assign(rgb.datastart, rgb.dataend);
+      }
       frame.depth = ToDepthMap(depth_m);
       perception::SimTruth truth;
       truth.episode_id = id;
@@ -536,8 +570,10 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
                              graph::ParseRelation(rel.at(2).get<std::string>())});
       }
 
-      graph::FrameDetections d = detector.Detect(frame, &truth);
+      graph::FrameDetections d =
+          detector->Detect(frame, detector->needs_truth() ? &truth : nullptr);
       d.episode_id = id;
+      if (!detector->needs_truth()) RelabelByTruth(truth, &d);
       std::set<int> detected;
       for (const auto& det : d.detections) detected.insert(det.id);
 

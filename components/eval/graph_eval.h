@@ -42,7 +42,11 @@
 namespace mqa::eval {
 
 struct GraphEvalOptions {
-  std::string perception = "ground-truth";  // ground-truth (learned: when a model ships)
+  // ground-truth (the truth's instances) or learned (the detector on the recorded RGB-D; its
+  // detections are matched to the truth's instances by mask IoU >= 0.5 for scoring only).
+  std::string perception = "ground-truth";
+  std::string model;  // learned: the weights (default deploy/models/perception.pt)
+  int threads = 1;    // learned: torch threads
   graph_store::DynamicGraphOptions graph;
   int limit = 0;  // at most this many episodes (0: all)
   // When set, every step's graph is also written to this graph-store database

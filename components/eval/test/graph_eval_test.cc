@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <stdexcept>
+
+#include "components/common/config/deploy_path.h"
+#include "simulation/dataset/dataset_generator.h"
+#include "simulation/questions/question_templates.h"
 
 namespace mqa::eval {
 namespace {
@@ -152,12 +158,55 @@ TEST(ScoreAlignment, HiddenStepsAreNeitherRightNorWrong) {
   EXPECT_EQ(a.consistent, 1);
 }
 
-TEST(RunGraphEval, RejectsUnknownBackendAndMissingData) {
+TEST(RunGraphEval, RejectsUnknownBackendMissingModelAndMissingData) {
   GraphEvalOptions o;
+  o.perception = "mask-rcnn";
+  try {
+    RunGraphEval("/nonexistent", o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mask-rcnn"), std::string::npos) << e.what();
+  }
   o.perception = "learned";
-  EXPECT_THROW(RunGraphEval("/nonexistent", o), std::invalid_argument);
+  o.model = "/nonexistent/model.pt";
+  try {
+    RunGraphEval("/nonexistent", o);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/model.pt"), std::string::npos) << e.what();
+  }
   o.perception = "ground-truth";
   EXPECT_ANY_THROW(RunGraphEval("/nonexistent/mqa-graph-eval", o));
+}
+
+// The learned detector on a dataset's recorded frames: its detections are scored against the
+// truth through the mask match, never handed the truth.
+TEST(RunGraphEval, TheLearnedDetectorOnRecordedFrames) {
+  const std::string dir = ::testing::TempDir() + "/graph_eval_learned";
+  std::filesystem::remove_all(dir);
+  const auto templates = questions::QuestionTemplates::Load(DeployPath("question_templates.yaml"));
+  dataset::GenerateOptions g;
+  g.config.split = dataset::Split::kTest;
+  g.config.difficulty = dataset::Difficulty::kEasy;
+  g.config.scenes = 2;
+  g.config.questions_per_scene = 1;
+  g.config.seed = 5;
+  g.config.backend = "toy-test";
+  g.config.templates_fingerprint = templates.Fingerprint();
+  g.out_dir = dir;
+  g.progress = false;
+  ASSERT_EQ(dataset::Generate(g, templates).episodes_total, 2);
+  GraphEvalOptions o;
+  const GraphEvalReport truth = RunGraphEval(dir, o);
+  o.perception = "learned";  // the shipped weights
+  const GraphEvalReport learned = RunGraphEval(dir, o);
+  EXPECT_EQ(learned.frames, truth.frames);
+  EXPECT_GT(learned.frames, 0);
+  const RelationCounts& t = truth.relations.above_below;
+  const RelationCounts& l = learned.relations.above_below;
+  EXPECT_EQ(l.truth_all, t.truth_all);  // the same truth pairs, whatever was detected
+  EXPECT_LE(l.truth, l.truth_all);
+  EXPECT_LE(l.tp, std::min(l.predicted, l.truth));
 }
 
 }  // namespace
