@@ -18,3 +18,4 @@ graph_store:
   unassigned_cost: 2.0
   mask_touch_radius_px: 2
   mask_depth_step_m: 0.005
+  mask_step_radius_px: 5      # pixel pairs this far apart sample the depth step (>= touch radius)

@@ -52,6 +52,8 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
   g.relations.touch_radius_px =
       static_cast<int>(s.GetInt("mask_touch_radius_px", g.relations.touch_radius_px, 1, 10));
   g.relations.depth_step_m = s.GetDouble("mask_depth_step_m", g.relations.depth_step_m, 0.0, 1.0);
+  g.relations.step_radius_px =
+      static_cast<int>(s.GetInt("mask_step_radius_px", g.relations.step_radius_px, 1, 16));
   s.Finish();
   return o;
 }

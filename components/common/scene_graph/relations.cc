@@ -133,7 +133,7 @@ struct Contacts {
 };
 
 Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int radius,
-                      double occluding_step_m) {
+                      int step_radius, double occluding_step_m) {
   Contacts c;
   const int w = frame.width, h = frame.height;
   c.occluded_px.assign(frame.detections.size(), 0);
@@ -186,6 +186,29 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
       }
       for (int b : others) ++c.touching_px[{a, b}];
       if (occluded) ++c.occluded_px[static_cast<size_t>(a)];
+      // Farther pairs from this touching pixel to the masks it touches sample the depth step
+      // too (from the touching pixels of either mask, whichever side the boundary is off).
+      if (others.empty() || step_radius <= radius || !std::isfinite(za)) continue;
+      for (int dv = -step_radius; dv <= step_radius; ++dv) {
+        const int vv = v + dv;
+        if (vv < 0 || vv >= h) continue;
+        for (int du = -step_radius; du <= step_radius; ++du) {
+          if (std::abs(du) <= radius && std::abs(dv) <= radius) continue;  // counted above
+          const int uu = u + du;
+          if (uu < 0 || uu >= w) continue;
+          const int b = label[static_cast<size_t>(vv) * w + uu];
+          if (b < 0 || b == a || std::find(others.begin(), others.end(), b) == others.end())
+            continue;
+          const float zb = depth.At(uu, vv);
+          if (!std::isfinite(zb)) continue;
+          // steps[{i, j}] holds depth(j's pixel) - depth(i's pixel), i < j.
+          if (a < b) {
+            c.steps[{a, b}].push_back(zb - za);
+          } else {
+            c.steps[{b, a}].push_back(za - zb);
+          }
+        }
+      }
     }
   }
   return c;
@@ -249,8 +272,9 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
   } else {
     // Ours: stacked only across touching masks with a depth step, where the upper one
     // covers enough of the lower one.
-    Contacts contacts =
-        CalcContacts(frame, depth, std::max(options.touch_radius_px, 1), options.occluding_step_m);
+    Contacts contacts = CalcContacts(frame, depth, std::max(options.touch_radius_px, 1),
+                                     std::max(options.step_radius_px, options.touch_radius_px),
+                                     options.occluding_step_m);
     for (size_t i = 0; i < dets.size(); ++i) {
       for (size_t j = i + 1; j < dets.size(); ++j) {
         const int ii = static_cast<int>(i), jj = static_cast<int>(j);

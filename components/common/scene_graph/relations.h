@@ -24,7 +24,10 @@
 //   1. the masks touch (a pixel of A lies within `touch_radius_px` (Chebyshev)
 //      of a pixel of B);
 //   2. the median depth step across those contacts exceeds `depth_step_m`: the
-//      nearer side (A) is the upper one;
+//      nearer side (A) is the upper one. The step is sampled over the pixel pairs of
+//      the two masks up to `step_radius_px` apart, not only the touching ones: a
+//      detector's mask boundary is a pixel or two off, and pairs right at it often
+//      lie on one surface;
 //   3. B is partly covered: its visible fraction is below
 //      `max_lower_visible_fraction` (side by side, a taller neighbour makes a
 //      depth step too but hides nothing of B);
@@ -63,10 +66,13 @@ RelationMode ParseRelationMode(std::string_view name);  // throws std::invalid_a
 
 struct RelationOptions {
   RelationMode mode = RelationMode::kPaper;
-  double stacked_iou = 0.5;     // paper: IoU at or above this -> above/below
-  double stacked_l = 0.5;       // paper: l below this -> above/below
-  double nearby_l = 1.0;        // both modes: l below this -> nearby
-  int touch_radius_px = 2;      // mask: how far apart two mask pixels still touch
+  double stacked_iou = 0.5;  // paper: IoU at or above this -> above/below
+  double stacked_l = 0.5;    // paper: l below this -> above/below
+  double nearby_l = 1.0;     // both modes: l below this -> nearby
+  int touch_radius_px = 2;   // mask: how far apart two mask pixels still touch
+  // mask: pixel pairs up to this far apart (Chebyshev, >= touch_radius_px) sample the depth
+  // step of two touching masks. 5 was chosen on the validation splits (README).
+  int step_radius_px = 5;
   double depth_step_m = 0.003;  // mask: depth step across the contact that means stacked
   // mask: the lower object's (estimated) visible fraction must be below this: an object
   // that shows whole is beside its taller neighbour, not under it.

@@ -199,6 +199,33 @@ TEST(RelationsTest, MaskModeStackedNeedsTouchAndDepthStep) {
   EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d).size(), 2u);
 }
 
+// A detector's mask of the lower object bleeds a pixel onto the upper one: most pairs that
+// touch lie on the upper surface on both sides, and the pairs farther apart see the step.
+TEST(RelationsTest, MaskModeSamplesTheStepBeyondAnInexactBoundary) {
+  Detection lower, upper;
+  lower.id = 4;
+  upper.id = 9;
+  Fill(lower.mask, 10, 10, 40, 40);
+  Fill(lower.mask, 21, 21, 29, 29, 0);  // the true hole is [20, 30)^2: 1 px of bleed
+  Fill(upper.mask, 21, 21, 29, 29);
+  lower.bbox = BoxOf(lower.mask);
+  upper.bbox = BoxOf(upper.mask);
+  lower.visible_fraction = 0.89;
+  DepthMap d = FlatDepth(1.0f);
+  Mask truth_upper;
+  Fill(truth_upper, 20, 20, 30, 30);
+  SetDepth(d, lower.mask, 0.95f);
+  SetDepth(d, truth_upper, 0.93f);  // the surfaces where they really are
+  RelationOptions o = MaskMode();
+  o.min_covered_px = 1;
+  const std::vector<Edge> stacked = {{4, 9, Relation::kBelow, 4, EdgeSource::kObservedNow},
+                                     {9, 4, Relation::kAbove, 4, EdgeSource::kObservedNow}};
+  EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d, o), stacked);
+  o.step_radius_px = o.touch_radius_px;  // the touching pairs alone: no step, nearby
+  EXPECT_EQ(CalcFrameRelations(Frame({lower, upper}), d, o),
+            (std::vector<Edge>{{4, 9, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
+}
+
 TEST(RelationsTest, MaskModeGapsWithinTheRadiusTouch) {
   Detection a, b;
   a.id = 1;
