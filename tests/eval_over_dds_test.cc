@@ -12,10 +12,8 @@
 #include <string>
 
 #include "components/cli/qa_eval_over_dds.h"
-#include "components/common/config/deploy_path.h"
 #include "components/eval/qa_eval.h"
-#include "simulation/dataset/dataset_generator.h"
-#include "simulation/questions/question_templates.h"
+#include "simulation/dataset/test/write_split.h"
 #include "tests/system_test_helpers.h"
 
 namespace mqa {
@@ -29,19 +27,10 @@ std::string Source(const std::string& relative) {
 
 // A small easy test split of the real simulator (the live sim must rebuild its scenes).
 std::string SimSplit(const std::filesystem::path& dir) {
-  const auto templates = questions::QuestionTemplates::Load(DeployPath("question_templates.yaml"));
-  dataset::GenerateOptions o;
-  o.config.split = dataset::Split::kTest;
-  o.config.difficulty = dataset::Difficulty::kEasy;
-  o.config.scenes = 3;
-  o.config.questions_per_scene = 2;
-  o.config.seed = 11;
-  o.config.oracle_trials = 0;
-  o.config.templates_fingerprint = templates.Fingerprint();
-  o.out_dir = (dir / "easy").string();
-  o.progress = false;
-  dataset::Generate(o, templates);
-  return o.out_dir;
+  const std::string out = (dir / "easy").string();
+  dataset::testing::WriteSplit(out, dataset::Split::kTest, dataset::Difficulty::kEasy, 3, 2, 11,
+                               "sim", /*oracle_trials=*/0);
+  return out;
 }
 
 TEST(EvalOverDdsTest, TheComponentsGiveTheInProcessAnswers) {

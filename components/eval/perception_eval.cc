@@ -167,6 +167,21 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
   return r;
 }
 
+namespace {
+
+// The grouped instances of a frame matched to its truth (mask IoU >= 0.5, one-to-one).
+perception::InstanceMatch MatchToTruth(const std::vector<perception::GroupedInstance>& inst,
+                                       const perception::LabelledFrame& f) {
+  std::vector<const graph::Mask*> masks;
+  for (const auto& i : inst) masks.push_back(&i.mask);
+  std::vector<int> truth_ids;
+  for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
+  return perception::MatchInstances(masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows,
+                                    truth_ids);
+}
+
+}  // namespace
+
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
                                         const std::string& model, int threads, int limit) {
   perception::SetModelThreads(threads);
@@ -195,18 +210,13 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
           const perception::LabelledFrame& f = frames[k];
           const std::vector<perception::GroupedInstance> inst =
               perception::GroupInstances(maps[k], g.grouping);
-          std::vector<const graph::Mask*> masks;
-          for (const auto& i : inst) masks.push_back(&i.mask);
-          std::vector<int> truth_ids;
-          for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
-          const perception::InstanceMatch m = perception::MatchInstances(
-              masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
-          for (size_t t = 0; t < truth_ids.size(); ++t) {
+          const perception::InstanceMatch m = MatchToTruth(inst, f);
+          for (size_t t = 0; t < f.objects.size(); ++t) {
             if (m.truth_area[t] == 0 || f.objects[t].visible_fraction < kSeen) continue;
             ++seen;
             seen_matched += m.detection_of_truth[t] >= 0;
           }
-          detections += static_cast<int>(masks.size());
+          detections += static_cast<int>(inst.size());
           for (int t : m.truth_of_detection) {
             low_vis += t >= 0 && f.objects[t].visible_fraction < kSeen;
           }
@@ -240,14 +250,9 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
     for (size_t k = 0; k < frames.size(); ++k) {
       const perception::LabelledFrame& f = frames[k];
       const std::vector<perception::GroupedInstance> inst = perception::GroupInstances(maps[k], g);
-      std::vector<const graph::Mask*> masks;
-      for (const auto& i : inst) masks.push_back(&i.mask);
-      std::vector<int> truth_ids;
-      for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
-      const perception::InstanceMatch m = perception::MatchInstances(
-          masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
+      const perception::InstanceMatch m = MatchToTruth(inst, f);
       if (a == 0) {
-        for (size_t t = 0; t < truth_ids.size(); ++t)
+        for (size_t t = 0; t < f.objects.size(); ++t)
           seen += m.truth_area[t] > 0 && f.objects[t].visible_fraction >= kSeen;
       }
       for (size_t d = 0; d < inst.size(); ++d) {

@@ -6,9 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "components/common/config/deploy_path.h"
-#include "simulation/dataset/dataset_generator.h"
-#include "simulation/questions/question_templates.h"
+#include "simulation/dataset/test/write_split.h"
 
 namespace mqa::eval {
 namespace {
@@ -184,18 +182,9 @@ TEST(RunGraphEval, RejectsUnknownBackendMissingModelAndMissingData) {
 TEST(RunGraphEval, TheLearnedDetectorOnRecordedFrames) {
   const std::string dir = ::testing::TempDir() + "/graph_eval_learned";
   std::filesystem::remove_all(dir);
-  const auto templates = questions::QuestionTemplates::Load(DeployPath("question_templates.yaml"));
-  dataset::GenerateOptions g;
-  g.config.split = dataset::Split::kTest;
-  g.config.difficulty = dataset::Difficulty::kEasy;
-  g.config.scenes = 2;
-  g.config.questions_per_scene = 1;
-  g.config.seed = 5;
-  g.config.backend = "toy-test";
-  g.config.templates_fingerprint = templates.Fingerprint();
-  g.out_dir = dir;
-  g.progress = false;
-  ASSERT_EQ(dataset::Generate(g, templates).episodes_total, 2);
+  ASSERT_EQ(
+      dataset::testing::WriteSplit(dir, dataset::Split::kTest, dataset::Difficulty::kEasy, 2, 1, 5),
+      2);
   GraphEvalOptions o;
   const GraphEvalReport truth = RunGraphEval(dir, o);
   o.perception = "learned";  // the shipped weights

@@ -9,10 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "components/common/config/deploy_path.h"
 #include "components/planner/learned/planner_trainer.h"
-#include "simulation/dataset/dataset_generator.h"
-#include "simulation/questions/question_templates.h"
+#include "simulation/dataset/test/write_split.h"
 
 namespace mqa::eval {
 namespace {
@@ -23,19 +21,7 @@ const std::string& ToySplit() {
   static const std::string dir = [] {
     const std::string d = ::testing::TempDir() + "/qa_eval_test/toy";
     std::filesystem::remove_all(d);
-    const auto templates =
-        questions::QuestionTemplates::Load(DeployPath("question_templates.yaml"));
-    dataset::GenerateOptions o;
-    o.config.split = dataset::Split::kTest;
-    o.config.difficulty = dataset::Difficulty::kEasy;
-    o.config.scenes = 4;
-    o.config.questions_per_scene = 2;
-    o.config.seed = 5;
-    o.config.backend = "toy-test";
-    o.config.templates_fingerprint = templates.Fingerprint();
-    o.out_dir = d;
-    o.progress = false;
-    dataset::Generate(o, templates);
+    dataset::testing::WriteSplit(d, dataset::Split::kTest, dataset::Difficulty::kEasy, 4, 2, 5);
     return d;
   }();
   return dir;

@@ -7,11 +7,10 @@
 #include <fstream>
 #include <set>
 
-#include "components/common/config/deploy_path.h"
 #include "components/planner/learned/imitation_metrics.h"
 #include "components/planner/learned/test/synthetic_episodes.h"
 #include "components/planner/learned/vocabulary.h"
-#include "simulation/dataset/dataset_generator.h"
+#include "simulation/dataset/test/write_split.h"
 
 namespace mqa::planner::learned {
 namespace {
@@ -27,18 +26,9 @@ TEST(EpisodeReaderTest, ReadsTheToyTestDatasetOfTheGenerator) {
   const std::string dir = Tmp("toy") + "/data";
   // What `mqa dataset generate --split train --difficulty easy --scenes 4
   // --questions-per-scene 2 --seed 3 --backend toy-test` writes.
-  const auto templates = questions::QuestionTemplates::Load(DeployPath("question_templates.yaml"));
-  dataset::GenerateOptions o;
-  o.config.split = dataset::Split::kTrain;
-  o.config.difficulty = dataset::Difficulty::kEasy;
-  o.config.scenes = 4;
-  o.config.questions_per_scene = 2;
-  o.config.seed = 3;
-  o.config.backend = "toy-test";
-  o.config.templates_fingerprint = templates.Fingerprint();
-  o.out_dir = dir;
-  o.progress = false;
-  ASSERT_EQ(dataset::Generate(o, templates).episodes_total, 8);
+  ASSERT_EQ(dataset::testing::WriteSplit(dir, dataset::Split::kTrain, dataset::Difficulty::kEasy, 4,
+                                         2, 3),
+            8);
   const auto eps = ReadPlannerEpisodes(dir);
   ASSERT_EQ(eps.size(), 8u);
   std::set<std::string> scenes;
