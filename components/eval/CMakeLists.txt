@@ -11,7 +11,7 @@ mqa_cc_test(NAME qa_eval_test SRCS test/qa_eval_test.cc
 # scored against the frames' truth (relations, alignment).
 mqa_cc_library(NAME mqa_graph_eval SRCS graph_eval.cc HDRS graph_eval.h
   DEPS mqa_dynamic_graph mqa_scene_graph
-  PRIVATE_DEPS mqa_ground_truth_detector mqa_detector_backends mqa_instance_matching
+  PRIVATE_DEPS mqa_detector_backends mqa_instance_matching
   mqa_deploy_path mqa_dataset_format mqa_graph_db mqa::opencv nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME graph_eval_test SRCS test/graph_eval_test.cc
   DEPS mqa_graph_eval mqa_dataset_generator mqa_question_templates mqa_deploy_path)

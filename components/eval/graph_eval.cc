@@ -15,7 +15,6 @@
 #include "components/common/scene_graph/relations.h"
 #include "components/graph_store/core/graph_db.h"
 #include "components/perception/backends/backend_registry.h"
-#include "components/perception/core/ground_truth_detector.h"
 #include "components/perception/core/instance_matching.h"
 #include "simulation/dataset/dataset_format.h"
 
@@ -467,23 +466,22 @@ AlignmentCounts ScoreAlignment(const std::vector<std::map<int, int>>& steps) {
 // matches (IoU >= 0.5, one-to-one), an unmatched one an id above every truth id, so that the
 // scores below compare node and truth ids as they do for the ground-truth backend. The graph
 // never sees the truth: detection ids are only per-frame keys to it.
+// (Truth ids are uint16 instance ids: 1 << 16 is above every one.)
+namespace {
 void RelabelByTruth(const perception::SimTruth& truth, graph::FrameDetections* d) {
   std::vector<const graph::Mask*> masks;
   for (const auto& det : d->detections) masks.push_back(&det.mask);
   std::vector<int> truth_ids;
-  int unmatched = 1;
-  for (const auto& o : truth.objects) {
-    truth_ids.push_back(o.id);
-    unmatched = std::max(unmatched, o.id + 1);
-  }
+  for (const auto& o : truth.objects) truth_ids.push_back(o.id);
   const perception::InstanceMatch m =
       perception::MatchInstances(masks, truth.ids.data(), truth.width, truth.height, truth_ids);
-  unmatched = std::max(unmatched, 1 << 16);
+  int unmatched = 1 << 16;
   for (size_t k = 0; k < d->detections.size(); ++k) {
     const int t = m.truth_of_detection[k];
     d->detections[k].id = t >= 0 ? truth_ids[t] : unmatched++;
   }
 }
+}  // namespace
 
 GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions& options,
                              const GraphProgress& progress) {
