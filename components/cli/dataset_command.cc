@@ -106,6 +106,10 @@ int RunDatasetCommand(const std::vector<std::string>& args) {
                   "pushes the oracle tries in the simulator per step (0: geometric plan only, "
                   "~8x faster, for perception frames)")
       ->check(CLI::Range(0, 64));
+  gen->add_option("--max-layers-above", g.config.max_layers_above,
+                  "ask only about evidence under at most this many layers at frame 0 (-1: no "
+                  "bound)")
+      ->check(CLI::Range(-1, 64));
   gen->add_option("--max-steps", g.config.max_steps, "push budget per episode")
       ->check(CLI::NonNegativeNumber);
   gen->add_option("--backend", g.config.backend, kBackendHelp);

@@ -61,6 +61,7 @@ json ToJson(const Manifest& m) {
               {"max_steps", c.max_steps},
               {"oracle_trials", c.oracle_trials},
               {"seen_threshold", c.seen_threshold},
+              {"max_layers_above", c.max_layers_above},
               {"backend", c.backend},
               {"templates_fingerprint", c.templates_fingerprint},
               {"catalogue_fingerprint", c.catalogue_fingerprint},
@@ -108,6 +109,7 @@ Manifest ManifestFromJson(const json& j) {
   c.max_steps = Field<int>(j, "max_steps");
   if (version >= 4) c.oracle_trials = Field<int>(j, "oracle_trials");
   c.seen_threshold = Field<double>(j, "seen_threshold");
+  c.max_layers_above = version >= 5 ? Field<int>(j, "max_layers_above") : -1;
   c.backend = Field<std::string>(j, "backend");
   c.templates_fingerprint = Field<std::string>(j, "templates_fingerprint");
   if (version >= 4) c.catalogue_fingerprint = Field<std::string>(j, "catalogue_fingerprint");
@@ -149,6 +151,7 @@ std::string ConfigDifference(const GenerateConfig& a, const GenerateConfig& b) {
   if (a.max_steps != b.max_steps) return "max_steps";
   if (a.oracle_trials != b.oracle_trials) return "oracle_trials";
   if (a.seen_threshold != b.seen_threshold) return "seen_threshold";
+  if (a.max_layers_above != b.max_layers_above) return "max_layers_above";
   if (a.backend != b.backend) return "backend";
   if (a.templates_fingerprint != b.templates_fingerprint) return "templates_fingerprint";
   if (a.catalogue_fingerprint != b.catalogue_fingerprint) return "catalogue_fingerprint";
@@ -168,7 +171,8 @@ json ToJson(const questions::Question& q) {
             {"phrasing", q.phrasing},
             {"text", q.text},
             {"answer", q.answer}};
-  if (!q.reference_at_frame0.empty()) j["reference_at_frame0"] = q.reference_at_frame0;  // v2
+  if (!q.reference_at_frame0.empty()) j["reference_at_frame0"] = q.reference_at_frame0;    // v2
+  if (q.evidence_layers_above >= 0) j["evidence_layers_above"] = q.evidence_layers_above;  // v5
   return j;
 }
 
@@ -196,6 +200,7 @@ questions::Question QuestionFromJson(const json& j) {
   q.text = j.at("text").get<std::string>();
   q.answer = j.at("answer").get<std::string>();
   q.reference_at_frame0 = j.value("reference_at_frame0", std::string());
+  q.evidence_layers_above = j.value("evidence_layers_above", -1);
   return q;
 }
 

@@ -14,14 +14,16 @@
 #include "simulation/oracle/oracle.h"
 #include "simulation/questions/answerability.h"
 #include "simulation/questions/question.h"
+#include "simulation/questions/question_generator.h"
 
 namespace mqa::dataset {
 
 // Version written; readers accept kOldestReadableVersion..kFormatVersion (FORMAT.md: version 2
 // only adds fields; version 3 writes a frame's object poses as "X_WO" {"p", "q_wxyz"}, the one
 // pose spelling, and adds "occluder_pixels"; version 4 renders the catalogue's undersides and
-// records "catalogue_fingerprint" in the manifest).
-inline constexpr int kFormatVersion = 4;
+// records "catalogue_fingerprint" in the manifest; version 5 asks only questions within reach,
+// "max_layers_above" in the manifest, "evidence_layers_above" per question).
+inline constexpr int kFormatVersion = 5;
 inline constexpr int kOldestReadableVersion = 1;
 
 enum class Split { kTrain = 0, kVal = 1, kTest = 2 };
@@ -50,6 +52,9 @@ struct GenerateConfig {
   // do not matter (perception training).
   int oracle_trials = 8;
   double seen_threshold = questions::kDefaultSeenThreshold;
+  // Questions only about evidence under at most this many layers at frame 0
+  // (questions::GeneratorOptions::max_layers_above; version 5; -1, no bound, before).
+  int max_layers_above = questions::GeneratorOptions{}.max_layers_above;
   std::string backend = "sim";  // make_episode_world.h
   std::string templates_fingerprint;
   // Of the catalogue the frames were rendered from (sim::Catalogue::Fingerprint; version 4; ""
@@ -63,7 +68,7 @@ struct GenerateConfig {
 
 // manifest.json
 struct Manifest {
-  int version = kFormatVersion;  // as read (1..4); written as kFormatVersion
+  int version = kFormatVersion;  // as read (1..5); written as kFormatVersion
   GenerateConfig config;
   bool complete = false;
   std::vector<std::string> episodes;  // sorted ids, when complete

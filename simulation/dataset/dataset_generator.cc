@@ -151,6 +151,7 @@ void PlanQuestions(const std::string& out_dir, const GenerateConfig& c,
       Rng rng = Rng(seed).Fork("questions");
       questions::GeneratorOptions go;
       go.seen_threshold = c.seen_threshold;
+      go.max_layers_above = c.max_layers_above;
       qs = questions::GenerateQuestions(first.truth, templates, done, c.questions_per_scene, rng,
                                         go);
       json qj = json::array();

@@ -129,6 +129,8 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
     };
     std::map<std::string, PerType> per;
     std::map<std::string, int> negative_kinds;  // SPATIAL_YESNO "no": absent, apart, ...
+    // Evidence depth at frame 0 (EvidenceLayersAbove, recomputed) -> (episodes, answerable).
+    std::map<int, std::pair<int, int>> by_layers;
     const double threshold = l.manifest.config.seen_threshold;
     for (const json& e : l.episodes) {
       const questions::Question q = QuestionFromJson(e.at("question"));
@@ -146,7 +148,11 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
       }
       ++pt.n;
       pt.at0 += at0;
-      pt.answerable += questions::IsAnswerable(q.program, t0, seen);
+      const bool answerable_end = questions::IsAnswerable(q.program, t0, seen);
+      pt.answerable += answerable_end;
+      auto& layer = by_layers[questions::EvidenceLayersAbove(q.program, t0, threshold)];
+      ++layer.first;
+      layer.second += answerable_end;
       pt.answerable_v1 += questions::IsAnswerableSeenOnly(q.program, t0, seen);
       ++pt.majority[type][q.answer];
       const std::string kind = questions::SpatialNegativeKind(q.program, t0);
@@ -194,6 +200,12 @@ json ComputeStats(const std::string& dir, const std::string& train_dir) {
     s["answerability"] = strict;
     s["blind_frame0"] = blind;
     s["spatial_yesno_negative_kinds"] = negative_kinds;
+    json layers = json::object();
+    for (const auto& [k, v] : by_layers) {
+      layers[std::to_string(k)] = {{"n", v.first},
+                                   {"answerable", static_cast<double>(v.second) / v.first}};
+    }
+    s["answerable_by_evidence_layers_above"] = layers;
   }
   s["question_types"] = types;
   s["answers"] = answers;
@@ -293,6 +305,13 @@ std::string FormatStats(const json& s) {
           << ", needs manipulation " << v["needs_manipulation"] << ", v1 rule "
           << v["answerable_v1_rule"] << " (n=" << v["n"] << ")\n";
     }
+  }
+  if (s.contains("answerable_by_evidence_layers_above")) {
+    out << "answerable at the end by evidence layers above at frame 0:";
+    for (const auto& [k, v] : s["answerable_by_evidence_layers_above"].items()) {
+      out << " " << k << ": " << v["answerable"] << " (n=" << v["n"] << ")";
+    }
+    out << "\n";
   }
   if (s.contains("blind_frame0")) {
     out << "blind baselines (in-sample majority answer):\n";

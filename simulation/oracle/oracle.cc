@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -162,19 +163,23 @@ std::optional<PlannedPush> PlanPush(const questions::Program& program,
 
 namespace {
 
-// Up to `limit` candidates the env does not predict to refuse, from a pool of geometric ones.
+// Up to `limit` candidates the env does not predict to refuse, in CandidatePushes order over
+// every missing object: when the first object's pushes are all refused (its occluder against the
+// wall), the next object's are asked, up to kMaxPredictions refusal checks per step.
 std::vector<PlannedPush> ReachableCandidates(const questions::Program& program,
                                              const sim::FrameTruth& initial,
                                              const questions::SeenHistory& seen,
                                              const Observation& now,
                                              const std::set<std::pair<int, int>>& failed, int limit,
                                              OracleEnv& env, int* unreachable) {
-  constexpr int kPoolFactor = 4;
+  constexpr int kMaxPredictions = 128;
   const std::vector<PlannedPush> pool =
-      CandidatePushes(program, initial, seen, now, failed, std::max(8, kPoolFactor * limit));
+      CandidatePushes(program, initial, seen, now, failed, std::numeric_limits<int>::max());
   std::vector<PlannedPush> out;
+  int predictions = 0;
   for (const PlannedPush& p : pool) {
-    if (static_cast<int>(out.size()) >= limit) break;
+    if (static_cast<int>(out.size()) >= limit || predictions >= kMaxPredictions) break;
+    ++predictions;
     if (!env.PredictRefusal(p.action).empty()) {
       ++*unreachable;
       continue;
@@ -259,6 +264,9 @@ OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
         for (const int id : missing) {
           value += std::max(0.0, VisibleFraction(o.truth, id) - VisibleFraction(before.truth, id));
           if (!std::binary_search(left.begin(), left.end(), id)) value += 2.0;
+          // Digging counts before anything shows: layers taken off (or piled on) a buried object.
+          value += options.layer_value *
+                   (questions::LayersAbove(before.truth, id) - questions::LayersAbove(o.truth, id));
         }
         if (best < 0 || value > best_value) {
           best = static_cast<int>(k);

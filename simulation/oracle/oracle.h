@@ -24,8 +24,10 @@
 //
 // Reachability: an env that can tell (OracleEnv::PredictRefusal: the same push planner, depth
 // and IK check the driver runs, without moving anything) drops the candidates it would refuse
-// before any is tried, so a refused push costs no step; a push refused anyway is marked failed
-// and the oracle re-plans without counting a step (at most max_refusals per episode).
+// before any is tried (past a missing object whose pushes are all refused, as when its occluder
+// lies against the wall, to the next object's; at most 128 checks a step), so a refused push
+// costs no step; a push refused anyway is marked failed and the oracle re-plans without counting
+// a step (at most max_refusals per episode).
 //
 // Lookahead (when the env can checkpoint, as the simulation can): the geometric score only
 // ranks candidates (CandidatePushes: up to trials_per_step = 8 distinct reachable starts beside
@@ -33,8 +35,9 @@
 // tried). Each is tried in the env from a checkpoint of the step's state and valued by the
 // evidence still missing under the answerability rule (questions/answerability.h): +10 when it
 // makes the question answerable, +2 for each object that leaves MissingEvidence, + the gain in
-// visible fraction of each missing object, + 0.1 if the occluder moved >= 4 px; refused trials
-// are discarded. The best (first among equals) is taken: at once when it makes the question
+// visible fraction of each missing object, + layer_value (0.3) for each layer of objects taken off
+// a missing object (minus as much for each piled on), + 0.1 if the occluder moved >= 4 px; refused
+// trials are discarded. The best (first among equals) is taken: at once when it makes the question
 // answerable (no further trials), else by rolling back and executing it for real. Same inputs,
 // same trials, same bytes (the env is deterministic).
 
@@ -96,6 +99,9 @@ struct OracleOptions {
   // Pushes tried in the simulator per step when the env can checkpoint (0: plan geometrically
   // only, as without a checkpoint).
   int trials_per_step = 8;
+  // Value of one layer taken off a missing object in a trial (questions::LayersAbove), so that
+  // digging into a pile counts before the object shows (a layer piled on costs the same).
+  double layer_value = 0.3;
   // Pushes refused by the env (not predicted) tolerated per episode before it stops.
   int max_refusals = 8;
 };

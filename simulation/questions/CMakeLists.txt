@@ -6,7 +6,7 @@ mqa_cc_library(NAME mqa_question_templates SRCS question_templates.cc HDRS quest
   DEPS mqa_question PRIVATE_DEPS yaml-cpp)
 mqa_cc_library(NAME mqa_answerability SRCS answerability.cc HDRS answerability.h DEPS mqa_question)
 mqa_cc_library(NAME mqa_question_generator SRCS question_generator.cc HDRS question_generator.h
-  DEPS mqa_question mqa_question_templates mqa_random)
+  DEPS mqa_question mqa_question_templates mqa_answerability mqa_random)
 
 mqa_cc_test(NAME question_test SRCS test/question_test.cc DEPS mqa_question)
 mqa_cc_test(NAME question_templates_test SRCS test/question_templates_test.cc

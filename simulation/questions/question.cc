@@ -1,6 +1,8 @@
 #include "simulation/questions/question.h"
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -34,6 +36,32 @@ std::vector<int> ObjectsUnder(const sim::FrameTruth& truth, int upper) {
     if (r.relation == sim::Relation::kAbove && r.src == upper) ids.insert(r.dst);
   }
   return {ids.begin(), ids.end()};
+}
+
+int LayersAbove(const sim::FrameTruth& truth, int id) {
+  // Objects over each object (src above dst, dst below src).
+  std::map<int, std::set<int>> over;
+  for (const sim::RelationTruth& r : truth.relations) {
+    if (r.relation == sim::Relation::kAbove) over[r.dst].insert(r.src);
+    if (r.relation == sim::Relation::kBelow) over[r.src].insert(r.dst);
+  }
+  // Depth-first longest path; `open` cuts cycles, `memo` keeps finished objects.
+  std::map<int, int> memo;
+  std::set<int> open;
+  std::function<int(int)> depth = [&](int x) -> int {
+    if (const auto it = memo.find(x); it != memo.end()) return it->second;
+    open.insert(x);
+    int best = 0;
+    if (const auto it = over.find(x); it != over.end()) {
+      for (const int y : it->second) {
+        if (open.count(y) == 0) best = std::max(best, 1 + depth(y));
+      }
+    }
+    open.erase(x);
+    memo[x] = best;
+    return best;
+  };
+  return depth(id);
 }
 
 namespace {

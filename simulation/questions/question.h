@@ -28,6 +28,9 @@ struct Question {
   // seen in frame 0 ("seen" / "hidden", questions::kDefaultSeenThreshold); "" otherwise. The
   // balancer balances the answer given it, so frame-0 visibility does not give the answer away.
   std::string reference_at_frame0;
+  // How deep the evidence is buried at frame 0 (questions::EvidenceLayersAbove, set by the
+  // generator; -1 when unknown: datasets before version 5).
+  int evidence_layers_above = -1;
   bool operator==(const Question&) const = default;
 };
 
@@ -39,6 +42,10 @@ bool IsUnder(const sim::FrameTruth& truth, int lower, int upper);
 bool AreStacked(const sim::FrameTruth& truth, int x, int y);
 // Ids directly under `upper`, sorted.
 std::vector<int> ObjectsUnder(const sim::FrameTruth& truth, int upper);
+// The longest chain of objects stacked over `id` in `truth` (x1 above x2 above ... above id, by
+// the truth's above/below relations; 0 when nothing lies over it). A cycle (two objects each
+// partly over the other) is cut where it closes.
+int LayersAbove(const sim::FrameTruth& truth, int id);
 
 // The ground-truth answer of `program` on `truth` (all objects, hidden or not).
 // SPATIAL_WHAT with objects of several categories under A answers with the

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <set>
+
+#include "simulation/questions/answerability.h"
 
 namespace mqa::questions {
 
@@ -85,6 +89,21 @@ bool AllInstancesHidden(const sim::FrameTruth& truth, const std::string& a, doub
   return true;
 }
 
+int EvidenceLayersAbove(const Program& program, const sim::FrameTruth& truth,
+                        double seen_threshold) {
+  SeenHistory seen(seen_threshold);
+  seen.Add(truth);
+  const std::vector<int> missing = MissingEvidence(program, truth, seen);
+  if (missing.empty()) return 0;
+  const bool any_of = RequiredEvidence(program, truth).any_of;
+  int out = any_of ? std::numeric_limits<int>::max() : 0;
+  for (const int id : missing) {
+    const int layers = LayersAbove(truth, id);
+    out = any_of ? std::min(out, layers) : std::max(out, layers);
+  }
+  return out;
+}
+
 std::vector<Question> CandidateQuestions(const sim::FrameTruth& truth,
                                          const QuestionTemplates& templates,
                                          double seen_threshold) {
@@ -105,6 +124,7 @@ std::vector<Question> CandidateQuestions(const sim::FrameTruth& truth,
     q.phrasing = 0;
     q.text = templates.Render(p, 0);
     q.answer = ComputeAnswer(p, truth);
+    q.evidence_layers_above = EvidenceLayersAbove(p, truth, seen_threshold);
     if (p.type == QuestionType::kSpatialYesNo || p.type == QuestionType::kSpatialWhat) {
       const std::string& ref = p.type == QuestionType::kSpatialYesNo ? p.b : p.a;
       q.reference_at_frame0 =
@@ -124,10 +144,15 @@ bool Rejected(const Question& q, const BalanceState& b, const GeneratorOptions& 
   for (const auto& [f, answer] : BalanceState::Keys(q)) {
     const int total = b.Total(f);
     if (total < o.min_family_count) continue;
-    // COUNT:<A> is tracked but not capped: a category's count is what it is. The |ref families
-    // act through the weights only: capped, they starved the spatial types on real scenes
-    // (one "something" under a unique reference is rare: 10 SPATIAL_WHAT of 200 easy).
-    if (f.rfind("COUNT:", 0) == 0 || f.find("|ref:") != std::string::npos) continue;
+    // COUNT:<A> is tracked but not capped: a category's count is what it is. The |ref:seen
+    // families act through the weights only: capped, they starved the spatial types on real
+    // scenes (one "something" under a unique reference is rare: 10 SPATIAL_WHAT of 200 easy).
+    // |ref:hidden is capped (cap_hidden_reference): the reach bound leaves few buried "yes".
+    if (f.rfind("COUNT:", 0) == 0) continue;
+    if (f.find("|ref:") != std::string::npos &&
+        !(o.cap_hidden_reference && f.find("|ref:hidden") != std::string::npos)) {
+      continue;
+    }
     const double cap = BalanceState::IsBinaryFamily(f) ? o.max_share_yesno : o.max_share_open;
     const double share = (b.Count(f, answer) + 1.0) / (total + 1.0);
     if (share <= cap) continue;
@@ -177,8 +202,13 @@ std::vector<Question> GenerateQuestions(const sim::FrameTruth& truth,
                                         const QuestionTemplates& templates,
                                         const BalanceState& balance, int count, Rng& rng,
                                         const GeneratorOptions& options) {
-  const std::vector<Question> candidates =
-      CandidateQuestions(truth, templates, options.seen_threshold);
+  // The candidates within reach (max_layers_above).
+  std::vector<Question> candidates;
+  for (Question& q : CandidateQuestions(truth, templates, options.seen_threshold)) {
+    if (options.max_layers_above < 0 || q.evidence_layers_above <= options.max_layers_above) {
+      candidates.push_back(std::move(q));
+    }
+  }
   BalanceState state = balance;
   std::set<std::string> asked;
   std::vector<Question> out;

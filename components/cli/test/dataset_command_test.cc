@@ -124,6 +124,13 @@ TEST(DatasetCommandTest, StatsShowAndBlindBaseline) {
   EXPECT_TRUE(s.at("answerability").contains("all"));
   EXPECT_TRUE(s.at("blind_frame0").contains("all"));
   EXPECT_TRUE(s.contains("spatial_yesno_negative_kinds"));
+  // Version 5: every episode in one evidence-depth bin, none deeper than the manifest's bound.
+  int binned = 0;
+  for (const auto& [layers, v] : s.at("answerable_by_evidence_layers_above").items()) {
+    EXPECT_LE(std::stoi(layers), ReadManifest(test).config.max_layers_above);
+    binned += v.at("n").get<int>();
+  }
+  EXPECT_EQ(binned, 12);
   // Train and test scenes never share a seed.
   const auto s0 = ReadJsonFile(train + "/scenes/s000000.json"),
              t0 = ReadJsonFile(test + "/scenes/s000000.json");
@@ -144,6 +151,8 @@ TEST(DatasetCommandTest, EpisodesRecordVersionTwoFields) {
     EXPECT_EQ(e.at("needs_manipulation").get<bool>(), !frames[0].at("answerable").get<bool>());
     EXPECT_EQ(e.at("oracle").at("answerable"), frames.back().at("answerable"));
     EXPECT_TRUE(e.at("oracle").contains("refused"));
+    EXPECT_LE(e.at("question").at("evidence_layers_above").get<int>(),
+              ReadManifest(out).config.max_layers_above);  // v5
     for (const auto& f : frames) {
       ASSERT_TRUE(f.contains("observed")) << id;
       EXPECT_TRUE(f.at("observed").contains("relations"));

@@ -59,10 +59,14 @@ TEST(DatasetFormatTest, TruthAndQuestionRoundTrip) {
                         1,
                         "Is there a pen below the book?",
                         "yes",
-                        "hidden"};
+                        "hidden",
+                        2};
   EXPECT_EQ(QuestionFromJson(ToJson(q)), q);
+  EXPECT_EQ(ToJson(q).at("evidence_layers_above"), 2);
   q.reference_at_frame0.clear();  // version 1: no field, read as ""
+  q.evidence_layers_above = -1;   // before version 5: no field, read as -1
   EXPECT_FALSE(ToJson(q).contains("reference_at_frame0"));
+  EXPECT_FALSE(ToJson(q).contains("evidence_layers_above"));
   EXPECT_EQ(QuestionFromJson(ToJson(q)), q);
 }
 
@@ -89,10 +93,10 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
         return std::string();
       }(),
       HasSubstr("'scenes'"));
-  EXPECT_EQ(back.version, 4);
+  EXPECT_EQ(back.version, 5);
   EXPECT_EQ(back.config.catalogue_fingerprint, "0123456789abcdef");
   j = ToJson(m);
-  EXPECT_EQ(j.at("version"), 4);
+  EXPECT_EQ(j.at("version"), 5);
   // Another catalogue is another dataset: a rerun into the directory is refused on this field.
   Manifest other = m;
   other.config.catalogue_fingerprint = "fedcba9876543210";
@@ -101,6 +105,19 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
   other.config.oracle_trials = 0;
   EXPECT_EQ(ConfigDifference(other.config, m.config), "oracle_trials");
   EXPECT_EQ(ManifestFromJson(ToJson(other)).config.oracle_trials, 0);
+  // Version 5: the reach bound of the questions is part of the dataset; older ones had none.
+  other = m;
+  other.config.max_layers_above = 1;
+  EXPECT_EQ(ConfigDifference(other.config, m.config), "max_layers_above");
+  EXPECT_EQ(ManifestFromJson(ToJson(other)).config.max_layers_above, 1);
+  {
+    nlohmann::json v4 = ToJson(m);
+    v4["version"] = 4;
+    v4.erase("max_layers_above");
+    EXPECT_EQ(ManifestFromJson(v4).config.max_layers_above, -1);
+    v4["version"] = 5;
+    EXPECT_THROW(ManifestFromJson(v4), std::runtime_error);
+  }
   // Version 4 requires the field; versions 1 to 3 had none and stay readable.
   j.erase("catalogue_fingerprint");
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
@@ -111,7 +128,7 @@ TEST(DatasetFormatTest, ManifestRoundTripAndCorruption) {
   j["version"] = 3;
   EXPECT_EQ(ManifestFromJson(j).version, 3);
   EXPECT_EQ(ManifestFromJson(j).config.catalogue_fingerprint, "");
-  j["version"] = 5;
+  j["version"] = 6;
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);
   j["version"] = 0;
   EXPECT_THROW(ManifestFromJson(j), std::runtime_error);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "simulation/dataset/toy_world.h"
 
 namespace mqa::oracle {
@@ -129,6 +131,35 @@ TEST(OracleTest, PredictedRefusalsAreNeverTried) {
     EXPECT_EQ(ep.refused, 0) << trials;
     ASSERT_GE(ep.steps.size(), 1u);
     EXPECT_GE(ep.steps[0].unreachable, 1) << trials;
+  }
+}
+
+TEST(OracleTest, LooksPastAnObjectWhosePushesAreAllRefused) {
+  // Two hidden keys: the one under the notebook alone comes first (fewest occluders), but every
+  // start around it is out of reach; the one under the clock and the cup can be reached.
+  ToyWorld w({"key", "notebook", "clock", "cup"});
+  w.SetObjects({Obj(1, "key", 70, 70, 8, 4, 0), Obj(2, "notebook", 72, 72, 22, 16, 1),
+                Obj(3, "key", 150, 150, 8, 4, 0), Obj(4, "clock", 146, 150, 10, 10, 1),
+                Obj(5, "cup", 156, 150, 10, 10, 1)});
+  std::set<std::pair<int, int>> blocked;  // +-7 cells (56 px) around the first key
+  for (int gx = 0; gx < kGridCells; ++gx) {
+    for (int gy = 0; gy < kGridCells; ++gy) {
+      if (std::abs(gx * kCellPx + 4 - 70) <= 56 && std::abs(gy * kCellPx + 4 - 70) <= 56) {
+        blocked.insert({gx, gy});
+      }
+    }
+  }
+  w.SetUnreachable(blocked, /*predict=*/true);
+  for (const int trials : {0, 8}) {
+    ToyWorld world = w;
+    OracleOptions o;
+    o.trials_per_step = trials;
+    const OracleEpisode ep = RunOracle({QuestionType::kExist, "key", ""}, world, o);
+    EXPECT_TRUE(ep.answerable) << trials;
+    EXPECT_EQ(ep.refused, 0) << trials;
+    ASSERT_GE(ep.steps.size(), 1u) << trials;
+    EXPECT_EQ(ep.steps[0].plan.target, 3) << trials;
+    EXPECT_GT(ep.steps[0].unreachable, 32) << trials;  // past the first key's whole pool
   }
 }
 

@@ -193,9 +193,98 @@ TEST(QuestionGeneratorTest, HardNegativesAndVisibilityBalance) {
       int n = 0, top = 0;
       for (const auto& [a, c] : answers) n += c, top = std::max(top, c);
       if (n < 30) continue;
-      EXPECT_LE(static_cast<double>(top) / n, 0.7) << vis;  // weights only, no cap
+      // Seen references act through the weights only; hidden ones are capped like the types
+      // (0.55 once the family holds min_family_count, plus the one that reaches the cap).
+      EXPECT_LE(static_cast<double>(top) / n, vis == "hidden" ? 0.6 : 0.7) << vis;
     }
   }
+}
+
+// x lies over y (both relation directions, as the truth lists them).
+void Stack(sim::FrameTruth* t, int x, int y) {
+  t->relations.push_back({x, y, sim::Relation::kAbove});
+  t->relations.push_back({y, x, sim::Relation::kBelow});
+}
+
+sim::ObjectTruth Object(int id, const std::string& category, double visible) {
+  sim::ObjectTruth o;
+  o.id = id;
+  o.category = category;
+  o.alone_pixels = 100;
+  o.visible_pixels = static_cast<int>(100 * visible);
+  o.visible_fraction = visible;
+  return o;
+}
+
+// A tower: pen 1 under can 2 under book 3 under mouse 4 (and the mouse also partly over the can);
+// pen 5 under the wallet 6; a clock 7 lying over the bottle 8 and the bottle partly over the
+// clock (a cycle).
+sim::FrameTruth Tower() {
+  sim::FrameTruth t;
+  t.objects = {Object(1, "pen", 0.0),   Object(2, "can", 0.2),   Object(3, "book", 0.3),
+               Object(4, "mouse", 1.0), Object(5, "pen", 0.1),   Object(6, "wallet", 1.0),
+               Object(7, "clock", 0.9), Object(8, "bottle", 0.6)};
+  Stack(&t, 2, 1);
+  Stack(&t, 3, 2);
+  Stack(&t, 4, 3);
+  Stack(&t, 4, 2);
+  Stack(&t, 6, 5);
+  Stack(&t, 7, 8);
+  Stack(&t, 8, 7);
+  return t;
+}
+
+TEST(QuestionGeneratorTest, LayersAboveIsTheLongestChainOver) {
+  const sim::FrameTruth t = Tower();
+  EXPECT_EQ(LayersAbove(t, 1), 3);  // can, book, mouse
+  EXPECT_EQ(LayersAbove(t, 2), 2);  // book, mouse (the mouse's direct contact adds no layer)
+  EXPECT_EQ(LayersAbove(t, 4), 0);
+  EXPECT_EQ(LayersAbove(t, 5), 1);
+  // The cycle is cut: finite, and each counts the other once.
+  EXPECT_EQ(LayersAbove(t, 7), 1);
+  EXPECT_EQ(LayersAbove(t, 8), 1);
+  EXPECT_EQ(LayersAbove(t, 99), 0);  // not in the scene
+}
+
+TEST(QuestionGeneratorTest, EvidenceLayersAboveOverWhatIsStillMissing) {
+  const sim::FrameTruth t = Tower();
+  // One pen suffices for "yes": the shallower one (under the wallet alone).
+  EXPECT_EQ(EvidenceLayersAbove({QuestionType::kExist, "pen", ""}, t, 0.5), 1);
+  // A count needs both: the deeper one.
+  EXPECT_EQ(EvidenceLayersAbove({QuestionType::kCount, "pen", ""}, t, 0.5), 3);
+  // Answerable at frame 0: nothing is buried that the answer needs.
+  EXPECT_EQ(EvidenceLayersAbove({QuestionType::kExist, "mouse", ""}, t, 0.5), 0);
+  EXPECT_EQ(EvidenceLayersAbove({QuestionType::kExist, "key", ""}, t, 0.5), 0);
+  EXPECT_EQ(EvidenceLayersAbove({QuestionType::kCount, "key", ""}, t, 0.5), 0);
+  // What is under the wallet: the pen under it, one layer down.
+  EXPECT_EQ(EvidenceLayersAbove({QuestionType::kSpatialWhat, "wallet", ""}, t, 0.5), 1);
+}
+
+TEST(QuestionGeneratorTest, AsksOnlyWithinReach) {
+  const QuestionTemplates templates = LoadDeployed();
+  const sim::FrameTruth t = Tower();
+  // Every candidate carries its depth; the tower's pen count is 3 layers down.
+  bool deep_count = false;
+  for (const Question& q : CandidateQuestions(t, templates)) {
+    EXPECT_EQ(q.evidence_layers_above, EvidenceLayersAbove(q.program, t, 0.5)) << q.text;
+    deep_count |= q.program == Program{QuestionType::kCount, "pen", ""};
+  }
+  EXPECT_TRUE(deep_count);
+  auto max_depth = [&](int bound) {
+    GeneratorOptions o;
+    o.max_layers_above = bound;
+    int deepest = 0;
+    for (uint64_t seed = 0; seed < 40; ++seed) {
+      Rng rng(seed);
+      for (const Question& q : GenerateQuestions(t, templates, {}, 30, rng, o)) {
+        deepest = std::max(deepest, q.evidence_layers_above);
+      }
+    }
+    return deepest;
+  };
+  EXPECT_EQ(max_depth(-1), 3);  // unbounded: the deep pen count is asked
+  EXPECT_EQ(max_depth(1), 1);   // bounded: never beyond the bound, and the bound is reached
+  EXPECT_EQ(max_depth(0), 0);
 }
 
 TEST(QuestionGeneratorTest, Deterministic) {
