@@ -235,6 +235,10 @@ OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
     } else {
       // Try each candidate from the same state; score by the evidence it leaves missing.
       const std::vector<int> missing = questions::MissingEvidence(program, initial, seen);
+      std::vector<int> layers_before;  // per missing object, once for every trial
+      for (const int id : missing) {
+        layers_before.push_back(questions::LayersAbove(before.truth, id));
+      }
       env.Checkpoint();
       int best = -1;
       double best_value = 0.0;
@@ -261,12 +265,12 @@ OracleEpisode RunOracle(const questions::Program& program, OracleEnv& env,
         const bool answerable = left.empty();
         double value = moved ? 0.1 : 0.0;
         if (answerable) value += 10.0;
-        for (const int id : missing) {
+        for (size_t m = 0; m < missing.size(); ++m) {
+          const int id = missing[m];
           value += std::max(0.0, VisibleFraction(o.truth, id) - VisibleFraction(before.truth, id));
           if (!std::binary_search(left.begin(), left.end(), id)) value += 2.0;
           // Digging counts before anything shows: layers taken off (or piled on) a buried object.
-          value += options.layer_value *
-                   (questions::LayersAbove(before.truth, id) - questions::LayersAbove(o.truth, id));
+          value += options.layer_value * (layers_before[m] - questions::LayersAbove(o.truth, id));
         }
         if (best < 0 || value > best_value) {
           best = static_cast<int>(k);
