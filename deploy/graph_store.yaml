@@ -17,5 +17,6 @@ graph_store:
   max_match_distance_px: 48
   unassigned_cost: 2.0
   mask_touch_radius_px: 2
-  mask_depth_step_m: 0.005
+  mask_depth_step_m: 0.003     # depth step across the contact that means stacked (the evaluations' value)
   mask_step_radius_px: 5      # pixel pairs this far apart sample the depth step (>= touch radius)
+  mask_through_stack_overlap_px: 0  # > 0: A on C on B is A over B when their boxes overlap by this (px)

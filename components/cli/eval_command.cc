@@ -79,6 +79,10 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::IsMember({"paper", "tracked"}));
   gr->add_option("--relations", graph_relations, "relation rule of one frame")
       ->check(CLI::IsMember({"paper", "mask"}));
+  gr->add_option("--mask-through-stack-px", go.graph.relations.through_stack_overlap_px,
+                 "mask: box overlap (px) that relates A on C on B as A over B (0: off)")
+      ->check(CLI::Range(0.0, 224.0 * 224.0))
+      ->capture_default_str();
   gr->add_option("--limit", go.limit, "at most this many episodes per directory (0: all)")
       ->check(CLI::Range(0, 1000000));
   gr->add_option("--json", graph_json, "write every figure as JSON to this file");

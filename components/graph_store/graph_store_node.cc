@@ -54,6 +54,8 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
   g.relations.depth_step_m = s.GetDouble("mask_depth_step_m", g.relations.depth_step_m, 0.0, 1.0);
   g.relations.step_radius_px =
       static_cast<int>(s.GetInt("mask_step_radius_px", g.relations.step_radius_px, 1, 16));
+  g.relations.through_stack_overlap_px = s.GetDouble(
+      "mask_through_stack_overlap_px", g.relations.through_stack_overlap_px, 0.0, 224.0 * 224.0);
   s.Finish();
   return o;
 }

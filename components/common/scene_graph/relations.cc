@@ -22,10 +22,14 @@ RelationMode ParseRelationMode(std::string_view name) {
 
 // ---- box metrics -----------------------------------------------------------------
 
-double BoxIou(const BoxPx& a, const BoxPx& b) {
+double BoxIntersectionArea(const BoxPx& a, const BoxPx& b) {
   const double iw = std::min(a.x + a.w, b.x + b.w) - std::max(a.x, b.x);
   const double ih = std::min(a.y + a.h, b.y + b.h) - std::max(a.y, b.y);
-  const double inter = (iw > 0 && ih > 0) ? iw * ih : 0.0;
+  return (iw > 0 && ih > 0) ? iw * ih : 0.0;
+}
+
+double BoxIou(const BoxPx& a, const BoxPx& b) {
+  const double inter = BoxIntersectionArea(a, b);
   const double uni = a.Area() + b.Area() - inter;
   return uni > 0 ? inter / uni : 0.0;
 }
@@ -275,26 +279,55 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
     Contacts contacts = CalcContacts(frame, depth, std::max(options.touch_radius_px, 1),
                                      std::max(options.step_radius_px, options.touch_radius_px),
                                      options.occluding_step_m);
-    for (size_t i = 0; i < dets.size(); ++i) {
-      for (size_t j = i + 1; j < dets.size(); ++j) {
+    const size_t n = dets.size();
+    // above[u * n + l]: detection u lies on detection l (indices).
+    std::vector<char> above(n * n, 0);
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t j = i + 1; j < n; ++j) {
         const int ii = static_cast<int>(i), jj = static_cast<int>(j);
         const auto it = contacts.steps.find({ii, jj});
-        if (it != contacts.steps.end() && !it->second.empty()) {
-          const double step_m = Median(it->second);  // > 0: j farther, i on top
-          const bool i_up = step_m > 0;
-          // The lower one must be partly covered: side by side, a taller neighbour also
-          // makes a depth step across the contact, but hides nothing of the other.
-          const Detection& lower = i_up ? dets[j] : dets[i];
-          if (std::abs(step_m) > options.depth_step_m &&
-              lower.visible_fraction < options.max_lower_visible_fraction &&
-              CoveredPx(contacts, i_up ? ii : jj, i_up ? jj : ii, lower) >=
-                  options.min_covered_px) {
-            AddStacked(i_up ? dets[i].id : dets[j].id, i_up ? dets[j].id : dets[i].id, frame.step,
-                       edges);
-            continue;
-          }
+        if (it == contacts.steps.end() || it->second.empty()) continue;
+        const double step_m = Median(it->second);  // > 0: j farther, i on top
+        const bool i_up = step_m > 0;
+        // The lower one must be partly covered: side by side, a taller neighbour also
+        // makes a depth step across the contact, but hides nothing of the other.
+        const Detection& lower = i_up ? dets[j] : dets[i];
+        if (std::abs(step_m) > options.depth_step_m &&
+            lower.visible_fraction < options.max_lower_visible_fraction &&
+            CoveredPx(contacts, i_up ? ii : jj, i_up ? jj : ii, lower) >= options.min_covered_px) {
+          above[i_up ? i * n + j : j * n + i] = 1;
         }
-        if (NormalisedCentreDistance(dets[i].bbox, dets[j].bbox) < options.nearby_l) {
+      }
+    }
+    // Through a stack: A on C and C on B, and A's box over B's by enough, then A lies over
+    // B too (the truth's relation is about columns, touching or not). Repeated until no new
+    // pair: a chain of any length.
+    if (options.through_stack_overlap_px > 0) {
+      for (bool grew = true; grew;) {
+        grew = false;
+        for (size_t a = 0; a < n; ++a)
+          for (size_t c = 0; c < n; ++c) {
+            if (!above[a * n + c]) continue;
+            for (size_t b = 0; b < n; ++b) {
+              if (b == a || !above[c * n + b] || above[a * n + b] || above[b * n + a]) continue;
+              if (BoxIntersectionArea(dets[a].bbox, dets[b].bbox) <
+                  options.through_stack_overlap_px) {
+                continue;
+              }
+              above[a * n + b] = 1;
+              grew = true;
+            }
+          }
+      }
+    }
+    // Edges: the stacked pairs, and nearby for the others close enough.
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t j = i + 1; j < n; ++j) {
+        if (above[i * n + j]) {
+          AddStacked(dets[i].id, dets[j].id, frame.step, edges);
+        } else if (above[j * n + i]) {
+          AddStacked(dets[j].id, dets[i].id, frame.step, edges);
+        } else if (NormalisedCentreDistance(dets[i].bbox, dets[j].bbox) < options.nearby_l) {
           AddNearby(dets[i].id, dets[j].id, frame.step, edges);
         }
       }

@@ -39,9 +39,12 @@
 //      object hidden by several neighbours is split between them; a thin
 //      strip hidden by a neighbour's rim (a tall neighbour's top seen in
 //      perspective) is less than 1 cm^2 and is not a stack.
-// Pairs that are not stacked are nearby when l < 1. Mode `mask` never relates
-// masks that do not touch: an object over another with a third one between
-// them in the image (stacked with a gap) is not observed by this rule.
+//   5. through a stack: A on C and C on B by rules 1-4 (a chain of any length),
+//      and A's box overlaps B's by at least `through_stack_overlap_px`: then A
+//      is above B too, though their masks need not touch (an object over
+//      another with a third one between them in the image).
+// Pairs that are not stacked are nearby when l < 1. Apart from rule 5, mode
+// `mask` never relates masks that do not touch.
 //
 // Measured against the truth's 3-D relations (`mqa eval graph`, README):
 // the truth calls A above B wherever A's solid lies over B's on >= 1 cm^2 of
@@ -83,8 +86,14 @@ struct RelationOptions {
   // mask: a pixel is on its mask's occluded boundary when a touching pixel of another
   // mask is nearer by more than this.
   double occluding_step_m = 0.002;
+  // mask: A on C and C on B (rules 1-4) make A above B when A's box overlaps B's by at
+  // least this many pixels (rule 5; 0: off, the default: on the format-5 test splits it
+  // trades precision for recall, README "The scene graph and its store").
+  double through_stack_overlap_px = 0;
 };
 
+// Area of the intersection of two boxes (px^2; 0 when they do not overlap).
+double BoxIntersectionArea(const BoxPx& a, const BoxPx& b);
 // Intersection over union of two boxes (0 when both are empty).
 double BoxIou(const BoxPx& a, const BoxPx& b);
 // l: centre distance over the larger diagonal (infinity when both are empty).

@@ -297,8 +297,9 @@ TEST(RelationsTest, MaskModeStackedTouching) {
 
 // Stacked with a gap: a pen (1) lies on a book (3) that lies on a tray (2); the book's ring
 // separates the pen's mask from the tray's by 5 px. The camera sees pen on book and book on
-// tray; pen over tray is not observed (the masks do not touch), whatever the depth says.
-TEST(RelationsTest, MaskModeStackedWithAGapRelatesOnlyTheTouchingPairs) {
+// tray; with rule 5 on, pen over tray follows through the book (the pen's box lies inside
+// the tray's), and without it (the default) it is not observed (the masks do not touch).
+TEST(RelationsTest, MaskModeStackedWithAGapRelatesThroughTheStack) {
   Detection pen, tray, book;
   pen.id = 1;
   tray.id = 2;
@@ -316,15 +317,59 @@ TEST(RelationsTest, MaskModeStackedWithAGapRelatesOnlyTheTouchingPairs) {
   SetDepth(d, tray.mask, 0.98f);
   SetDepth(d, book.mask, 0.96f);
   SetDepth(d, pen.mask, 0.95f);
-  const std::vector<Edge> edges = CalcFrameRelations(Frame({pen, tray, book}), d, MaskMode());
-  std::vector<Edge> expected = {
-      {1, 2, Relation::kNearby, 4, EdgeSource::kObservedNow},  // l < 1, not touching
+  const std::vector<Edge> pen_on_book_on_tray = {
       {1, 3, Relation::kAbove, 4, EdgeSource::kObservedNow},
       {2, 3, Relation::kBelow, 4, EdgeSource::kObservedNow},
       {3, 1, Relation::kBelow, 4, EdgeSource::kObservedNow},
       {3, 2, Relation::kAbove, 4, EdgeSource::kObservedNow},
   };
-  EXPECT_EQ(edges, expected);
+  std::vector<Edge> expected = pen_on_book_on_tray;
+  expected.push_back({1, 2, Relation::kAbove, 4, EdgeSource::kObservedNow});
+  expected.push_back({2, 1, Relation::kBelow, 4, EdgeSource::kObservedNow});
+  std::sort(expected.begin(), expected.end(), [](const Edge& a, const Edge& b) {
+    return std::tie(a.src, a.dst, a.relation) < std::tie(b.src, b.dst, b.relation);
+  });
+  RelationOptions o = MaskMode();
+  o.through_stack_overlap_px = 15;
+  EXPECT_EQ(CalcFrameRelations(Frame({pen, tray, book}), d, o), expected);
+  // Rule 5 off: only the touching pairs are stacked; pen and tray are near (l < 1).
+  o.through_stack_overlap_px = 0;
+  expected = pen_on_book_on_tray;
+  expected.insert(expected.begin(), {1, 2, Relation::kNearby, 4, EdgeSource::kObservedNow});
+  EXPECT_EQ(CalcFrameRelations(Frame({pen, tray, book}), d, o), expected);
+}
+
+// Through a stack, but not over it: a long ruler (3) lies across two books, on the left one
+// (2) with its left end and under a pen (1) at its right end; the pen's box and the book's
+// do not overlap, so the pen is not over the book (rule 5 needs the boxes to overlap).
+TEST(RelationsTest, MaskModeThroughAStackNeedsTheBoxesToOverlap) {
+  Detection pen, book, ruler;
+  pen.id = 1;
+  book.id = 2;
+  ruler.id = 3;
+  Fill(book.mask, 2, 20, 22, 40);
+  Fill(ruler.mask, 10, 27, 60, 33);
+  Fill(book.mask, 10, 27, 22, 33, 0);  // the ruler covers part of the book
+  Fill(pen.mask, 45, 24, 55, 36);
+  Fill(ruler.mask, 45, 27, 55, 33, 0);  // the pen covers part of the ruler
+  for (Detection* det : {&pen, &book, &ruler}) det->bbox = BoxOf(det->mask);
+  book.visible_fraction = 328.0 / 400.0;
+  ruler.visible_fraction = 240.0 / 300.0;
+  pen.visible_fraction = 1.0;
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, book.mask, 0.98f);
+  SetDepth(d, ruler.mask, 0.975f);
+  SetDepth(d, pen.mask, 0.97f);
+  RelationOptions o = MaskMode();
+  o.through_stack_overlap_px = 15;
+  const std::vector<Edge> edges = CalcFrameRelations(Frame({pen, book, ruler}), d, o);
+  auto has = [&](int src, int dst, Relation r) {
+    return std::count(edges.begin(), edges.end(), Edge{src, dst, r, 4, EdgeSource::kObservedNow});
+  };
+  EXPECT_EQ(has(1, 3, Relation::kAbove), 1);  // pen on ruler
+  EXPECT_EQ(has(3, 2, Relation::kAbove), 1);  // ruler on book
+  EXPECT_EQ(has(1, 2, Relation::kAbove), 0);  // not pen over book
+  EXPECT_EQ(has(2, 1, Relation::kBelow), 0);
 }
 
 // Side by side, touching: a tall cup (1) stands beside a book (2) on the floor; the cup's rim,
