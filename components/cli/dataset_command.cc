@@ -104,7 +104,8 @@ int RunDatasetCommand(const std::vector<std::string>& args) {
   gen->add_option("--out", g.out_dir, "output directory")->required();
   gen->add_option("--oracle-trials", g.config.oracle_trials,
                   "pushes the oracle tries in the simulator per step (0: geometric plan only, "
-                  "~8x faster, for perception frames)")
+                  "many times faster, for perception frames)")
+      ->capture_default_str()
       ->check(CLI::Range(0, 64));
   gen->add_option("--max-layers-above", g.config.max_layers_above,
                   "ask only about evidence under at most this many layers at frame 0 (-1: no "

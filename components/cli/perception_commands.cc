@@ -395,8 +395,9 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (out.empty()) out = model;
   try {
+    std::vector<eval::GroupingScore> shape_trials;
     const std::vector<eval::GroupingScore> scores =
-        eval::TuneGrouping(SplitDirs(data), model, threads, limit);
+        eval::TuneGrouping(SplitDirs(data), model, threads, limit, &shape_trials);
     std::printf("centre_threshold nms_radius min_area  recall_seen precision_seen\n");
     for (size_t k = 0; k < std::min<size_t>(scores.size(), 10); ++k) {
       const eval::GroupingScore& g = scores[k];
@@ -410,6 +411,23 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
       for (size_t k = 0; k < by.size() && k < names.size(); ++k)
         std::printf(" %s %d", names[k].c_str(), by[k]);
       std::printf("\n");
+    }
+    std::printf(
+        "shape weight  recall_seen precision_seen  category_accuracy  right_category_seen\n");
+    for (const eval::GroupingScore& g : shape_trials) {
+      std::printf("%12.2f  %11.3f %14.3f  %17.3f  %19.3f\n", g.grouping.shape_weight, g.recall_seen,
+                  g.precision_seen, g.category_accuracy, g.right_seen);
+    }
+    if (const eval::GroupingScore& g = scores.front(); g.grouping.shape_weight > 0) {
+      std::printf(
+          "shape prior: weight %.2f (category accuracy %.3f, seen objects detected with "
+          "the right category %.3f)\n",
+          g.grouping.shape_weight, g.category_accuracy, g.right_seen);
+    } else if (g.right_seen >= 0) {
+      std::printf(
+          "shape prior: not kept (seen objects detected with the right category %.3f "
+          "without it)\n",
+          g.right_seen);
     }
     perception::WriteSegmenterGrouping(model, scores.front().grouping, out);
     std::printf("best grouping written to %s\n", out.c_str());

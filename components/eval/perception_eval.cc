@@ -183,7 +183,8 @@ perception::InstanceMatch MatchToTruth(const std::vector<perception::GroupedInst
 }  // namespace
 
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
-                                        const std::string& model, int threads, int limit) {
+                                        const std::string& model, int threads, int limit,
+                                        std::vector<GroupingScore>* shape_trials) {
   perception::SetModelThreads(threads);
   perception::LearnedDetector detector(model);
   perception::FrameDatasetOptions fo;
@@ -309,6 +310,97 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   for (int c = 0; c < categories; ++c)
     per.grouping.min_area_px_by_category.push_back(areas[choice[c]]);
   if (per.score() > best.score() + 1e-12) scores.insert(scores.begin(), per);
+
+  // The shape prior (instance_grouping.h, step 3), under the grouping chosen so far: each
+  // category's log full area and log elongation fitted to the detections matched to an object
+  // of that category (their mean and standard deviation, at least 0.05), then its weight chosen
+  // on the same frames by the share of seen objects detected with the right category.
+  const std::vector<std::string>& names = detector.model_info().categories;
+  const auto category_of = [&](const std::string& name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const perception::GroupingOptions chosen = scores.front().grouping;
+  std::vector<std::vector<std::pair<double, double>>> features(categories);
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const perception::LabelledFrame& f = frames[k];
+    const std::vector<perception::GroupedInstance> inst =
+        perception::GroupInstances(maps[k], chosen);
+    const perception::InstanceMatch m = MatchToTruth(inst, f);
+    for (size_t d = 0; d < inst.size(); ++d) {
+      const int t = m.truth_of_detection[d];
+      if (t < 0) continue;
+      const int c = category_of(f.objects[t].category);
+      if (c < categories) features[c].push_back({inst[d].log_full_area, inst[d].log_elongation});
+    }
+  }
+  std::vector<perception::CategoryShape> shapes(categories);
+  for (int c = 0; c < categories; ++c) {
+    perception::CategoryShape& sh = shapes[c];
+    const auto& fc = features[c];
+    if (fc.size() < 3) {  // too few to fit: a flat prior
+      sh.log_area_sd = sh.log_elongation_sd = 1e3;
+      continue;
+    }
+    double sa = 0, se = 0, saa = 0, see = 0;
+    for (const auto& [a, e] : fc) {
+      sa += a;
+      se += e;
+      saa += a * a;
+      see += e * e;
+    }
+    const double n = static_cast<double>(fc.size());
+    sh.log_area_mean = sa / n;
+    sh.log_elongation_mean = se / n;
+    sh.log_area_sd =
+        std::max(0.05, std::sqrt(std::max(0.0, saa / n - sh.log_area_mean * sh.log_area_mean)));
+    sh.log_elongation_sd = std::max(
+        0.05, std::sqrt(std::max(0.0, see / n - sh.log_elongation_mean * sh.log_elongation_mean)));
+  }
+  const auto shape_score = [&](double weight) {
+    perception::GroupingOptions g = chosen;
+    g.category_shapes = shapes;
+    g.shape_weight = weight;
+    GroupingScore out;
+    out.grouping = weight > 0 ? g : chosen;
+    int seen_n = 0, seen_matched = 0, seen_right = 0, detections = 0, low_vis = 0, matched = 0,
+        right = 0;
+    for (size_t k = 0; k < frames.size(); ++k) {
+      const perception::LabelledFrame& f = frames[k];
+      const std::vector<perception::GroupedInstance> inst = perception::GroupInstances(maps[k], g);
+      const perception::InstanceMatch m = MatchToTruth(inst, f);
+      for (size_t t = 0; t < f.objects.size(); ++t) {
+        if (m.truth_area[t] == 0 || f.objects[t].visible_fraction < kSeen) continue;
+        ++seen_n;
+        const int d = m.detection_of_truth[t];
+        if (d < 0) continue;
+        ++seen_matched;
+        seen_right += inst[d].category_index == category_of(f.objects[t].category);
+      }
+      detections += static_cast<int>(inst.size());
+      for (size_t d = 0; d < inst.size(); ++d) {
+        const int t = m.truth_of_detection[d];
+        if (t < 0) continue;
+        low_vis += f.objects[t].visible_fraction < kSeen;
+        ++matched;
+        right += inst[d].category_index == category_of(f.objects[t].category);
+      }
+    }
+    out.recall_seen = Ratio(seen_matched, seen_n);
+    out.precision_seen = Ratio(seen_matched, detections - low_vis);
+    out.category_accuracy = Ratio(right, matched);
+    out.right_seen = Ratio(seen_right, seen_n);
+    return out;
+  };
+  GroupingScore best_shape = shape_score(0.0);
+  scores.front().category_accuracy = best_shape.category_accuracy;
+  scores.front().right_seen = best_shape.right_seen;
+  if (shape_trials != nullptr) shape_trials->assign(1, best_shape);
+  for (double weight : {0.03, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
+    GroupingScore g = shape_score(weight);
+    if (shape_trials != nullptr) shape_trials->push_back(g);
+    if (g.right_seen > best_shape.right_seen + 1e-12) best_shape = g;
+  }
+  if (best_shape.grouping.shape_weight > 0) scores.insert(scores.begin(), best_shape);
   return scores;
 }
 

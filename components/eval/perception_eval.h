@@ -63,14 +63,22 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
 // Tuning of the grouping on validation frames (never the test split): the
 // network runs once per frame, then every combination of centre threshold,
 // NMS radius and minimum area is scored by recall_seen + precision_seen (as
-// above). Returns the candidates, best first.
+// above), then a minimum area per category, then the shape prior (its fit and
+// weight; kept when it raises the share of seen objects detected with the right
+// category). Returns the candidates, best first: the first is what the model keeps.
 struct GroupingScore {
   perception::GroupingOptions grouping;
   double recall_seen = 0, precision_seen = 0;
+  // Where the shape prior was weighed (the first rows): category accuracy of the matched
+  // detections, and the share of seen objects detected with the right category (-1: not
+  // computed).
+  double category_accuracy = -1, right_seen = -1;
   double score() const { return recall_seen + precision_seen; }
 };
+// `shape_trials`, when given, receives the shape prior's candidates (weight 0 first).
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
-                                        const std::string& model, int threads, int limit);
+                                        const std::string& model, int threads, int limit,
+                                        std::vector<GroupingScore>* shape_trials = nullptr);
 
 std::string FormatPerceptionReport(const PerceptionEvalReport& r);
 std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& reports);

@@ -47,10 +47,10 @@ struct GenerateConfig {
   int questions_per_scene = 0;
   uint64_t seed = 0;
   int max_steps = 5;
-  // Pushes the oracle tries in the simulator per step (OracleOptions::trials_per_step; version 4,
-  // 8 before): 0 plans geometrically only, about 8x faster, for frames where the demonstrations
-  // do not matter (perception training).
-  int oracle_trials = 8;
+  // Pushes the oracle tries in the simulator per step (OracleOptions::trials_per_step; recorded
+  // since version 4; 8 until 2026-12-23, 32 since): 0 plans geometrically only, many times
+  // faster, for frames where the demonstrations do not matter (perception training).
+  int oracle_trials = 32;
   double seen_threshold = questions::kDefaultSeenThreshold;
   // Questions only about evidence under at most this many layers at frame 0
   // (questions::GeneratorOptions::max_layers_above; version 5; -1, no bound, before).

@@ -1,6 +1,7 @@
 #include "components/perception/core/instance_grouping.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -15,7 +16,39 @@ void RequireSize(const char* name, size_t got, size_t want) {
   }
 }
 
+// Pixel moments of one instance's mask, for its shape features.
+struct Moments {
+  double n = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0;
+  void Add(int u, int v) {
+    n += 1;
+    su += u;
+    sv += v;
+    suu += double(u) * u;
+    svv += double(v) * v;
+    suv += double(u) * v;
+  }
+  // sqrt(largest / smallest eigenvalue) of the covariance, a pixel's own spread (1/12 per
+  // axis) added so that a one-pixel-wide line stays finite.
+  double Elongation() const {
+    if (n < 1) return 1;
+    const double mu = su / n, mv = sv / n;
+    const double cuu = suu / n - mu * mu + 1.0 / 12, cvv = svv / n - mv * mv + 1.0 / 12;
+    const double cuv = suv / n - mu * mv;
+    const double tr = cuu + cvv, det = cuu * cvv - cuv * cuv;
+    const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+    const double l1 = tr / 2 + disc, l2 = std::max(tr / 2 - disc, 1e-9);
+    return std::sqrt(l1 / l2);
+  }
+};
+
 }  // namespace
+
+double ShapeLogLikelihood(const CategoryShape& shape, double log_full_area, double log_elongation) {
+  const double za = (log_full_area - shape.log_area_mean) / shape.log_area_sd;
+  const double ze = (log_elongation - shape.log_elongation_mean) / shape.log_elongation_sd;
+  return -0.5 * (za * za + ze * ze) - std::log(shape.log_area_sd) -
+         std::log(shape.log_elongation_sd);
+}
 
 std::vector<CentrePeak> FindCentres(const std::vector<float>& centre, int width, int height,
                                     const GroupingOptions& options) {
@@ -107,9 +140,19 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
   for (uint8_t c : maps.semantic) max_class = std::max<int>(max_class, c);
   const size_t classes = static_cast<size_t>(max_class) + 1;
   std::vector<int> votes(peaks.size() * classes, 0);
-  for (size_t i = 0; i < n; ++i) {
-    if (owner[i] >= 0) ++votes[static_cast<size_t>(owner[i]) * classes + maps.semantic[i]];
+  std::vector<Moments> moments(peaks.size());
+  std::vector<double> visible_sums(peaks.size(), 0.0);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      if (owner[i] < 0) continue;
+      const size_t k = static_cast<size_t>(owner[i]);
+      ++votes[k * classes + maps.semantic[i]];
+      moments[k].Add(u, v);
+      visible_sums[k] += maps.visible[static_cast<size_t>(v / s) * hw + u / s];
+    }
   }
+  const bool use_shape = options.shape_weight > 0 && !options.category_shapes.empty();
   std::vector<GroupedInstance> out;
   for (size_t k = 0; k < peaks.size(); ++k) {
     int area = 0, best_class = 0, best_votes = 0;
@@ -121,16 +164,36 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
         best_class = static_cast<int>(c);
       }
     }
-    if (best_class == 0 || area < options.MinAreaOf(best_class - 1)) continue;
+    if (best_class == 0) continue;
+    const double visible = std::clamp(visible_sums[k] / area, 0.0, 1.0);
+    const double log_full_area = std::log(area / std::max(visible, 0.2));
+    const double log_elongation = std::log(moments[k].Elongation());
+    if (use_shape) {
+      // The votes as a smoothed distribution over the classes, times the shape prior.
+      double best_score = -std::numeric_limits<double>::infinity();
+      const size_t shaped = std::min(classes - 1, options.category_shapes.size());
+      for (size_t c = 1; c <= shaped; ++c) {
+        const double sc = std::log((votes[k * classes + c] + 1.0) / (area + double(classes - 1))) +
+                          options.shape_weight * ShapeLogLikelihood(options.category_shapes[c - 1],
+                                                                    log_full_area, log_elongation);
+        if (sc > best_score) {
+          best_score = sc;
+          best_class = static_cast<int>(c);
+        }
+      }
+    }
+    if (area < options.MinAreaOf(best_class - 1)) continue;
     GroupedInstance g;
     g.category_index = best_class - 1;
+    g.log_full_area = log_full_area;
+    g.log_elongation = log_elongation;
     g.centre_u = cu[k];
     g.centre_v = cv[k];
     g.mask.width = w;
     g.mask.height = h;
     g.mask.data.assign(n, 0);
     int umin = w, vmin = h, umax = -1, vmax = -1;
-    double score_sum = 0, visible_sum = 0;
+    double score_sum = 0;
     int score_count = 0;
     for (int v = 0; v < h; ++v) {
       for (int u = 0; u < w; ++u) {
@@ -141,7 +204,6 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
         umax = std::max(umax, u);
         vmin = std::min(vmin, v);
         vmax = std::max(vmax, v);
-        visible_sum += maps.visible[static_cast<size_t>(v / s) * hw + u / s];
         if (maps.semantic[i] == best_class) {
           score_sum += maps.semantic_score[i];
           ++score_count;
@@ -152,7 +214,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
               static_cast<double>(umax - umin + 1), static_cast<double>(vmax - vmin + 1)};
     g.score = peaks[k].value > 1.0f ? 1.0 : peaks[k].value;
     g.score *= score_count > 0 ? score_sum / score_count : 0.0;
-    g.visible_fraction = std::clamp(visible_sum / area, 0.0, 1.0);
+    g.visible_fraction = visible;
     out.push_back(std::move(g));
   }
   std::stable_sort(out.begin(), out.end(), [](const GroupedInstance& a, const GroupedInstance& b) {

@@ -19,9 +19,16 @@
 //   2. every foreground pixel votes for the centre nearest to (pixel + its offset);
 //      a pixel farther than max_vote_distance_px from every centre is dropped;
 //   3. per centre: the mask of its pixels; category = the majority semantic class
-//      of the mask; score = centre peak x mean semantic_score over the mask pixels
-//      of that class; visible fraction = mean of `visible` over the mask, clamped to
-//      [0, 1]; instances below min_area_px are dropped.
+//      of the mask, or with a shape prior (shape_weight > 0) the class c maximising
+//        log((votes_c + 1) / (area + classes)) + shape_weight * (log N(log full area;
+//        c's mean, sd) + log N(log elongation; c's mean, sd)),
+//      with full area = area / max(visible fraction, 0.2) (what the object would
+//      cover unoccluded) and elongation = sqrt of the ratio of the mask's second
+//      moments' eigenvalues (1 for a disk, large for a pen): a small eraser whose
+//      pixels half vote "screwdriver" is still an eraser. score = centre peak x
+//      mean semantic_score over the mask pixels of that class; visible fraction =
+//      mean of `visible` over the mask, clamped to [0, 1]; instances below the
+//      minimum area of their category are dropped.
 // Instances come out in descending score order with ids 1, 2, ...
 
 #include <cstdint>
@@ -44,6 +51,15 @@ struct SegmenterMaps {
   int head_height() const { return height / stride; }
 };
 
+// One category's shape as the detector sees it (`mqa tune perception` fits it to the
+// detections matched to that category on validation frames): natural logs of the full area
+// (px) and of the elongation, their means and standard deviations.
+struct CategoryShape {
+  double log_area_mean = 0, log_area_sd = 1;
+  double log_elongation_mean = 0, log_elongation_sd = 1;
+  bool operator==(const CategoryShape&) const = default;
+};
+
 struct GroupingOptions {
   float centre_threshold = 0.1f;
   int nms_radius = 3;  // head pixels
@@ -54,6 +70,9 @@ struct GroupingOptions {
   // many pixels instead of min_area_px (a key is about 80 px whole). Empty, or shorter than the
   // list: min_area_px for the rest. `mqa tune perception` chooses them on validation frames.
   std::vector<int> min_area_px_by_category;
+  // The shape prior of step 3, per category index (empty, or shape_weight 0: the majority).
+  std::vector<CategoryShape> category_shapes;
+  double shape_weight = 0;
   int MinAreaOf(int category_index) const {
     return category_index >= 0 && category_index < static_cast<int>(min_area_px_by_category.size())
                ? min_area_px_by_category[category_index]
@@ -68,7 +87,12 @@ struct GroupedInstance {
   graph::BoxPx bbox;
   graph::Mask mask;
   double centre_u = 0, centre_v = 0;  // full-resolution pixels
+  // Step 3's shape features: natural logs of the full area and of the elongation.
+  double log_full_area = 0, log_elongation = 0;
 };
+
+// log N(x; mean, sd) of the shape features of step 3 under `shape` (up to a constant).
+double ShapeLogLikelihood(const CategoryShape& shape, double log_full_area, double log_elongation);
 
 // Throws std::invalid_argument naming the map whose size does not fit.
 std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,

@@ -40,6 +40,18 @@ std::string MetaJson(const SegmenterInfo& info) {
       by[info.categories[k]] = info.grouping.min_area_px_by_category[k];
     j["grouping"]["min_area_px_by_category"] = by;
   }
+  // The shape prior: by category name, [log area mean, sd, log elongation mean, sd].
+  if (info.grouping.shape_weight > 0 && !info.grouping.category_shapes.empty()) {
+    json by = json::object();
+    for (size_t k = 0; k < info.grouping.category_shapes.size() && k < info.categories.size();
+         ++k) {
+      const CategoryShape& c = info.grouping.category_shapes[k];
+      by[info.categories[k]] = {c.log_area_mean, c.log_area_sd, c.log_elongation_mean,
+                                c.log_elongation_sd};
+    }
+    j["grouping"]["shape_weight"] = info.grouping.shape_weight;
+    j["grouping"]["category_shapes"] = by;
+  }
   return j.dump();
 }
 
@@ -109,6 +121,24 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
         for (const std::string& c : j.at("categories").get<std::vector<std::string>>())
           info.grouping.min_area_px_by_category.push_back(
               by.contains(c) ? by.at(c).get<int>() : info.grouping.min_area_px);
+      }
+      if (g.contains("category_shapes")) {
+        info.grouping.shape_weight = g.at("shape_weight").get<double>();
+        const json& by = g.at("category_shapes");
+        for (const std::string& c : j.at("categories").get<std::vector<std::string>>()) {
+          CategoryShape shape;  // a category the tuning never matched: a flat prior
+          shape.log_area_sd = shape.log_elongation_sd = 1e3;
+          if (by.contains(c)) {
+            const std::vector<double> v = by.at(c).get<std::vector<double>>();
+            if (v.size() != 4 || !(v[1] > 0) || !(v[3] > 0)) {
+              throw std::runtime_error("category_shapes." + c +
+                                       ": expected [mean, sd > 0, mean, sd > 0]");
+            }
+            shape = {v[0], v[1], v[2], v[3]};
+          }
+          info.grouping.category_shapes.push_back(shape);
+        }
+        if (!(info.grouping.shape_weight >= 0)) throw std::runtime_error("shape_weight < 0");
       }
     }
     if (info.categories.empty() || info.categories.size() > 250 || info.width <= 0 ||

@@ -114,6 +114,7 @@ TEST(SimEpisodeWorldTest, OraclePushesUncoverAHiddenObjectInAHardScene) {
     const double vf0 = hidden->visible_fraction;
     oracle::OracleOptions options;
     options.max_steps = 2;
+    options.trials_per_step = 8;  // enough here, and a quarter of the default's time
     const oracle::OracleEpisode ep =
         oracle::RunOracle({questions::QuestionType::kExist, hidden->category, ""}, world, options);
     ASSERT_GE(ep.steps.size(), 1u) << "seed " << seed;

@@ -140,5 +140,41 @@ TEST(InstanceGrouping, BadMapSizesNameTheMap) {
   EXPECT_THROW(GroupInstances(m), std::invalid_argument);
 }
 
+// A small round object (a 6 x 6 square, fully visible) whose pixels vote 20 for class 1 and
+// 16 for class 2: the majority says class 1; a shape prior that knows class 1 as long and
+// large and class 2 as small and round says class 2, and weight 0 leaves the majority.
+TEST(InstanceGrouping, TheShapePriorOverrulesAThinMajority) {
+  SegmenterMaps m;
+  m.width = m.height = 16;
+  m.stride = 2;
+  m.semantic.assign(256, 0);
+  m.semantic_score.assign(256, 0.9f);
+  m.centre.assign(64, 0.0f);
+  m.offset_u.assign(64, 0.0f);
+  m.offset_v.assign(64, 0.0f);
+  m.visible.assign(64, 1.0f);
+  int k = 0;
+  for (int v = 5; v < 11; ++v) {
+    for (int u = 5; u < 11; ++u) m.semantic[v * 16 + u] = (k++ < 20) ? 1 : 2;
+  }
+  m.centre[3 * 8 + 3] = 0.9f;  // full-resolution centre 6.5, 6.5: every pixel within reach
+  GroupingOptions o;
+  o.min_area_px = 1;
+  ASSERT_EQ(GroupInstances(m, o).size(), 1u);
+  const GroupedInstance plain = GroupInstances(m, o)[0];
+  EXPECT_EQ(plain.category_index, 0);
+  EXPECT_NEAR(plain.log_full_area, std::log(36.0), 1e-9);
+  EXPECT_NEAR(plain.log_elongation, 0.0, 1e-9);                     // a square: equal moments
+  o.category_shapes = {{std::log(400.0), 0.3, std::log(6.0), 0.3},  // long and large
+                       {std::log(36.0), 0.3, 0.0, 0.3}};            // small and round
+  EXPECT_EQ(GroupInstances(m, o)[0].category_index, 0);             // weight 0: the majority
+  o.shape_weight = 0.5;
+  EXPECT_EQ(GroupInstances(m, o)[0].category_index, 1);
+  // The prior's density: at the mean, -log sd per feature; one sd off costs 1/2.
+  const CategoryShape s{1.0, 0.5, 2.0, 0.25};
+  EXPECT_NEAR(ShapeLogLikelihood(s, 1.0, 2.0), -std::log(0.5) - std::log(0.25), 1e-12);
+  EXPECT_NEAR(ShapeLogLikelihood(s, 1.5, 2.0), -0.5 - std::log(0.5) - std::log(0.25), 1e-12);
+}
+
 }  // namespace
 }  // namespace mqa::perception

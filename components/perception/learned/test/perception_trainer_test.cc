@@ -234,6 +234,15 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_EQ(info.grouping.min_area_px, 50);
   EXPECT_EQ(info.grouping.min_area_px_by_category, (std::vector<int>{20, 70}));
   EXPECT_EQ(LearnedDetector(TempPath("grouping_tuned.pt")).grouping().min_area_px, 50);
+  EXPECT_EQ(info.grouping.shape_weight, 0);
+  EXPECT_TRUE(info.grouping.category_shapes.empty());
+  // The shape prior travels too, by category name.
+  g.shape_weight = 0.5;
+  g.category_shapes = {{5.0, 0.4, 0.1, 0.2}, {7.0, 0.3, 1.5, 0.25}};
+  WriteSegmenterGrouping(o.out, g, TempPath("grouping_shaped.pt"));
+  const SegmenterInfo shaped = Segmenter::Load(TempPath("grouping_shaped.pt"))->info();
+  EXPECT_EQ(shaped.grouping.shape_weight, 0.5);
+  EXPECT_EQ(shaped.grouping.category_shapes, g.category_shapes);
 }
 
 // Model files of version 2 (the narrow full-resolution semantic head) and 3 (that head
