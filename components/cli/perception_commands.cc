@@ -127,6 +127,8 @@ int RunEvalPerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--data", data, "test dataset directories (repeat or comma-separate)")->required();
   app.add_option("--model", o.model, "model file (default deploy/models/perception.pt)");
   app.add_option("--threads", o.threads, "torch threads")->check(CLI::Range(1, 64));
+  app.add_flag("--flip-average", o.flip_average,
+               "test-time augmentation: each frame and its mirror, maps averaged (2x the time)");
   app.add_option("--limit", o.limit, "at most this many frames per dataset (0: all)")
       ->check(CLI::Range(0, 10000000));
   app.add_option("--out", o.out_dir, "write the confusion and overlay pictures here");

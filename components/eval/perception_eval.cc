@@ -74,6 +74,7 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
       std::string(dataset::DifficultyName(dataset::ReadManifest(data_dir).config.difficulty));
   perception::SetModelThreads(o.threads);
   perception::LearnedDetector detector(o.model);
+  detector.set_flip_average(o.flip_average);
   perception::FrameDatasetOptions fo;
   fo.max_frames = o.limit;
   const std::vector<perception::LabelledFrame> frames =

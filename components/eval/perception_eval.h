@@ -29,9 +29,10 @@ namespace mqa::eval {
 struct PerceptionEvalOptions {
   std::string model;  // the learned backend's model file
   int threads = 1;
-  int limit = 0;        // at most this many frames (0: all)
-  int overlays = 0;     // write overlay pictures of the first N frames
-  std::string out_dir;  // pictures (confusion, overlays); "" = none
+  bool flip_average = false;  // test-time augmentation (LearnedDetector::set_flip_average)
+  int limit = 0;              // at most this many frames (0: all)
+  int overlays = 0;           // write overlay pictures of the first N frames
+  std::string out_dir;        // pictures (confusion, overlays); "" = none
   bool progress = true;
 };
 

@@ -25,6 +25,7 @@ PerceptionNodeOptions PerceptionNodeOptions::Load(ConfigReader& config, const Co
   o.max_pending_frames =
       static_cast<int>(p.GetInt("max_pending_frames", o.max_pending_frames, 1, 64));
   o.threads = static_cast<int>(p.GetInt("threads", o.threads, 1, 64));
+  o.flip_average = p.GetBool("flip_average", o.flip_average);
   p.Finish();
   return o;
 }
@@ -129,7 +130,8 @@ mqa::msg::Detections ToWire(const graph::FrameDetections& c, std::string_view ba
 PerceptionNode::PerceptionNode(PerceptionNodeOptions options)
     : Node(options.node),
       options_(std::move(options)),
-      detector_(MakeDetector(options_.backend, {options_.model_path, options_.threads})),
+      detector_(MakeDetector(options_.backend,
+                             {options_.model_path, options_.threads, options_.flip_average})),
       detections_pub_(participant(), dds::topics::kDetections),
       joiner_(static_cast<size_t>(options_.max_pending_frames), detector_->needs_truth()) {
   // Subscriptions last: their transient-local history may arrive at once.

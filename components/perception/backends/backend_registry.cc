@@ -26,7 +26,9 @@ std::unique_ptr<Detector> MakeLearned(const DetectorOptions& options) {
   }
   try {
     SetModelThreads(options.threads);
-    return std::make_unique<LearnedDetector>(options.model_path);
+    auto detector = std::make_unique<LearnedDetector>(options.model_path);
+    detector->set_flip_average(options.flip_average);
+    return detector;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string("perception.model: ") + e.what());
   }

@@ -27,6 +27,8 @@ class LearnedDetector final : public Detector {
   // Another grouping than the model's (for tuning it).
   void set_grouping(const GroupingOptions& grouping) { grouping_ = grouping; }
   const GroupingOptions& grouping() const { return grouping_; }
+  // Test-time augmentation (Segmenter::set_flip_average); off by default.
+  void set_flip_average(bool on) { segmenter_->set_flip_average(on); }
 
   std::string_view backend() const override { return kLearnedBackendName; }
   ImageSize input_size() const override;

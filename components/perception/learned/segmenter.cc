@@ -191,11 +191,12 @@ std::unique_ptr<Segmenter> Segmenter::Load(const std::string& path) {
 const SegmenterInfo& Segmenter::info() const { return impl_->info; }
 
 void Segmenter::Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps) {
-  RunSegmenterNet(impl_->model, impl_->info, rgb, depth, impl_->input, maps);
+  RunSegmenterNet(impl_->model, impl_->info, rgb, depth, impl_->input, maps, flip_average_);
 }
 
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
-                     const float* depth, std::vector<float>& input, SegmenterMaps& maps) {
+                     const float* depth, std::vector<float>& input, SegmenterMaps& maps,
+                     bool flip_average) {
   const int w = info.width, h = info.height, s = info.stride;
   const size_t n = static_cast<size_t>(w) * h;
   input.resize(kSegmenterInputChannels * n);
@@ -204,9 +205,28 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
   c10::InferenceMode guard;
   const torch::Tensor x =
       torch::from_blob(input.data(), {1, kSegmenterInputChannels, h, w}, torch::kFloat32);
-  const net::SegmenterOut out = model->forward(x);
+  torch::Tensor semantic_prob, centre_map, offset_map, visible_map;
+  if (!flip_average) {
+    const net::SegmenterOut out = model->forward(x);
+    semantic_prob = torch::softmax(out.semantic, 1);
+    centre_map = out.centre;
+    offset_map = out.offset;
+    visible_map = out.visible;
+  } else {
+    // The frame and its mirror in one batch; the mirror's maps flipped back and averaged in.
+    const net::SegmenterOut out = model->forward(torch::cat({x, x.flip({3})}, 0));
+    const auto mean = [](const torch::Tensor& t) {
+      return 0.5 * (t.narrow(0, 0, 1) + t.narrow(0, 1, 1).flip({3}));
+    };
+    semantic_prob = mean(torch::softmax(out.semantic, 1));
+    centre_map = mean(out.centre);
+    visible_map = mean(out.visible);
+    // Offsets: a mirrored u offset points the other way.
+    const torch::Tensor sign = torch::tensor({-1.0f, 1.0f}).view({1, 2, 1, 1});
+    offset_map = 0.5 * (out.offset.narrow(0, 0, 1) + (out.offset.narrow(0, 1, 1) * sign).flip({3}));
+  }
   // Semantic (at the input size): the most likely class and its probability.
-  const auto [prob, cls] = torch::softmax(out.semantic, 1).max(1);
+  const auto [prob, cls] = semantic_prob.max(1);
   const torch::Tensor cls8 = cls.to(torch::kUInt8).contiguous();
   const torch::Tensor probc = prob.contiguous();
 
@@ -222,9 +242,9 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
   maps.visible.resize(hn);
   std::memcpy(maps.semantic.data(), cls8.data_ptr<uint8_t>(), n);
   std::memcpy(maps.semantic_score.data(), probc.data_ptr<float>(), n * sizeof(float));
-  const torch::Tensor centre = out.centre.contiguous();
-  const torch::Tensor offset = (out.offset * net::kOffsetScale).contiguous();
-  const torch::Tensor visible = out.visible.contiguous();
+  const torch::Tensor centre = centre_map.contiguous();
+  const torch::Tensor offset = (offset_map * net::kOffsetScale).contiguous();
+  const torch::Tensor visible = visible_map.contiguous();
   std::memcpy(maps.centre.data(), centre.data_ptr<float>(), hn * sizeof(float));
   std::memcpy(maps.offset_u.data(), offset.data_ptr<float>(), hn * sizeof(float));
   std::memcpy(maps.offset_v.data(), offset.data_ptr<float>() + hn, hn * sizeof(float));

@@ -50,11 +50,16 @@ class Segmenter {
   // Fills every map of `maps` (resized only when the size changes; the network's own
   // tensors are allocated per call by torch).
   void Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps);
+  // Test-time augmentation: each frame and its mirror image, maps averaged (segmenter_io.h,
+  // RunSegmenterNet); off by default.
+  void set_flip_average(bool on) { flip_average_ = on; }
+  bool flip_average() const { return flip_average_; }
 
  private:
   struct Impl;
   explicit Segmenter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
+  bool flip_average_ = false;
 };
 
 }  // namespace mqa::perception

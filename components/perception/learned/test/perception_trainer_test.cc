@@ -245,6 +245,55 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_EQ(shaped.grouping.category_shapes, g.category_shapes);
 }
 
+// Test-time flip averaging makes the maps exactly mirror-equivariant: the maps of a mirrored
+// frame are the mirrored maps of the frame, with the u offsets negated (a wrong flip or sign
+// breaks this for any network, trained or not).
+TEST(Segmenter, FlipAverageIsMirrorEquivariant) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 8);
+  PerceptionTrainOptions o = TinyOptions(TempPath("flip.pt"));
+  o.epochs = 1;
+  std::ostringstream log;
+  TrainPerception(frames, o, log);
+  std::unique_ptr<Segmenter> seg = Segmenter::Load(o.out);
+  seg->set_flip_average(true);
+  const LabelledFrame& f = frames[0];
+  cv::Mat rgb_m, depth_m;
+  cv::flip(f.rgb, rgb_m, 1);
+  cv::flip(f.depth, depth_m, 1);
+  SegmenterMaps a, b;
+  seg->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), a);
+  seg->Run(rgb_m.ptr<uint8_t>(), depth_m.ptr<float>(), b);
+  const int w = a.width, h = a.height, hw = a.head_width(), hh = a.head_height();
+  double worst_score = 0, worst_centre = 0, worst_u = 0, worst_v = 0, worst_vis = 0;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u)
+      worst_score = std::max(worst_score, std::abs(double(a.semantic_score[v * w + u]) -
+                                                   b.semantic_score[v * w + (w - 1 - u)]));
+  for (int v = 0; v < hh; ++v)
+    for (int u = 0; u < hw; ++u) {
+      const int i = v * hw + u, j = v * hw + (hw - 1 - u);
+      worst_centre = std::max(worst_centre, std::abs(double(a.centre[i]) - b.centre[j]));
+      worst_u = std::max(worst_u, std::abs(double(a.offset_u[i]) + b.offset_u[j]));
+      worst_v = std::max(worst_v, std::abs(double(a.offset_v[i]) - b.offset_v[j]));
+      worst_vis = std::max(worst_vis, std::abs(double(a.visible[i]) - b.visible[j]));
+    }
+  EXPECT_LT(worst_score, 1e-4);
+  EXPECT_LT(worst_centre, 1e-4);
+  EXPECT_LT(worst_u, 1e-3);  // pixels
+  EXPECT_LT(worst_v, 1e-3);
+  EXPECT_LT(worst_vis, 1e-4);
+  // Without it the one network's maps are not mirror-equivariant (the offsets show it).
+  seg->set_flip_average(false);
+  seg->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), a);
+  seg->Run(rgb_m.ptr<uint8_t>(), depth_m.ptr<float>(), b);
+  double plain_u = 0;
+  for (int v = 0; v < hh; ++v)
+    for (int u = 0; u < hw; ++u)
+      plain_u = std::max(
+          plain_u, std::abs(double(a.offset_u[v * hw + u]) + b.offset_u[v * hw + (hw - 1 - u)]));
+  EXPECT_GT(plain_u, 1e-2);
+}
+
 // Model files of version 2 (the narrow full-resolution semantic head) and 3 (that head
 // residual over logits at 1/2, what training writes now) are both read; others are refused.
 TEST(Segmenter, ReadsModelVersionsTwoAndThreeAndRefusesOthers) {
