@@ -215,19 +215,24 @@ TEST(Segmenter, MissingOrCorruptModelNamesTheFile) {
   }
 }
 
-TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
-  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 8);
-  PerceptionTrainOptions o = TinyOptions(TempPath("grouping.pt"));
+// A tiny model trained one epoch on `frames`, written to TempPath(name); returns the path.
+std::string TrainOneEpoch(const std::vector<LabelledFrame>& frames, const std::string& name) {
+  PerceptionTrainOptions o = TinyOptions(TempPath(name));
   o.epochs = 1;
   std::ostringstream log;
   TrainPerception(frames, o, log);
-  EXPECT_EQ(Segmenter::Load(o.out)->info().grouping.min_area_px, GroupingOptions{}.min_area_px);
+  return o.out;
+}
+
+TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
+  const std::string model = TrainOneEpoch(SyntheticFrames(4, 8), "grouping.pt");
+  EXPECT_EQ(Segmenter::Load(model)->info().grouping.min_area_px, GroupingOptions{}.min_area_px);
   GroupingOptions g;
   g.centre_threshold = 0.3f;
   g.nms_radius = 4;
   g.min_area_px = 50;
   g.min_area_px_by_category = {20, 70};
-  WriteSegmenterGrouping(o.out, g, TempPath("grouping_tuned.pt"));
+  WriteSegmenterGrouping(model, g, TempPath("grouping_tuned.pt"));
   const SegmenterInfo info = Segmenter::Load(TempPath("grouping_tuned.pt"))->info();
   EXPECT_FLOAT_EQ(info.grouping.centre_threshold, 0.3f);
   EXPECT_EQ(info.grouping.nms_radius, 4);
@@ -239,7 +244,7 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   // The shape prior travels too, by category name.
   g.shape_weight = 0.5;
   g.category_shapes = {{5.0, 0.4, 0.1, 0.2}, {7.0, 0.3, 1.5, 0.25}};
-  WriteSegmenterGrouping(o.out, g, TempPath("grouping_shaped.pt"));
+  WriteSegmenterGrouping(model, g, TempPath("grouping_shaped.pt"));
   const SegmenterInfo shaped = Segmenter::Load(TempPath("grouping_shaped.pt"))->info();
   EXPECT_EQ(shaped.grouping.shape_weight, 0.5);
   EXPECT_EQ(shaped.grouping.category_shapes, g.category_shapes);
@@ -250,11 +255,7 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
 // breaks this for any network, trained or not).
 TEST(Segmenter, FlipAverageIsMirrorEquivariant) {
   const std::vector<LabelledFrame> frames = SyntheticFrames(4, 8);
-  PerceptionTrainOptions o = TinyOptions(TempPath("flip.pt"));
-  o.epochs = 1;
-  std::ostringstream log;
-  TrainPerception(frames, o, log);
-  std::unique_ptr<Segmenter> seg = Segmenter::Load(o.out);
+  std::unique_ptr<Segmenter> seg = Segmenter::Load(TrainOneEpoch(frames, "flip.pt"));
   seg->set_flip_average(true);
   const LabelledFrame& f = frames[0];
   cv::Mat rgb_m, depth_m;
