@@ -230,7 +230,6 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
 
     // Explore.
     planner::PlannerMemory memory;
-    std::set<std::pair<int, int>> oracle_failed;
     if (learned) learned->Begin(question.text, question.program.a, question.program.b);
     while (r.pushes < options.max_steps && options.planner != "none") {
       oracle::PushAction action;
@@ -252,22 +251,22 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
         action = {plan.push.grid_x, plan.push.grid_y, plan.push.direction, false};
         pushed_node = plan.pushed_node;
       } else {
-        if (questions::IsAnswerable(question.program, initial, seen)) break;
-        const auto plan = oracle::PlanPush(question.program, initial, seen, obs, oracle_failed);
-        if (!plan) break;
-        action = plan->action;
-        pushed_node = plan->occluder;
+        // The dataset oracle's next push, as it was taken.
+        if (r.pushes >= static_cast<int>(spec.oracle_pushes.size())) break;
+        action = spec.oracle_pushes[static_cast<size_t>(r.pushes)];
       }
       // The push; each planner hears whether it was refused (it then proposes another).
       const oracle::PushResult result = world->Push(action);
       if (!result.accepted) {
+        ++r.rejected;
+        // The replayed oracle was accepted when it was recorded: the world differs, stop.
+        if (options.planner == "oracle") break;
         if (learned) {
           learned->Refused(learned_push);
         } else {
           memory.failed.insert({pushed_node, action.direction});
-          oracle_failed.insert({pushed_node, action.direction});
         }
-        if (++r.rejected > options.max_rejections) break;
+        if (r.rejected > options.max_rejections) break;
         continue;
       }
       if (learned) {
@@ -318,6 +317,11 @@ std::vector<QaEpisodeSpec> ReadQaEpisodes(const std::string& data_dir, int limit
     s.scene_seed = ep.at("scene_seed").get<uint64_t>();
     s.question = dataset::QuestionFromJson(ep.at("question"));
     s.needs_manipulation = !ep.at("frames").at(0).at("answerable").get<bool>();
+    for (const json& a : ep.at("actions")) {
+      if (a.at("stop").get<bool>() || !a.value("accepted", true)) continue;
+      s.oracle_pushes.push_back({a.at("grid_x").get<int>(), a.at("grid_y").get<int>(),
+                                 a.at("direction").get<int>(), false});
+    }
     specs.push_back(std::move(s));
   }
   return specs;

@@ -9,7 +9,9 @@
 //
 // Only this evaluation and the `ground-truth` perception backend read the simulator's
 // truth; the `graph` planner, the graph and the answerer see detections only. The
-// `oracle` planner is the dataset's least-action oracle (it reads the truth: the ceiling).
+// `oracle` planner replays the pushes the dataset's oracle chose (its trials in the
+// simulator, oracle.h; it read the truth: the ceiling): the world is deterministic, so the
+// same frames follow; with max_steps below its count, the first max_steps of them.
 //
 // Metrics per question type (README, "Evaluation"): accuracy; precision and recall with
 // "yes" as the positive class for EXIST and SPATIAL_YESNO, and macro averages over the
@@ -26,6 +28,7 @@
 #include <vector>
 
 #include "components/graph_store/core/dynamic_graph.h"
+#include "simulation/oracle/oracle.h"
 #include "simulation/questions/question.h"
 
 namespace mqa::eval {
@@ -95,8 +98,11 @@ struct QaEpisodeSpec {
   std::string id;
   std::string difficulty;  // easy | hard
   uint64_t scene_seed = 0;
-  questions::Question question;  // text, program (the oracle's and graph planner's) and answer
+  questions::Question question;  // text, program (the graph planner's) and answer
   bool needs_manipulation = false;
+  // The dataset oracle's accepted pushes, in order (episode.json `actions` without the stop):
+  // what the `oracle` planner replays.
+  std::vector<oracle::PushAction> oracle_pushes;
 };
 
 // The first `limit` episodes (0: all) of a complete dataset, in the manifest's order; the

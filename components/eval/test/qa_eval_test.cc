@@ -53,8 +53,8 @@ TEST(QaEvalTest, SameSplitSameOptionsSameJson) {
 
 // The closed-loop figure of a planner: answerable by the strict rule at the end. With no
 // push it is what frame 0 shows, the dataset's own frames[0] flag (the eval's world draws the
-// generator's scenes); the truth-reading oracle pushes until the evidence is seen, so it ends
-// answerable at least as often; the median of the pushes is a median.
+// generator's scenes); the oracle replays the dataset oracle's pushes, so it ends with the
+// dataset's own last flag and pushes as often; the median of the pushes is a median.
 TEST(QaEvalTest, AnswerableAtTheEndIsThePlannersClosedLoopFigure) {
   QaEvalOptions o;
   o.planner = "none";
@@ -72,6 +72,16 @@ TEST(QaEvalTest, AnswerableAtTheEndIsThePlannersClosedLoopFigure) {
   o.planner = "oracle";
   const QaEvalReport oracle = RunQaEval(ToySplit(), o);
   EXPECT_GE(oracle.by_type.at("ALL").answerable_rate, none.by_type.at("ALL").answerable_rate);
+  int oracle_pushes = 0;
+  for (const EpisodeResult& e : oracle.episodes) {
+    const auto ep = dataset::ReadJsonFile(ToySplit() + "/episodes/" + e.id + "/episode.json");
+    ASSERT_TRUE(e.answerable.has_value()) << e.id;
+    EXPECT_EQ(*e.answerable, ep.at("frames").back().at("answerable").get<bool>()) << e.id;
+    EXPECT_EQ(e.pushes, static_cast<int>(ep.at("actions").size()) - 1) << e.id;
+    EXPECT_EQ(e.rejected, 0) << e.id;
+    oracle_pushes += e.pushes;
+  }
+  EXPECT_GT(oracle_pushes, 0);
   std::vector<int> pushes;
   for (const EpisodeResult& e : oracle.episodes) pushes.push_back(e.pushes);
   std::sort(pushes.begin(), pushes.end());
