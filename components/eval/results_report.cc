@@ -191,7 +191,8 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
      << graph::RelationModeName(o.graph.relations.mode) << "` relations with `"
      << graph_store::AlignmentModeName(o.graph.alignment)
      << "` alignment. Planners: `graph` (ours, no learning, reads only the estimated graph) "
-        "and `oracle` (the dataset's least-action oracle, reads the truth: a ceiling)."
+        "and `oracle` (replays the pushes the dataset's oracle chose with its trials in the "
+        "simulator; it read the truth: a ceiling)."
      << (o.learned ? " The learned parts (our detector `learned` and the paper's GRU planner "
                      "`gru`, the weights of deploy/models/) are in the ablation at the end."
                    : " The learned parts were not run (`--no-learned`).")
