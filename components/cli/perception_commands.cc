@@ -425,7 +425,7 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
           "shape prior: weight %.2f (category accuracy %.3f, seen objects detected with "
           "the right category %.3f)\n",
           g.grouping.shape_weight, g.category_accuracy, g.right_seen);
-    } else if (g.right_seen >= 0) {
+    } else {
       std::printf(
           "shape prior: not kept (seen objects detected with the right category %.3f "
           "without it)\n",

@@ -181,6 +181,51 @@ perception::InstanceMatch MatchToTruth(const std::vector<perception::GroupedInst
                                     truth_ids);
 }
 
+// The index of `name` in the model's category list (its size when it is not there).
+int CategoryIndex(const std::vector<std::string>& categories, const std::string& name) {
+  return static_cast<int>(std::find(categories.begin(), categories.end(), name) -
+                          categories.begin());
+}
+
+// The figures of grouping `g` over the tuning frames (their maps): seen recall and precision
+// (a detection of a mostly hidden object counts in neither), the category accuracy of the
+// matched detections and the share of seen objects detected with the right category.
+GroupingScore ScoreGrouping(const perception::GroupingOptions& g,
+                            const std::vector<perception::LabelledFrame>& frames,
+                            const std::vector<perception::SegmenterMaps>& maps,
+                            const std::vector<std::string>& categories) {
+  int seen = 0, seen_matched = 0, seen_right = 0, detections = 0, low_vis = 0, matched = 0,
+      right = 0;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const perception::LabelledFrame& f = frames[k];
+    const std::vector<perception::GroupedInstance> inst = perception::GroupInstances(maps[k], g);
+    const perception::InstanceMatch m = MatchToTruth(inst, f);
+    for (size_t t = 0; t < f.objects.size(); ++t) {
+      if (m.truth_area[t] == 0 || f.objects[t].visible_fraction < kSeen) continue;
+      ++seen;
+      const int d = m.detection_of_truth[t];
+      if (d < 0) continue;
+      ++seen_matched;
+      seen_right += inst[d].category_index == CategoryIndex(categories, f.objects[t].category);
+    }
+    detections += static_cast<int>(inst.size());
+    for (size_t d = 0; d < inst.size(); ++d) {
+      const int t = m.truth_of_detection[d];
+      if (t < 0) continue;
+      low_vis += f.objects[t].visible_fraction < kSeen;
+      ++matched;
+      right += inst[d].category_index == CategoryIndex(categories, f.objects[t].category);
+    }
+  }
+  GroupingScore out;
+  out.grouping = g;
+  out.recall_seen = Ratio(seen_matched, seen);
+  out.precision_seen = Ratio(seen_matched, detections - low_vis);
+  out.category_accuracy = Ratio(right, matched);
+  out.right_seen = Ratio(seen_right, seen);
+  return out;
+}
+
 }  // namespace
 
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
@@ -199,33 +244,16 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
     detector.Detect(perception::ToRgbdFrame(f));
     maps.push_back(detector.last_maps());
   }
+  const std::vector<std::string>& names = detector.model_info().categories;
   std::vector<GroupingScore> scores;
   for (float threshold : {0.1f, 0.15f, 0.2f, 0.3f, 0.4f}) {
     for (int radius : {2, 3, 4}) {
       for (int min_area : {10, 25, 50, 80}) {
-        GroupingScore g;
-        g.grouping.centre_threshold = threshold;
-        g.grouping.nms_radius = radius;
-        g.grouping.min_area_px = min_area;
-        int seen = 0, seen_matched = 0, detections = 0, low_vis = 0;
-        for (size_t k = 0; k < frames.size(); ++k) {
-          const perception::LabelledFrame& f = frames[k];
-          const std::vector<perception::GroupedInstance> inst =
-              perception::GroupInstances(maps[k], g.grouping);
-          const perception::InstanceMatch m = MatchToTruth(inst, f);
-          for (size_t t = 0; t < f.objects.size(); ++t) {
-            if (m.truth_area[t] == 0 || f.objects[t].visible_fraction < kSeen) continue;
-            ++seen;
-            seen_matched += m.detection_of_truth[t] >= 0;
-          }
-          detections += static_cast<int>(inst.size());
-          for (int t : m.truth_of_detection) {
-            low_vis += t >= 0 && f.objects[t].visible_fraction < kSeen;
-          }
-        }
-        g.recall_seen = Ratio(seen_matched, seen);
-        g.precision_seen = Ratio(seen_matched, detections - low_vis);
-        scores.push_back(g);
+        perception::GroupingOptions g;
+        g.centre_threshold = threshold;
+        g.nms_radius = radius;
+        g.min_area_px = min_area;
+        scores.push_back(ScoreGrouping(g, frames, maps, names));
       }
     }
   }
@@ -316,10 +344,6 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   // category's log full area and log elongation fitted to the detections matched to an object
   // of that category (their mean and standard deviation, at least 0.05), then its weight chosen
   // on the same frames by the share of seen objects detected with the right category.
-  const std::vector<std::string>& names = detector.model_info().categories;
-  const auto category_of = [&](const std::string& name) {
-    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
   const perception::GroupingOptions chosen = scores.front().grouping;
   std::vector<std::vector<std::pair<double, double>>> features(categories);
   for (size_t k = 0; k < frames.size(); ++k) {
@@ -330,7 +354,7 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
     for (size_t d = 0; d < inst.size(); ++d) {
       const int t = m.truth_of_detection[d];
       if (t < 0) continue;
-      const int c = category_of(f.objects[t].category);
+      const int c = CategoryIndex(names, f.objects[t].category);
       if (c < categories) features[c].push_back({inst[d].log_full_area, inst[d].log_elongation});
     }
   }
@@ -359,42 +383,14 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   }
   const auto shape_score = [&](double weight) {
     perception::GroupingOptions g = chosen;
-    g.category_shapes = shapes;
-    g.shape_weight = weight;
-    GroupingScore out;
-    out.grouping = weight > 0 ? g : chosen;
-    int seen_n = 0, seen_matched = 0, seen_right = 0, detections = 0, low_vis = 0, matched = 0,
-        right = 0;
-    for (size_t k = 0; k < frames.size(); ++k) {
-      const perception::LabelledFrame& f = frames[k];
-      const std::vector<perception::GroupedInstance> inst = perception::GroupInstances(maps[k], g);
-      const perception::InstanceMatch m = MatchToTruth(inst, f);
-      for (size_t t = 0; t < f.objects.size(); ++t) {
-        if (m.truth_area[t] == 0 || f.objects[t].visible_fraction < kSeen) continue;
-        ++seen_n;
-        const int d = m.detection_of_truth[t];
-        if (d < 0) continue;
-        ++seen_matched;
-        seen_right += inst[d].category_index == category_of(f.objects[t].category);
-      }
-      detections += static_cast<int>(inst.size());
-      for (size_t d = 0; d < inst.size(); ++d) {
-        const int t = m.truth_of_detection[d];
-        if (t < 0) continue;
-        low_vis += f.objects[t].visible_fraction < kSeen;
-        ++matched;
-        right += inst[d].category_index == category_of(f.objects[t].category);
-      }
+    if (weight > 0) {
+      g.category_shapes = shapes;
+      g.shape_weight = weight;
     }
-    out.recall_seen = Ratio(seen_matched, seen_n);
-    out.precision_seen = Ratio(seen_matched, detections - low_vis);
-    out.category_accuracy = Ratio(right, matched);
-    out.right_seen = Ratio(seen_right, seen_n);
-    return out;
+    return ScoreGrouping(g, frames, maps, names);
   };
   GroupingScore best_shape = shape_score(0.0);
-  scores.front().category_accuracy = best_shape.category_accuracy;
-  scores.front().right_seen = best_shape.right_seen;
+  scores.front() = best_shape;  // the same grouping, with its category figures
   if (shape_trials != nullptr) shape_trials->assign(1, best_shape);
   for (double weight : {0.03, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
     GroupingScore g = shape_score(weight);

@@ -70,10 +70,9 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
 struct GroupingScore {
   perception::GroupingOptions grouping;
   double recall_seen = 0, precision_seen = 0;
-  // Where the shape prior was weighed (the first rows): category accuracy of the matched
-  // detections, and the share of seen objects detected with the right category (-1: not
-  // computed).
-  double category_accuracy = -1, right_seen = -1;
+  // Category accuracy of the matched detections, and the share of seen objects detected with
+  // the right category (the shape prior's weight is chosen by the latter).
+  double category_accuracy = 0, right_seen = 0;
   double score() const { return recall_seen + precision_seen; }
 };
 // `shape_trials`, when given, receives the shape prior's candidates (weight 0 first).

@@ -221,9 +221,9 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
     semantic_prob = mean(torch::softmax(out.semantic, 1));
     centre_map = mean(out.centre);
     visible_map = mean(out.visible);
-    // Offsets: a mirrored u offset points the other way.
-    const torch::Tensor sign = torch::tensor({-1.0f, 1.0f}).view({1, 2, 1, 1});
-    offset_map = 0.5 * (out.offset.narrow(0, 0, 1) + (out.offset.narrow(0, 1, 1) * sign).flip({3}));
+    // Offsets: the mirror's u offset points the other way.
+    const torch::Tensor mirror_sign = torch::tensor({1.0f, 1.0f, -1.0f, 1.0f}).view({2, 2, 1, 1});
+    offset_map = mean(out.offset * mirror_sign);
   }
   // Semantic (at the input size): the most likely class and its probability.
   const auto [prob, cls] = semantic_prob.max(1);
