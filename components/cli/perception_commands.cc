@@ -86,6 +86,8 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--max-frames", max_frames, "at most this many frames (0: all)")
       ->check(CLI::Range(0, 10000000));
   app.add_flag("--no-resume", no_resume, "ignore an existing checkpoint");
+  app.add_option("--init", o.init,
+                 "start from this model's weights (same categories, frame size and --channels)");
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.resume = !no_resume;
   try {

@@ -216,6 +216,8 @@ json Fingerprint(const PerceptionTrainOptions& o, const std::vector<std::string>
           {"val_fraction", o.val_fraction},
           {"base_channels", o.base_channels},
           {"augment", o.augment},
+          {"init", o.init},
+          {"init_bytes", o.init.empty() ? std::uintmax_t{0} : std::filesystem::file_size(o.init)},
           {"categories", categories},
           {"train_frames", split.train.size()},
           {"val_frames", split.val.size()}};
@@ -297,6 +299,30 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   info.stride = kStride;
   info.base_channels = o.base_channels;
   net::SegmenterNet model(static_cast<int>(report.categories.size()), o.base_channels);
+  // Warm start: an earlier model of the same categories, size and width.
+  if (!o.init.empty()) {
+    SegmenterInfo from;
+    try {
+      model = LoadSegmenterModel(o.init, &from);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string("--init: ") + e.what());
+    }
+    if (from.categories != report.categories) {
+      throw std::invalid_argument("--init: " + o.init +
+                                  " was trained on other categories than these frames'");
+    }
+    if (from.width != w || from.height != h) {
+      throw std::invalid_argument("--init: " + o.init + " is for " + std::to_string(from.width) +
+                                  "x" + std::to_string(from.height) + " frames, these are " +
+                                  std::to_string(w) + "x" + std::to_string(h));
+    }
+    if (from.base_channels != o.base_channels) {
+      throw std::invalid_argument("--init: " + o.init + " has base width " +
+                                  std::to_string(from.base_channels) + ", --channels is " +
+                                  std::to_string(o.base_channels));
+    }
+    log << "starting from the weights of " << o.init << "\n";
+  }
   for (const torch::Tensor& p : model->parameters()) report.parameters += p.numel();
   info.parameters = report.parameters;
   torch::optim::AdamW optimizer(model->parameters(),

@@ -24,6 +24,11 @@
 // OUT.curve.png and the per-epoch history to OUT.history.json. Reproducibility: the same seed, data
 // and thread count give the same weights; a different thread count may change the float summation
 // order.
+//
+// Warm start (`init`): the weights (and batch-norm statistics) of an earlier model file replace
+// the seeded initialisation; its categories, frame size and width must be those of this run
+// (std::invalid_argument naming `--init` otherwise). The optimiser and the learning-rate schedule
+// start afresh. The file's path and byte size are part of the checkpoint's fingerprint.
 
 #include <cstdint>
 #include <iosfwd>
@@ -45,6 +50,7 @@ struct PerceptionTrainOptions {
   double val_fraction = 0.08;
   int base_channels = 16;
   bool resume = true;
+  std::string init;  // a model file to start from ("" = the seeded initialisation)
   bool augment = true;
   int log_every_batches = 20;
 };

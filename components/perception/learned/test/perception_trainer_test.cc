@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -180,6 +181,46 @@ TEST(PerceptionTrainer, AStoppedRunResumesFromItsCheckpoint) {
   EXPECT_TRUE(again.resumed);
   EXPECT_EQ(again.history.size(), 1u);
   EXPECT_NE(log.str().find("resuming from"), std::string::npos);
+}
+
+TEST(PerceptionTrainer, AWarmStartContinuesFromTheGivenWeights) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 7);
+  std::ostringstream log;
+  PerceptionTrainOptions first = TinyOptions(TempPath("warm_from.pt"));
+  first.epochs = 6;
+  const PerceptionTrainReport trained = TrainPerception(frames, first, log);
+  // One epoch at a negligible learning rate: from the earlier weights the training loss is
+  // where the earlier run ended; from the seeded initialisation it is where that run began.
+  PerceptionTrainOptions warm = TinyOptions(TempPath("warm.pt"));
+  warm.epochs = 1;
+  warm.lr = 1e-7;
+  warm.init = first.out + ".ckpt/model.pt";
+  const PerceptionTrainReport w = TrainPerception(frames, warm, log);
+  EXPECT_NE(log.str().find("starting from the weights of"), std::string::npos);
+  PerceptionTrainOptions cold = warm;
+  cold.out = TempPath("cold.pt");
+  cold.init.clear();
+  const PerceptionTrainReport c = TrainPerception(frames, cold, log);
+  const double end = trained.history.back().train_loss, begin = trained.history.front().train_loss;
+  ASSERT_LT(end, 0.8 * begin) << log.str();
+  EXPECT_LT(std::abs(w.history.back().train_loss - end), 0.25 * (begin - end))
+      << w.history.back().train_loss << " " << begin << " " << end;
+  EXPECT_GT(c.history.back().train_loss, end + 0.5 * (begin - end))
+      << c.history.back().train_loss << " " << begin << " " << end;
+
+  // A model of another width, or a file that is not one, is refused naming --init.
+  PerceptionTrainOptions wide = warm;
+  wide.base_channels = 6;
+  try {
+    TrainPerception(frames, wide, log);
+    ADD_FAILURE() << "another width was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--init"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("base width 4"), std::string::npos) << e.what();
+  }
+  PerceptionTrainOptions missing = warm;
+  missing.init = TempPath("no_such_model.pt");
+  EXPECT_THROW(TrainPerception(frames, missing, log), std::invalid_argument);
 }
 
 TEST(PerceptionTrainer, BadInputGivesClearErrors) {
