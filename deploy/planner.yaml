@@ -6,6 +6,8 @@ planner:
                             # gru (lstm, rnn, transformer): the learned planner of `model`
   model: models/planner_gru.pt  # the learned planner's weights (relative paths are under deploy/)
   threads: 1                # the learned planner's torch threads (1..64)
+  learned_stop: model       # who stops the learned planner: model (its stop class, the paper's) |
+                            # graph (the graph planner's evidence rule on the estimated graph)
   seen_threshold: 0.5       # estimated visible fraction at which an object counts as seen
   min_explore_area_px: 400  # smaller objects are not explored as hiding places
   graph_timeout_s: 60       # wait for the scene graph of a step

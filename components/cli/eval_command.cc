@@ -38,6 +38,12 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::IsMember({"graph", "oracle", "none", "gru", "lstm", "rnn", "transformer"}));
   qa->add_option("--planner-model", o.planner_model,
                  "learned planner: the model file (default deploy/models/planner_gru.pt)");
+  std::string learned_stop = "model";
+  qa->add_option("--learned-stop", learned_stop,
+                 "learned planner: model (its stop class, the paper's) or graph (the graph "
+                 "planner's evidence rule on the estimated graph stops it)")
+      ->check(CLI::IsMember(planner::learned::kStopRuleNames))
+      ->capture_default_str();
   qa->add_option("--alignment", alignment, "dynamic-graph alignment")
       ->check(CLI::IsMember({"paper", "tracked"}));
   qa->add_option("--relations", relations, "relation rule of one frame")
@@ -58,8 +64,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  "with --over-dds: seconds to wait for each reset and each answer")
       ->check(CLI::Range(1.0, 86400.0))
       ->needs(over_dds_flag);
-  for (const char* in_process :
-       {"--perception", "--model", "--planner", "--planner-model", "--alignment", "--relations"}) {
+  for (const char* in_process : {"--perception", "--model", "--planner", "--planner-model",
+                                 "--learned-stop", "--alignment", "--relations"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 
@@ -181,6 +187,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
     return 0;
   }
   o.graph.alignment = graph_store::ParseAlignmentMode(alignment);
+  o.learned_stop = planner::learned::ParseStopRule(learned_stop);
   o.graph.relations.mode = graph::ParseRelationMode(relations);
   try {
     const auto show = [&](int done, int total) {

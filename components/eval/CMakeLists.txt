@@ -1,8 +1,8 @@
 # Evaluation: the system's cores in one process over dataset episodes (reads the sim's truth;
 # nothing below it may). Front-end: `mqa eval qa` (components/cli).
 mqa_cc_library(NAME mqa_qa_eval SRCS qa_eval.cc HDRS qa_eval.h
-  DEPS mqa_dynamic_graph mqa_question
-  PRIVATE_DEPS mqa_detector_backends mqa_graph_planner mqa_learned_planner mqa_answerer mqa_question_parser
+  DEPS mqa_dynamic_graph mqa_question mqa_learned_planner
+  PRIVATE_DEPS mqa_detector_backends mqa_graph_planner mqa_answerer mqa_question_parser
   mqa_catalogue mqa_dataset_format mqa_make_episode_world mqa_oracle mqa_answerability
   mqa_question_templates mqa_deploy_path mqa_percentile nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME qa_eval_test SRCS test/qa_eval_test.cc

@@ -238,9 +238,14 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       if (learned) {
         // The frame, the question and what the perception detected in the frame (LearnedPlanner
         // re-plans the same frame after a refusal without running the model again).
+        // With the graph stop rule the evidence rule on the estimated graph says when to stop.
+        const bool graph_stop = options.learned_stop == planner::learned::StopRule::kGraph;
+        if (graph_stop && planner::PlanGraphStep(question.program, graph.graph(), memory).stop) {
+          break;
+        }
         const dataset::Frame& f = world->LastFrame();
-        const planner::learned::LearnedPlan plan =
-            learned->Plan(f.rgb, f.depth_m, planner::learned::DetectedNow(graph.graph()));
+        const planner::learned::LearnedPlan plan = learned->Plan(
+            f.rgb, f.depth_m, planner::learned::DetectedNow(graph.graph()), !graph_stop);
         if (plan.stop) break;
         learned_push = plan.push;
         action = {plan.push.grid_x, plan.push.grid_y, plan.push.direction, false};
@@ -279,6 +284,10 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       obs = world->Observe();
       seen.Add(obs.truth);
       perceive(graph_store::PushCore{action.grid_x, action.grid_y, action.direction, true});
+      // The learned planner does not know which node it pushed: what the graph shows moved.
+      if (learned) {
+        for (int moved : planner::MovedAt(graph.graph(), step)) memory.pushed.insert(moved);
+      }
     }
 
     // Answer from the final graph, from the question as a person would type it.
@@ -359,6 +368,7 @@ std::string ToJson(const QaEvalReport& report) {
     j["planner"] = report.options.planner;
   }
   if (!report.options.planner_model.empty()) j["planner_model"] = report.options.planner_model;
+  j["learned_stop"] = std::string(planner::learned::StopRuleName(report.options.learned_stop));
   j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
   j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
   for (const auto& [type, s] : report.by_type) j["scores"][type] = ToJson(s);
@@ -412,8 +422,13 @@ std::string ToMarkdown(const QaEvalReport& report) {
   if (!report.over_dds.empty()) {
     out << "over DDS (" << report.over_dds << ")";
   } else {
-    out << "perception " << report.options.perception << ", planner " << report.options.planner
-        << ", relations " << graph::RelationModeName(report.options.graph.relations.mode)
+    out << "perception " << report.options.perception << ", planner " << report.options.planner;
+    if (report.options.learned_stop == planner::learned::StopRule::kGraph &&
+        report.options.planner != "graph" && report.options.planner != "oracle" &&
+        report.options.planner != "none") {
+      out << " (stopped by the graph's evidence rule)";
+    }
+    out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode)
         << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment);
   }
   out << ", max steps " << report.options.max_steps << "\n";

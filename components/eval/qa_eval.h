@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "components/graph_store/core/dynamic_graph.h"
+#include "components/planner/learned/learned_planner.h"
 #include "simulation/oracle/oracle.h"
 #include "simulation/questions/question.h"
 
@@ -42,6 +43,8 @@ struct QaEvalOptions {
   // learner of planner_model, from `planner_model`; it sees the frames and the question text).
   std::string planner = "graph";
   std::string planner_model;  // learned planner: the model file (default models/planner_gru.pt)
+  // learned planner: who stops it, its stop class or the graph planner's evidence rule.
+  planner::learned::StopRule learned_stop = planner::learned::StopRule::kModel;
   graph_store::DynamicGraphOptions graph;
   int limit = 0;           // at most this many episodes (0: all)
   int max_rejections = 8;  // refused pushes per episode before the planner gives up

@@ -51,6 +51,8 @@ PlannerNodeOptions PlannerNodeOptions::Load(ConfigReader& config, const Componen
   const std::string model = p.GetString("model", "models/planner_gru.pt");
   o.model_path = model.empty() || model.front() == '/' ? model : DeployPath(model);
   o.threads = static_cast<int>(p.GetInt("threads", o.threads, 1, 64));
+  o.learned_stop = learned::ParseStopRule(p.GetChoice(
+      "learned_stop", learned::kStopRuleNames, std::string(learned::StopRuleName(o.learned_stop))));
   o.graph.seen_threshold = p.GetDouble("seen_threshold", o.graph.seen_threshold, 0.01, 1.0);
   o.graph.min_explore_area_px =
       p.GetDouble("min_explore_area_px", o.graph.min_explore_area_px, 0.0, 224.0 * 224.0);
@@ -291,10 +293,16 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
                     "' within " + std::to_string(options_.graph_timeout_s) + " s",
                 out.step, out.pushes};
       }
+      // With the graph stop rule the evidence rule on the estimated graph says when to stop.
+      const bool graph_stop = options_.learned_stop == learned::StopRule::kGraph;
+      const PlanStep evidence =
+          graph_stop ? PlanGraphStep(program, *g, memory, options_.graph) : PlanStep{};
       const learned::LearnedPlan lp =
-          learned_->Plan(frame->rgb, frame->depth_m, learned::DetectedNow(*g));
+          evidence.stop
+              ? learned::LearnedPlan{true, {}, {}}
+              : learned_->Plan(frame->rgb, frame->depth_m, learned::DetectedNow(*g), !graph_stop);
       plan.stop = lp.stop;
-      plan.reason = lp.reason;
+      plan.reason = evidence.stop ? "graph evidence rule: " + evidence.reason : lp.reason;
       plan.push.grid_x = lp.push.grid_x;
       plan.push.grid_y = lp.push.grid_y;
       plan.push.direction = lp.push.direction;
@@ -380,6 +388,10 @@ PlannerNode::Outcome PlannerNode::Explore(const mqa::msg::ExplorationRequest& re
               out.step, out.pushes};
     }
     out.step = static_cast<uint32_t>(g->step);
+    // The learned planner does not know which node it pushed: what the graph shows moved.
+    if (IsLearned(planner)) {
+      for (int id : MovedAt(*g, g->step)) memory.pushed.insert(id);
+    }
     PublishStatus(request, mqa::msg::EXPLORATION_EXPLORING, plan.reason, out.step, out.pushes,
                   planner);
   }

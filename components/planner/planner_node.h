@@ -55,8 +55,10 @@ struct PlannerNodeOptions {
   NodeOptions node;
   std::string default_planner = "graph";  // graph | none | gru | lstm | rnn | transformer
   GraphPlannerOptions graph;
-  std::string model_path;           // the learned planner's weights ("" = none)
-  int threads = 1;                  // torch threads of the learned planner
+  std::string model_path;  // the learned planner's weights ("" = none)
+  int threads = 1;         // torch threads of the learned planner
+  // Who stops the learned planner: its stop class, or the graph planner's evidence rule.
+  learned::StopRule learned_stop = learned::StopRule::kModel;
   double graph_timeout_s = 60.0;    // wait for the scene graph of a step
   double result_timeout_s = 120.0;  // wait for the driver's ActionResult
   double health_timeout_s = 3.0;    // a required component silent this long is gone
@@ -65,7 +67,7 @@ struct PlannerNodeOptions {
   std::vector<std::string> required_components = {"ur_driver"};
 
   // deploy/planner.yaml: `dds:` and `planner:` (default, model (relative: under deploy/),
-  // threads, seen_threshold, min_explore_area_px, graph_timeout_s, result_timeout_s,
+  // threads, learned_stop, seen_threshold, min_explore_area_px, graph_timeout_s, result_timeout_s,
   // health_timeout_s, max_rejections, queue_size, required_components).
   static PlannerNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
 };

@@ -103,6 +103,29 @@ TEST(QaEvalTest, TheLearnedPlannerRunsClosedLoopFromItsModelFile) {
   for (const EpisodeResult& e : RunQaEval(ToySplit(), o).episodes) EXPECT_EQ(e.pushes, 0);
 }
 
+TEST(QaEvalTest, UnderTheGraphStopRuleTheLearnerStopsWhereTheGraphPlannerDoes) {
+  // The evidence rule decides the stop, on the estimated graph: at frame 0 both planners see the
+  // same graph, so they stop at once on exactly the same episodes; elsewhere the learner pushes.
+  QaEvalOptions graph;
+  graph.planner = "graph";
+  QaEvalOptions o;
+  o.planner = "gru";
+  o.planner_model = TinyPlanner("gru");
+  o.learned_stop = planner::learned::StopRule::kGraph;
+  const QaEvalReport g = RunQaEval(ToySplit(), graph);
+  const QaEvalReport a = RunQaEval(ToySplit(), o);
+  ASSERT_EQ(a.episodes.size(), g.episodes.size());
+  int pushed = 0;
+  for (size_t i = 0; i < a.episodes.size(); ++i) {
+    EXPECT_EQ(a.episodes[i].pushes == 0, g.episodes[i].pushes == 0) << a.episodes[i].id;
+    EXPECT_LE(a.episodes[i].pushes, o.max_steps);
+    pushed += a.episodes[i].pushes > 0;
+  }
+  EXPECT_GT(pushed, 0);
+  EXPECT_THAT(ToMarkdown(a), HasSubstr("stopped by the graph's evidence rule"));
+  EXPECT_THAT(ToJson(a), HasSubstr("\"learned_stop\": \"graph\""));
+}
+
 TEST(QaEvalTest, BadOptionsGiveClearErrors) {
   QaEvalOptions o;
   o.planner = "telepathy";

@@ -159,6 +159,14 @@ PlanStep PlanSpatial(const SceneGraph& g, const std::string& ref_category,
 
 }  // namespace
 
+std::vector<int> MovedAt(const SceneGraph& g, int step) {
+  std::vector<int> out;
+  for (const graph::Node& n : g.nodes) {
+    if (n.placements.size() > 1 && n.placements.back().step == step) out.push_back(n.id);
+  }
+  return out;
+}
+
 PlanStep PlanGraphStep(const questions::Program& program, const SceneGraph& g,
                        const PlannerMemory& memory, const GraphPlannerOptions& o) {
   if (program.a.empty()) throw std::invalid_argument("planner: program has no object category");

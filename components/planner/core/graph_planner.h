@@ -26,6 +26,7 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "components/common/questions/program.h"
 #include "components/common/scene_graph/scene_graph.h"
@@ -52,6 +53,12 @@ struct PlanStep {
   int pushed_node = 0;  // the node the push moves
   int target_node = 0;  // the node it uncovers (0: exploring)
 };
+
+// The nodes a push moved, read off the estimated graph: those with a placement recorded at
+// `step` after an earlier one (the dynamic graph records a relocation when a node's box centre
+// moved). A planner that does not know which node its push moved (the learned one) records
+// these as PlannerMemory::pushed, so the evidence rule below knows what was pushed off.
+std::vector<int> MovedAt(const graph::SceneGraph& graph, int step);
 
 // Throws std::invalid_argument for a program with an empty category.
 PlanStep PlanGraphStep(const questions::Program& program, const graph::SceneGraph& graph,

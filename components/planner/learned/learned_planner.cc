@@ -61,8 +61,19 @@ void LearnedPlanner::Begin(const std::string& question_text, const std::string& 
   refused_.clear();
 }
 
+std::string_view StopRuleName(StopRule rule) {
+  return rule == StopRule::kModel ? "model" : "graph";
+}
+
+StopRule ParseStopRule(std::string_view name) {
+  if (name == "model") return StopRule::kModel;
+  if (name == "graph") return StopRule::kGraph;
+  throw std::invalid_argument("stop rule: expected model or graph, got '" + std::string(name) +
+                              "'");
+}
+
 LearnedPlan LearnedPlanner::Plan(const cv::Mat& rgb, const cv::Mat& depth_m,
-                                 const std::vector<SeenBox>& detected) {
+                                 const std::vector<SeenBox>& detected, bool may_stop) {
   if (!session_) throw std::logic_error("LearnedPlanner: Plan before Begin");
   if (!have_prediction_) {
     const PlannerModelConfig& c = model_.config();
@@ -76,7 +87,7 @@ LearnedPlan LearnedPlanner::Plan(const cv::Mat& rgb, const cv::Mat& depth_m,
     refused_.clear();
   }
   LearnedPlan plan;
-  if (prediction_.Stop()) {
+  if (may_stop && prediction_.Stop()) {
     plan.stop = true;
     plan.reason = model_.config().encoder + " model predicts stop";
     return plan;

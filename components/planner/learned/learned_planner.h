@@ -10,7 +10,9 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <string_view>
 #include <tuple>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -18,6 +20,14 @@
 #include "components/planner/learned/planner_model.h"
 
 namespace mqa::planner::learned {
+
+// Who decides when to stop: the model's stop class (`model`, the paper's learner), or the
+// `graph` planner's evidence rule on the estimated scene graph (`graph`: the learner only chooses
+// where to push, and the stop class is ignored).
+enum class StopRule { kModel, kGraph };
+std::string_view StopRuleName(StopRule rule);   // "model", "graph"
+StopRule ParseStopRule(std::string_view name);  // throws std::invalid_argument
+inline const std::vector<std::string> kStopRuleNames = {"model", "graph"};
 
 struct LearnedPlan {
   bool stop = false;
@@ -39,8 +49,9 @@ class LearnedPlanner {
   // rgb: CV_8UC3 RGB; depth: CV_32FC1 metres; `detected`: what the perception detected in this
   // frame (read only by a model with question channels). Calling it again before Accepted()
   // re-plans the same frame (after a refusal) without running the model again.
+  // With `may_stop` false the stop class is ignored: the best push is proposed (StopRule::kGraph).
   LearnedPlan Plan(const cv::Mat& rgb, const cv::Mat& depth_m,
-                   const std::vector<SeenBox>& detected = {});
+                   const std::vector<SeenBox>& detected = {}, bool may_stop = true);
   void Accepted(const PlannerAction& push);
   void Refused(const PlannerAction& push);
 

@@ -227,6 +227,17 @@ TEST(PlannerNodeTest, ASilentDriverEndsTheExplorationFailedNamingIt) {
 TEST(PlannerNodeTest, UnknownPlannerIsRefusedAtLoad) {
   ConfigReader config = ConfigReader::Parse("planner:\n  default: gpt\n", "test.yaml");
   EXPECT_THROW(PlannerNodeOptions::Load(config, ComponentArgs{}), std::exception);
+  // The learned planner's stop rule: the two it knows, and any other refused naming the key.
+  ConfigReader graph_stop = ConfigReader::Parse("planner:\n  learned_stop: graph\n", "test.yaml");
+  EXPECT_EQ(PlannerNodeOptions::Load(graph_stop, ComponentArgs{}).learned_stop,
+            learned::StopRule::kGraph);
+  ConfigReader bad = ConfigReader::Parse("planner:\n  learned_stop: oracle\n", "test.yaml");
+  try {
+    PlannerNodeOptions::Load(bad, ComponentArgs{});
+    ADD_FAILURE() << "learned_stop: oracle accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("learned_stop"), std::string::npos) << e.what();
+  }
 }
 
 // The learned planner (components/planner/learned): a missing model refuses its requests

@@ -132,6 +132,18 @@ TEST(GraphPlannerTest, FailedDirectionsAreNotProposedAgain) {
                second.push.direction == first.push.direction);
 }
 
+TEST(GraphPlannerTest, MovedAtNamesTheNodesRelocatedAtAStep) {
+  SceneGraph g = KeyUnderBook();
+  // Node 1 first placed at step 0 and relocated at step 2; node 2 placed once at step 2 (new
+  // there, not moved); node 3 relocated at step 1 only.
+  g.nodes[0].placements = {{0, {100, 100, 20, 10}, {}}, {2, {140, 100, 20, 10}, {}}};
+  g.nodes[1].placements = {{2, {90, 90, 50, 40}, {}}};
+  g.nodes[2].placements = {{0, {40, 160, 20, 20}, {}}, {1, {60, 160, 20, 20}, {}}};
+  EXPECT_EQ(MovedAt(g, 2), (std::vector<int>{1}));
+  EXPECT_EQ(MovedAt(g, 1), (std::vector<int>{3}));
+  EXPECT_TRUE(MovedAt(g, 3).empty());
+}
+
 TEST(GraphPlannerTest, RejectsAProgramWithoutCategory) {
   EXPECT_THROW(PlanGraphStep({QuestionType::kCount, "", ""}, KeyUnderBook(), {}),
                std::invalid_argument);

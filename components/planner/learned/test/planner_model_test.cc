@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "components/common/random/random.h"
 #include "components/planner/learned/learned_planner.h"
@@ -387,6 +388,13 @@ TEST(QuestionChannelsModelTest, LearnsToStopWhenTheQuestionsObjectIsSeen) {
   const cv::Mat depth(224, 224, CV_32FC1, cv::Scalar(0.0f));
   planner.Begin("Is there a key in the bin?", "key");
   EXPECT_TRUE(planner.Plan(rgb, depth, {{"key", 40, 40, 60, 60, 0.9}}).stop);
+  // Under the graph stop rule the stop class is ignored: the same frame gets a push.
+  planner.Begin("Is there a key in the bin?", "key");
+  const LearnedPlan no_stop = planner.Plan(rgb, depth, {{"key", 40, 40, 60, 60, 0.9}}, false);
+  EXPECT_FALSE(no_stop.stop);
+  const PlannerAction best = BestPush(model.Predict(seen)[0], {});
+  EXPECT_EQ(std::tie(no_stop.push.grid_x, no_stop.push.grid_y, no_stop.push.direction),
+            std::tie(best.grid_x, best.grid_y, best.direction));
   planner.Begin("Is there a key in the bin?", "key");
   EXPECT_FALSE(planner.Plan(rgb, depth, {{"pen", 40, 40, 60, 60, 0.9}}).stop);
   // A model file of the frame-only learner (no "question_channels" in its meta) still loads.
@@ -397,6 +405,15 @@ TEST(QuestionChannelsModelTest, LearnsToStopWhenTheQuestionsObjectIsSeen) {
   old["image_channels"] = 6;
   EXPECT_THAT(ErrorOf<std::invalid_argument>([&] { ConfigFromJson(old.dump()); }),
               HasSubstr("question_channels"));
+}
+
+TEST(LearnedPlannerTest, StopRulesByName) {
+  EXPECT_EQ(ParseStopRule("model"), StopRule::kModel);
+  EXPECT_EQ(ParseStopRule("graph"), StopRule::kGraph);
+  for (const StopRule r : {StopRule::kModel, StopRule::kGraph})
+    EXPECT_EQ(ParseStopRule(StopRuleName(r)), r);
+  EXPECT_THAT(ErrorOf<std::invalid_argument>([] { ParseStopRule("oracle"); }),
+              HasSubstr("'oracle'"));
 }
 
 TEST(LearnedPlannerTest, PlansFromFramesAndNeverRepeatsARefusedPush) {
