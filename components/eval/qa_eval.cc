@@ -123,6 +123,12 @@ json ToJson(const Scores& s) {
           {"answerable_rate", s.answerable_rate >= 0 ? json(s.answerable_rate) : json(nullptr)}};
 }
 
+// A learned encoder's name (gru, lstm, rnn, transformer), not graph, oracle or none.
+bool IsLearnedPlanner(const std::string& planner) {
+  const auto& names = planner::learned::kEncoderNames;
+  return std::find(names.begin(), names.end(), planner) != names.end();
+}
+
 }  // namespace
 
 std::map<std::string, Scores> ScoreByType(const std::vector<EpisodeResult>& results) {
@@ -157,9 +163,7 @@ std::map<std::string, Scores> ScoreByType(const std::vector<EpisodeResult>& resu
 
 QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options,
                        const Progress& progress) {
-  const bool learned_planner =
-      std::find(planner::learned::kEncoderNames.begin(), planner::learned::kEncoderNames.end(),
-                options.planner) != planner::learned::kEncoderNames.end();
+  const bool learned_planner = IsLearnedPlanner(options.planner);
   if (options.planner != "graph" && options.planner != "oracle" && options.planner != "none" &&
       !learned_planner) {
     throw std::invalid_argument(
@@ -424,8 +428,7 @@ std::string ToMarkdown(const QaEvalReport& report) {
   } else {
     out << "perception " << report.options.perception << ", planner " << report.options.planner;
     if (report.options.learned_stop == planner::learned::StopRule::kGraph &&
-        report.options.planner != "graph" && report.options.planner != "oracle" &&
-        report.options.planner != "none") {
+        IsLearnedPlanner(report.options.planner)) {
       out << " (stopped by the graph's evidence rule)";
     }
     out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode)
