@@ -2,7 +2,7 @@
 dds:
   health_period_s: 1.0
 perception:
-  backend: ground-truth       # learned: the trained RGB-D segmenter (model below) | ground-truth: from the sim's truth topic
+  backend: learned            # learned: the trained RGB-D segmenter (model below) | ground-truth: from the sim's truth topic (ablations, upper bounds)
   model: models/perception.pt # learned: the weights (relative paths are under deploy/)
   threads: 1                  # learned: torch threads (1..64)
   flip_average: false         # learned: each frame and its mirror, maps averaged (2x the time; README, Perception)

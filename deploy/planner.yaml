@@ -2,8 +2,8 @@
 dds:
   health_period_s: 1.0
 planner:
-  default: graph            # graph: reads the dynamic scene graph | none: never pushes |
-                            # gru (lstm, rnn, transformer): the learned planner of `model`
+  default: gru              # gru (lstm, rnn, transformer): the learned planner of `model` |
+                            # graph: reads the dynamic scene graph (no weights) | none: never pushes
   model: models/planner_gru.pt  # the learned planner's weights (relative paths are under deploy/)
   threads: 1                # the learned planner's torch threads (1..64)
   learned_stop: model       # who stops the learned planner: model (its stop class, the paper's) |

@@ -20,10 +20,8 @@ namespace mqa {
 namespace {
 
 using systest::Process;
-
-std::string Source(const std::string& relative) {
-  return std::string(std::getenv("MQA_SOURCE_DIR")) + "/" + relative;
-}
+using systest::ShippedConfigWith;
+using systest::Source;
 
 // A small easy test split of the real simulator (the live sim must rebuild its scenes).
 std::string SimSplit(const std::filesystem::path& dir) {
@@ -58,9 +56,16 @@ TEST(EvalOverDdsTest, TheComponentsGiveTheInProcessAnswers) {
 
   Process sim("mqa-sim-node", {"--config", sim_config});
   Process driver("mqa-ur-driver-node", {"--config", Source("deploy/ur_driver.yaml")});
-  Process perception("mqa-perception-node", {"--config", Source("deploy/perception.yaml")});
+  // The shipped files with the ground-truth backend and the graph planner: the answers are
+  // checked against the truth (the learned parts are measured by the evaluations).
+  const std::string perception_config =
+      ShippedConfigWith("deploy/perception.yaml", "  backend: ", "  backend: ground-truth",
+                        tmp / "perception.yaml");
+  const std::string planner_config = ShippedConfigWith(
+      "deploy/planner.yaml", "  default: ", "  default: graph", tmp / "planner.yaml");
+  Process perception("mqa-perception-node", {"--config", perception_config});
   Process store("mqa-graph-store-node", {"--config", store_config});
-  Process planner("mqa-planner-node", {"--config", Source("deploy/planner.yaml")});
+  Process planner("mqa-planner-node", {"--config", planner_config});
   Process qa("mqa-qa-node", {"--config", Source("deploy/qa.yaml")});
   cli::OverDdsOptions running;
   running.timeout_s = 120;

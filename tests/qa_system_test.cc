@@ -31,10 +31,8 @@ namespace {
 
 using systest::Latest;
 using systest::Process;
-
-std::string Source(const std::string& relative) {
-  return std::string(std::getenv("MQA_SOURCE_DIR")) + "/" + relative;
-}
+using systest::ShippedConfigWith;
+using systest::Source;
 
 mqa::msg::Question Ask(const std::string& id, const std::string& text, uint32_t max_steps) {
   mqa::msg::Question q;
@@ -101,9 +99,16 @@ TEST(QaSystemTest, AnswersQuestionsOverDdsAgainstTheTruth) {
 
   Process sim("mqa-sim-node", {"--config", Source("deploy/sim.yaml")});
   Process driver("mqa-ur-driver-node", {"--config", Source("deploy/ur_driver.yaml")});
-  Process perception("mqa-perception-node", {"--config", Source("deploy/perception.yaml")});
+  // The shipped files with the ground-truth backend and the graph planner: the answers are
+  // checked against the truth (the learned parts are measured by the evaluations).
+  const std::string perception_config =
+      ShippedConfigWith("deploy/perception.yaml", "  backend: ", "  backend: ground-truth",
+                        data / "perception.yaml");
+  const std::string planner_config = ShippedConfigWith(
+      "deploy/planner.yaml", "  default: ", "  default: graph", data / "planner.yaml");
+  Process perception("mqa-perception-node", {"--config", perception_config});
   Process store("mqa-graph-store-node", {"--config", store_config});
-  Process planner("mqa-planner-node", {"--config", Source("deploy/planner.yaml")});
+  Process planner("mqa-planner-node", {"--config", planner_config});
   Process qa("mqa-qa-node", {"--config", Source("deploy/qa.yaml")});
   ASSERT_TRUE(cell.control.WaitForSubscribers(1, 60.0));
   ASSERT_TRUE(ask.WaitForSubscribers(1, 60.0));

@@ -12,15 +12,49 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 extern char** environ;
 
 namespace mqa::systest {
+
+// A file of the source tree (MQA_SOURCE_DIR, set by mqa_cc_test).
+inline std::string Source(const std::string& relative) {
+  return std::string(std::getenv("MQA_SOURCE_DIR")) + "/" + relative;
+}
+
+// The shipped config `relative` (e.g. "deploy/perception.yaml") with the one line that starts
+// with `from` replaced by `to`, written to `out`; returns `out`. A test runs the shipped file
+// with one setting changed (the ground-truth backend, the graph planner). Throws unless exactly
+// one line starts with `from` (the shipped file changed: the test must follow it).
+inline std::string ShippedConfigWith(const std::string& relative, const std::string& from,
+                                     const std::string& to, const std::filesystem::path& out) {
+  std::ifstream in(Source(relative));
+  if (!in) throw std::runtime_error("cannot read " + Source(relative));
+  std::ostringstream text;
+  int found = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(from, 0) == 0) {
+      line = to;
+      ++found;
+    }
+    text << line << "\n";
+  }
+  if (found != 1) {
+    throw std::runtime_error(relative + ": expected the line '" + from + "' once, found it " +
+                             std::to_string(found) + " times");
+  }
+  std::ofstream(out) << text.str();
+  return out.string();
+}
 
 // A component binary from MQA_BIN_DIR, started at construction, stopped at destruction.
 class Process {

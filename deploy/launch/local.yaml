@@ -4,8 +4,10 @@
 # Schema: components/launch/launch_file.h. Bare executable names are looked up next to the
 # mqa binary (build/bin) first, then on PATH; relative paths in args are relative to the
 # directory mqa is started from (the repository root here).
-# Perception runs the `ground-truth` backend until a learned model ships in deploy/models/
-# (deploy/perception.yaml says which); the planner runs the `graph` planner.
+# As shipped, perception runs the learned detector and the planner the GRU, both with the
+# weights of deploy/models/ (deploy/perception.yaml and deploy/planner.yaml say which; set
+# `perception.backend: ground-truth` or `planner.default: graph` there for the upper bound and
+# the planner that needs no weights).
 domain_id: 42            # every child gets MQA_DOMAIN_ID=42
 shutdown_grace_s: 5.0    # SIGTERM, then SIGKILL after this long
 restart_backoff_s: 0.5   # first restart delay, doubled per restart (at most 5 s)

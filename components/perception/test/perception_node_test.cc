@@ -380,13 +380,13 @@ TEST(PerceptionNodeTest, BinaryExitsNonZeroNamingAMissingModel) {
 }
 
 TEST(PerceptionNodeTest, ConfigIsValidated) {
-  // The shipped file loads, with the ground-truth backend.
+  // The shipped file loads, with the learned backend.
   const char* source = std::getenv("MQA_SOURCE_DIR");
   ASSERT_NE(source, nullptr);
   ConfigReader shipped = ConfigReader::LoadFile(std::string(source) + "/deploy/perception.yaml");
   const PerceptionNodeOptions o = PerceptionNodeOptions::Load(shipped, {});
   shipped.Finish();
-  EXPECT_EQ(o.backend, "ground-truth");
+  EXPECT_EQ(o.backend, "learned");
   EXPECT_EQ(o.model_path, std::string(source) + "/deploy/models/perception.pt");
   EXPECT_EQ(o.max_pending_frames, 4);
   // An unknown backend, a typo and an out-of-range value are named.

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdlib>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -238,6 +239,18 @@ TEST(PlannerNodeTest, UnknownPlannerIsRefusedAtLoad) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("learned_stop"), std::string::npos) << e.what();
   }
+}
+
+TEST(PlannerNodeTest, TheShippedConfigRunsTheGruOnItsShippedWeights) {
+  const char* source = std::getenv("MQA_SOURCE_DIR");
+  ASSERT_NE(source, nullptr);
+  ConfigReader shipped = ConfigReader::LoadFile(std::string(source) + "/deploy/planner.yaml");
+  const PlannerNodeOptions o = PlannerNodeOptions::Load(shipped, ComponentArgs{});
+  shipped.Finish();
+  EXPECT_EQ(o.default_planner, "gru");
+  EXPECT_EQ(o.model_path, std::string(source) + "/deploy/models/planner_gru.pt");
+  EXPECT_TRUE(std::filesystem::is_regular_file(o.model_path)) << o.model_path;
+  EXPECT_EQ(o.learned_stop, learned::StopRule::kModel);
 }
 
 // The learned planner (components/planner/learned): a missing model refuses its requests
