@@ -310,5 +310,33 @@ TEST(PlannerNodeTest, TheLearnedPlannerRunsOverDdsAndAMissingModelIsNamed) {
   EXPECT_EQ(static_cast<int>(done->pushes_used()), harness.pushes());
 }
 
+// learned_stop: graph. The untrained learner only chooses where to push: the graph planner's
+// evidence rule on the estimated graph keeps it pushing while the key lies under the book and
+// stops it once the graph shows the key, whatever its stop class says.
+TEST(PlannerNodeTest, TheGraphStopRuleStopsTheLearnerWhenTheEvidenceShows) {
+  learned::PlannerModelConfig c;
+  c.encoder = "gru";
+  c.image_size = 16;
+  c.image_dim = c.hidden = 32;
+  c.question_dim = 16;
+  c.vocabulary = learned::Vocabulary::Build({"Is there a key in the bin?"});
+  PlannerNodeOptions o = Options();
+  o.model_path = ::testing::TempDir() + "/planner_node_test_graph_stop.pt";
+  learned::PlannerModel(c, 2).Save(o.model_path);
+  o.learned_stop = learned::StopRule::kGraph;
+  setenv("MQA_DOMAIN_ID", "176", 1);
+  Harness harness(/*driver_alive=*/true);
+  PlannerNode node(o);
+  harness.Start(&node);
+  harness.Request("q-graph-stop", "EXIST", 3, "gru", "Is there a key in the bin?");
+  auto done = harness.Final("q-graph-stop");
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(done->state(), mqa::msg::EXPLORATION_DONE) << done->reason();
+  EXPECT_EQ(done->pushes_used(), 1u) << done->reason();
+  EXPECT_EQ(done->step(), 1u);
+  EXPECT_EQ(harness.pushes(), 1);
+  EXPECT_NE(done->reason().find("graph evidence rule"), std::string::npos) << done->reason();
+}
+
 }  // namespace
 }  // namespace mqa::planner
