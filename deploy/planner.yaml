@@ -8,6 +8,8 @@ planner:
   threads: 1                # the learned planner's torch threads (1..64)
   learned_stop: model       # who stops the learned planner: model (its stop class, the paper's) |
                             # graph (the graph planner's evidence rule on the estimated graph)
+  learned_push: grid        # where the learned planner may push: grid (any cell and direction, the
+                            # paper's decoder) | objects (the push geometry's pushes of the detected objects)
   seen_threshold: 0.5       # estimated visible fraction at which an object counts as seen
   min_explore_area_px: 400  # smaller objects are not explored as hiding places
   graph_timeout_s: 60       # wait for the scene graph of a step

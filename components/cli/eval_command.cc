@@ -44,6 +44,12 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  "planner's evidence rule on the estimated graph stops it)")
       ->check(CLI::IsMember(planner::learned::kStopRuleNames))
       ->capture_default_str();
+  std::string learned_push = "grid";
+  qa->add_option("--learned-push", learned_push,
+                 "learned planner: grid (any cell and direction, the paper's decoder) or objects "
+                 "(the best of the push geometry's pushes of the detected objects)")
+      ->check(CLI::IsMember(planner::learned::kPushChoiceNames))
+      ->capture_default_str();
   qa->add_option("--alignment", alignment, "dynamic-graph alignment")
       ->check(CLI::IsMember({"paper", "tracked"}));
   qa->add_option("--relations", relations, "relation rule of one frame")
@@ -65,7 +71,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(1.0, 86400.0))
       ->needs(over_dds_flag);
   for (const char* in_process : {"--perception", "--model", "--planner", "--planner-model",
-                                 "--learned-stop", "--alignment", "--relations"}) {
+                                 "--learned-stop", "--learned-push", "--alignment", "--relations"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 
@@ -188,6 +194,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   }
   o.graph.alignment = graph_store::ParseAlignmentMode(alignment);
   o.learned_stop = planner::learned::ParseStopRule(learned_stop);
+  o.learned_push = planner::learned::ParsePushChoice(learned_push);
   o.graph.relations.mode = graph::ParseRelationMode(relations);
   try {
     const auto show = [&](int done, int total) {

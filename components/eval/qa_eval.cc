@@ -199,7 +199,8 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     planner::learned::SetTorchThreads(options.threads);
     learned = std::make_unique<planner::learned::LearnedPlanner>(
         options.planner_model.empty() ? DeployPath("models/planner_gru.pt")
-                                      : options.planner_model);
+                                      : options.planner_model,
+        options.learned_push);
     if (learned->model().config().encoder != options.planner) {
       throw std::invalid_argument("--planner " + options.planner + ": the model file '" +
                                   learned->model_path() + "' holds the " +
@@ -373,6 +374,7 @@ std::string ToJson(const QaEvalReport& report) {
   }
   if (!report.options.planner_model.empty()) j["planner_model"] = report.options.planner_model;
   j["learned_stop"] = std::string(planner::learned::StopRuleName(report.options.learned_stop));
+  j["learned_push"] = std::string(planner::learned::PushChoiceName(report.options.learned_push));
   j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
   j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
   for (const auto& [type, s] : report.by_type) j["scores"][type] = ToJson(s);
@@ -430,6 +432,10 @@ std::string ToMarkdown(const QaEvalReport& report) {
     if (report.options.learned_stop == planner::learned::StopRule::kGraph &&
         IsLearnedPlanner(report.options.planner)) {
       out << " (stopped by the graph's evidence rule)";
+    }
+    if (report.options.learned_push == planner::learned::PushChoice::kObjects &&
+        IsLearnedPlanner(report.options.planner)) {
+      out << " (pushing detected objects only)";
     }
     out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode)
         << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment);

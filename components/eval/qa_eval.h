@@ -45,6 +45,8 @@ struct QaEvalOptions {
   std::string planner_model;  // learned planner: the model file (default models/planner_gru.pt)
   // learned planner: who stops it, its stop class or the graph planner's evidence rule.
   planner::learned::StopRule learned_stop = planner::learned::StopRule::kModel;
+  // learned planner: where it may push (the whole grid, or the detected objects' pushes).
+  planner::learned::PushChoice learned_push = planner::learned::PushChoice::kGrid;
   graph_store::DynamicGraphOptions graph;
   int limit = 0;           // at most this many episodes (0: all)
   int max_rejections = 8;  // refused pushes per episode before the planner gives up

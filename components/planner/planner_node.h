@@ -59,6 +59,8 @@ struct PlannerNodeOptions {
   int threads = 1;         // torch threads of the learned planner
   // Who stops the learned planner: its stop class, or the graph planner's evidence rule.
   learned::StopRule learned_stop = learned::StopRule::kModel;
+  // Where the learned planner may push: the whole grid, or the detected objects' pushes.
+  learned::PushChoice learned_push = learned::PushChoice::kGrid;
   double graph_timeout_s = 60.0;    // wait for the scene graph of a step
   double result_timeout_s = 120.0;  // wait for the driver's ActionResult
   double health_timeout_s = 3.0;    // a required component silent this long is gone
@@ -67,7 +69,7 @@ struct PlannerNodeOptions {
   std::vector<std::string> required_components = {"ur_driver"};
 
   // deploy/planner.yaml: `dds:` and `planner:` (default, model (relative: under deploy/),
-  // threads, learned_stop, seen_threshold, min_explore_area_px, graph_timeout_s, result_timeout_s,
+  // threads, learned_stop, learned_push, seen_threshold, min_explore_area_px, graph_timeout_s, result_timeout_s,
   // health_timeout_s, max_rejections, queue_size, required_components).
   static PlannerNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
 };

@@ -18,7 +18,7 @@ mqa_cc_test(NAME planner_episodes_test SRCS test/episode_reader_test.cc
   DEPS mqa_planner_episodes mqa_planner_vocabulary mqa_imitation_metrics mqa_dataset_generator mqa_question_templates
     mqa_deploy_path)
 mqa_cc_test(NAME planner_model_test SRCS test/planner_model_test.cc
-  DEPS mqa_planner_model mqa_planner_trainer mqa_planner_eval mqa_learned_planner
+  DEPS mqa_planner_model mqa_planner_trainer mqa_planner_eval mqa_learned_planner mqa_push_geometry
     nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_learned_planner SRCS learned_planner.cc HDRS learned_planner.h
-  DEPS mqa_planner_model mqa_scene_graph mqa::opencv)
+  DEPS mqa_planner_model mqa_scene_graph mqa::opencv PRIVATE_DEPS mqa_push_geometry)

@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "components/planner/core/push_geometry.h"
+
 namespace mqa::planner::learned {
 namespace {
 
@@ -38,8 +40,39 @@ PlannerAction BestPush(const StepPrediction& p,
   return best;
 }
 
-LearnedPlanner::LearnedPlanner(const std::string& model_path)
-    : path_(model_path), model_(PlannerModel::Load(model_path)) {}
+PlannerAction BestObjectPush(const StepPrediction& p,
+                             const std::set<std::tuple<int, int, int>>& refused,
+                             const std::vector<SeenBox>& detected) {
+  const auto lx = LogSoftmax(p.x), ly = LogSoftmax(p.y);
+  const auto lo = LogSoftmax(p.direction, kDirections);
+  std::vector<graph::BoxPx> boxes;
+  for (const SeenBox& b : detected) {
+    boxes.push_back({static_cast<double>(b.x), static_cast<double>(b.y), static_cast<double>(b.w),
+                     static_cast<double>(b.h)});
+  }
+  // Every candidate of every detected object, scored as BestPush scores a cell.
+  PlannerAction best;
+  bool found = false;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    std::vector<graph::BoxPx> others;
+    for (size_t j = 0; j < boxes.size(); ++j)
+      if (j != i) others.push_back(boxes[j]);
+    for (const planner::PushCandidate& c : planner::CandidatePushes(boxes[i], boxes[i], others)) {
+      const int x = c.push.grid_x, y = c.push.grid_y, d = c.push.direction;
+      const double s = lx[x] + ly[y] + lo[d];
+      if (s > best_score && !refused.count({x, y, d})) {
+        best_score = s;
+        best = {x, y, d, false};
+        found = true;
+      }
+    }
+  }
+  return found ? best : BestPush(p, refused);
+}
+
+LearnedPlanner::LearnedPlanner(const std::string& model_path, PushChoice push_choice)
+    : path_(model_path), push_choice_(push_choice), model_(PlannerModel::Load(model_path)) {}
 
 std::vector<SeenBox> DetectedNow(const graph::SceneGraph& graph) {
   std::vector<SeenBox> out;
@@ -63,6 +96,17 @@ void LearnedPlanner::Begin(const std::string& question_text, const std::string& 
 
 std::string_view StopRuleName(StopRule rule) {
   return rule == StopRule::kModel ? "model" : "graph";
+}
+
+std::string_view PushChoiceName(PushChoice choice) {
+  return choice == PushChoice::kGrid ? "grid" : "objects";
+}
+
+PushChoice ParsePushChoice(std::string_view name) {
+  if (name == "grid") return PushChoice::kGrid;
+  if (name == "objects") return PushChoice::kObjects;
+  throw std::invalid_argument("push choice: expected grid or objects, got '" + std::string(name) +
+                              "'");
 }
 
 StopRule ParseStopRule(std::string_view name) {
@@ -92,7 +136,9 @@ LearnedPlan LearnedPlanner::Plan(const cv::Mat& rgb, const cv::Mat& depth_m,
     plan.reason = model_.config().encoder + " model predicts stop";
     return plan;
   }
-  plan.push = BestPush(prediction_, refused_);
+  plan.push = push_choice_ == PushChoice::kObjects
+                  ? BestObjectPush(prediction_, refused_, detected)
+                  : BestPush(prediction_, refused_);
   plan.reason = model_.config().encoder + " model: push (" + std::to_string(plan.push.grid_x) +
                 ", " + std::to_string(plan.push.grid_y) + ") dir " +
                 std::to_string(plan.push.direction);

@@ -29,6 +29,17 @@ std::string_view StopRuleName(StopRule rule);   // "model", "graph"
 StopRule ParseStopRule(std::string_view name);  // throws std::invalid_argument
 inline const std::vector<std::string> kStopRuleNames = {"model", "graph"};
 
+// Where the learned planner may push. `grid` (the paper's decoder): the best of every start cell
+// and direction by the sum of the x, y and direction log-probabilities. `objects`: the best by
+// the same sum among the pushes the push geometry (components/planner/core/push_geometry.h)
+// proposes for the objects detected in the frame, each moving one object off its own box: the
+// learner still chooses which object and which way, but every push it can choose moves something
+// (the grid when nothing is detected).
+enum class PushChoice { kGrid, kObjects };
+std::string_view PushChoiceName(PushChoice choice);   // "grid", "objects"
+PushChoice ParsePushChoice(std::string_view name);    // throws std::invalid_argument
+inline const std::vector<std::string> kPushChoiceNames = {"grid", "objects"};
+
 struct LearnedPlan {
   bool stop = false;
   PlannerAction push;  // when !stop
@@ -38,10 +49,12 @@ struct LearnedPlan {
 class LearnedPlanner {
  public:
   // Throws std::runtime_error naming the file (PlannerModel::Load).
-  explicit LearnedPlanner(const std::string& model_path);
+  explicit LearnedPlanner(const std::string& model_path,
+                          PushChoice push_choice = PushChoice::kGrid);
 
   const PlannerModel& model() const { return model_; }
   const std::string& model_path() const { return path_; }
+  PushChoice push_choice() const { return push_choice_; }
 
   // `a`, `b`: the parsed program's arguments (b empty unless SPATIAL_YESNO).
   void Begin(const std::string& question_text, const std::string& a = "",
@@ -57,6 +70,7 @@ class LearnedPlanner {
 
  private:
   std::string path_;
+  PushChoice push_choice_;
   std::string a_, b_;
   PlannerModel model_;
   std::unique_ptr<PlannerSession> session_;
@@ -71,5 +85,11 @@ std::vector<SeenBox> DetectedNow(const graph::SceneGraph& graph);
 // The best push of a step's logits (sum of the x, y and direction log-probabilities over the
 // eight directions) that is not in `refused`.
 PlannerAction BestPush(const StepPrediction& p, const std::set<std::tuple<int, int, int>>& refused);
+// PushChoice::kObjects: the best of the push geometry's candidates for the `detected` boxes (each
+// pushed off its own box, the others as obstacles) that is not in `refused`; BestPush when there
+// is none.
+PlannerAction BestObjectPush(const StepPrediction& p,
+                             const std::set<std::tuple<int, int, int>>& refused,
+                             const std::vector<SeenBox>& detected);
 
 }  // namespace mqa::planner::learned

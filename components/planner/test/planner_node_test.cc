@@ -239,6 +239,17 @@ TEST(PlannerNodeTest, UnknownPlannerIsRefusedAtLoad) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("learned_stop"), std::string::npos) << e.what();
   }
+  // Where the learned planner may push: the two it knows, and any other refused naming the key.
+  ConfigReader objects = ConfigReader::Parse("planner:\n  learned_push: objects\n", "test.yaml");
+  EXPECT_EQ(PlannerNodeOptions::Load(objects, ComponentArgs{}).learned_push,
+            learned::PushChoice::kObjects);
+  ConfigReader cells = ConfigReader::Parse("planner:\n  learned_push: cells\n", "test.yaml");
+  try {
+    PlannerNodeOptions::Load(cells, ComponentArgs{});
+    ADD_FAILURE() << "learned_push: cells accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("learned_push"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PlannerNodeTest, TheShippedConfigRunsTheGruOnItsShippedWeights) {

@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "components/common/random/random.h"
+#include "components/planner/core/push_geometry.h"
 #include "components/planner/learned/learned_planner.h"
 #include "components/planner/learned/planner_eval.h"
 #include "components/planner/learned/planner_trainer.h"
@@ -452,6 +453,54 @@ TEST(LearnedPlannerTest, PlansFromFramesAndNeverRepeatsARefusedPush) {
   EXPECT_EQ(b.direction, 6);
   EXPECT_THAT(ErrorOf<std::runtime_error>([&] { LearnedPlanner(dir + "/none.pt"); }),
               HasSubstr(dir + "/none.pt"));
+}
+
+// PushChoice::kObjects: the grid's best cell lies in empty floor; the object decoder picks, by
+// the same log-probabilities, the best of the push geometry's pushes of the detected box, skips
+// a refused one, and falls back to the grid when nothing is detected.
+TEST(LearnedPlannerTest, TheObjectDecoderPushesOnlyTheDetectedObjects) {
+  StepPrediction p;
+  p.x[20] = 4;  // the grid's favourite: cell (20, 20), far from the box
+  p.y[20] = 4;
+  for (int g = 0; g < kGridCells; ++g) {  // then the nearer to cell (10, 12), the better
+    p.x[g] += -0.1f * std::abs(g - 10);
+    p.y[g] += -0.1f * std::abs(g - 12);
+  }
+  p.direction[0] = 1;
+  const std::vector<SeenBox> box = {{"book", 90, 90, 40, 30, 1.0}};
+  const std::vector<planner::PushCandidate> candidates =
+      planner::CandidatePushes({90, 90, 40, 30}, {90, 90, 40, 30}, {});
+  ASSERT_GE(candidates.size(), 2u);
+  const auto is_candidate = [&](const PlannerAction& a) {
+    return std::any_of(candidates.begin(), candidates.end(), [&](const planner::PushCandidate& c) {
+      return c.push.grid_x == a.grid_x && c.push.grid_y == a.grid_y &&
+             c.push.direction == a.direction;
+    });
+  };
+  const PlannerAction grid = BestPush(p, {});
+  EXPECT_EQ(grid.grid_x, 20);
+  EXPECT_EQ(grid.grid_y, 20);
+  EXPECT_FALSE(is_candidate(grid));
+  const PlannerAction first = BestObjectPush(p, {}, box);
+  EXPECT_TRUE(is_candidate(first)) << first.grid_x << " " << first.grid_y << " " << first.direction;
+  // No candidate scores higher than the one chosen.
+  const auto score = [&](int x, int y, int d) { return p.x[x] + p.y[y] + p.direction[d]; };
+  for (const planner::PushCandidate& c : candidates) {
+    EXPECT_LE(score(c.push.grid_x, c.push.grid_y, c.push.direction),
+              score(first.grid_x, first.grid_y, first.direction) + 1e-6);
+  }
+  const PlannerAction second =
+      BestObjectPush(p, {{first.grid_x, first.grid_y, first.direction}}, box);
+  EXPECT_TRUE(is_candidate(second));
+  EXPECT_FALSE(second.grid_x == first.grid_x && second.grid_y == first.grid_y &&
+               second.direction == first.direction);
+  const PlannerAction none = BestObjectPush(p, {}, {});
+  EXPECT_EQ(none.grid_x, grid.grid_x);
+  EXPECT_EQ(none.grid_y, grid.grid_y);
+  EXPECT_EQ(none.direction, grid.direction);
+  EXPECT_EQ(ParsePushChoice("objects"), PushChoice::kObjects);
+  EXPECT_EQ(PushChoiceName(ParsePushChoice("grid")), "grid");
+  EXPECT_THROW(ParsePushChoice("cells"), std::invalid_argument);
 }
 
 }  // namespace
