@@ -58,9 +58,8 @@ TEST(EvalOverDdsTest, TheComponentsGiveTheInProcessAnswers) {
   Process driver("mqa-ur-driver-node", {"--config", Source("deploy/ur_driver.yaml")});
   // The shipped files with the ground-truth backend and the graph planner: the answers are
   // checked against the truth (the learned parts are measured by the evaluations).
-  const std::string perception_config =
-      ShippedConfigWith("deploy/perception.yaml", "  backend: ", "  backend: ground-truth",
-                        tmp / "perception.yaml");
+  const std::string perception_config = ShippedConfigWith(
+      "deploy/perception.yaml", "  backend: ", "  backend: ground-truth", tmp / "perception.yaml");
   const std::string planner_config = ShippedConfigWith(
       "deploy/planner.yaml", "  default: ", "  default: graph", tmp / "planner.yaml");
   Process perception("mqa-perception-node", {"--config", perception_config});

@@ -70,8 +70,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  "with --over-dds: seconds to wait for each reset and each answer")
       ->check(CLI::Range(1.0, 86400.0))
       ->needs(over_dds_flag);
-  for (const char* in_process : {"--perception", "--model", "--planner", "--planner-model",
-                                 "--learned-stop", "--learned-push", "--alignment", "--relations"}) {
+  for (const char* in_process :
+       {"--perception", "--model", "--planner", "--planner-model", "--learned-stop",
+        "--learned-push", "--alignment", "--relations"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 

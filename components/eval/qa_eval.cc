@@ -198,8 +198,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
   if (learned_planner) {
     planner::learned::SetTorchThreads(options.threads);
     learned = std::make_unique<planner::learned::LearnedPlanner>(
-        options.planner_model.empty() ? DeployPath("models/planner_gru.pt")
-                                      : options.planner_model,
+        options.planner_model.empty() ? DeployPath("models/planner_gru.pt") : options.planner_model,
         options.learned_push);
     if (learned->model().config().encoder != options.planner) {
       throw std::invalid_argument("--planner " + options.planner + ": the model file '" +

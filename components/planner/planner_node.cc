@@ -53,8 +53,9 @@ PlannerNodeOptions PlannerNodeOptions::Load(ConfigReader& config, const Componen
   o.threads = static_cast<int>(p.GetInt("threads", o.threads, 1, 64));
   o.learned_stop = learned::ParseStopRule(p.GetChoice(
       "learned_stop", learned::kStopRuleNames, std::string(learned::StopRuleName(o.learned_stop))));
-  o.learned_push = learned::ParsePushChoice(p.GetChoice("learned_push", learned::kPushChoiceNames,
-                                                        std::string(learned::PushChoiceName(o.learned_push))));
+  o.learned_push =
+      learned::ParsePushChoice(p.GetChoice("learned_push", learned::kPushChoiceNames,
+                                           std::string(learned::PushChoiceName(o.learned_push))));
   o.graph.seen_threshold = p.GetDouble("seen_threshold", o.graph.seen_threshold, 0.01, 1.0);
   o.graph.min_explore_area_px =
       p.GetDouble("min_explore_area_px", o.graph.min_explore_area_px, 0.0, 224.0 * 224.0);
@@ -87,7 +88,8 @@ PlannerNode::PlannerNode(PlannerNodeOptions options)
   } else {
     try {
       learned::SetTorchThreads(options_.threads);
-      learned_ = std::make_unique<learned::LearnedPlanner>(options_.model_path, options_.learned_push);
+      learned_ =
+          std::make_unique<learned::LearnedPlanner>(options_.model_path, options_.learned_push);
     } catch (const std::exception& e) {
       learned_error_ = e.what();
     }

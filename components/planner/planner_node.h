@@ -69,8 +69,8 @@ struct PlannerNodeOptions {
   std::vector<std::string> required_components = {"ur_driver"};
 
   // deploy/planner.yaml: `dds:` and `planner:` (default, model (relative: under deploy/),
-  // threads, learned_stop, learned_push, seen_threshold, min_explore_area_px, graph_timeout_s, result_timeout_s,
-  // health_timeout_s, max_rejections, queue_size, required_components).
+  // threads, learned_stop, learned_push, seen_threshold, min_explore_area_px, graph_timeout_s,
+  // result_timeout_s, health_timeout_s, max_rejections, queue_size, required_components).
   static PlannerNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
 };
 

@@ -136,9 +136,8 @@ LearnedPlan LearnedPlanner::Plan(const cv::Mat& rgb, const cv::Mat& depth_m,
     plan.reason = model_.config().encoder + " model predicts stop";
     return plan;
   }
-  plan.push = push_choice_ == PushChoice::kObjects
-                  ? BestObjectPush(prediction_, refused_, detected)
-                  : BestPush(prediction_, refused_);
+  plan.push = push_choice_ == PushChoice::kObjects ? BestObjectPush(prediction_, refused_, detected)
+                                                   : BestPush(prediction_, refused_);
   plan.reason = model_.config().encoder + " model: push (" + std::to_string(plan.push.grid_x) +
                 ", " + std::to_string(plan.push.grid_y) + ") dir " +
                 std::to_string(plan.push.direction);

@@ -36,8 +36,8 @@ inline const std::vector<std::string> kStopRuleNames = {"model", "graph"};
 // learner still chooses which object and which way, but every push it can choose moves something
 // (the grid when nothing is detected).
 enum class PushChoice { kGrid, kObjects };
-std::string_view PushChoiceName(PushChoice choice);   // "grid", "objects"
-PushChoice ParsePushChoice(std::string_view name);    // throws std::invalid_argument
+std::string_view PushChoiceName(PushChoice choice);  // "grid", "objects"
+PushChoice ParsePushChoice(std::string_view name);   // throws std::invalid_argument
 inline const std::vector<std::string> kPushChoiceNames = {"grid", "objects"};
 
 struct LearnedPlan {
