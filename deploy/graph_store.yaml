@@ -20,3 +20,6 @@ graph_store:
   mask_depth_step_m: 0.003     # depth step across the contact that means stacked (the evaluations' value)
   mask_step_radius_px: 5      # pixel pairs this far apart sample the depth step (>= touch radius)
   mask_through_stack_overlap_px: 0  # > 0: A on C on B is A over B when their boxes overlap by this (px)
+  drop_refuted: true          # drop a node detected at one step only that a later frame refutes: not
+                              # detected where its place shows the same surface (README, scene graph)
+  refute_depth_m: 0.005       # "the same surface": median depth over its last mask within this (m)

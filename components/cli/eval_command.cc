@@ -54,6 +54,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::IsMember({"paper", "tracked"}));
   qa->add_option("--relations", relations, "relation rule of one frame")
       ->check(CLI::IsMember({"paper", "mask"}));
+  bool keep_refuted = false;
+  qa->add_flag("--keep-refuted", keep_refuted,
+               "keep detections a later frame refutes (the graph store's drop_refuted: false)");
   qa->add_option("--limit", o.limit, "at most this many episodes (0: all)")
       ->check(CLI::Range(0, 1000000));
   qa->add_option("--json", json_path, "write the report as JSON to this file");
@@ -72,7 +75,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->needs(over_dds_flag);
   for (const char* in_process :
        {"--perception", "--model", "--planner", "--planner-model", "--learned-stop",
-        "--learned-push", "--alignment", "--relations"}) {
+        "--learned-push", "--alignment", "--relations", "--keep-refuted"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 
@@ -96,6 +99,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  "mask: box overlap (px) that relates A on C on B as A over B (0: off)")
       ->check(CLI::Range(0.0, 224.0 * 224.0))
       ->capture_default_str();
+  bool graph_keep_refuted = false;
+  gr->add_flag("--keep-refuted", graph_keep_refuted,
+               "keep detections a later frame refutes (the graph store's drop_refuted: false)");
   gr->add_option("--limit", go.limit, "at most this many episodes per directory (0: all)")
       ->check(CLI::Range(0, 1000000));
   gr->add_option("--json", graph_json, "write every figure as JSON to this file");
@@ -134,10 +140,14 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(1, 64));
   all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask"}));
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
+  bool all_keep_refuted = false;
+  all->add_flag("--keep-refuted", all_keep_refuted,
+                "keep detections a later frame refutes (the graph store's drop_refuted: false)");
 
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (gr->parsed()) {
     go.graph.alignment = graph_store::ParseAlignmentMode(graph_alignment);
+    go.graph.drop_refuted = !graph_keep_refuted;
     go.graph.relations.mode = graph::ParseRelationMode(graph_relations);
     go.collect_errors = graph_errors > 0 || !graph_errors_tsv.empty();
     go.collect_pairs = !graph_pairs_tsv.empty();
@@ -183,6 +193,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   if (all->parsed()) {
     ro.learned = !no_learned;
     ro.graph.alignment = graph_store::ParseAlignmentMode(all_alignment);
+    ro.graph.drop_refuted = !all_keep_refuted;
     ro.graph.relations.mode = graph::ParseRelationMode(all_relations);
     try {
       std::printf("%s", eval::RunAllEvaluations(ro).c_str());
@@ -194,6 +205,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
     return 0;
   }
   o.graph.alignment = graph_store::ParseAlignmentMode(alignment);
+  o.graph.drop_refuted = !keep_refuted;
   o.learned_stop = planner::learned::ParseStopRule(learned_stop);
   o.learned_push = planner::learned::ParsePushChoice(learned_push);
   o.graph.relations.mode = graph::ParseRelationMode(relations);

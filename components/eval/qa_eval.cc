@@ -375,6 +375,7 @@ std::string ToJson(const QaEvalReport& report) {
   j["learned_stop"] = std::string(planner::learned::StopRuleName(report.options.learned_stop));
   j["learned_push"] = std::string(planner::learned::PushChoiceName(report.options.learned_push));
   j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
+  j["drop_refuted"] = report.options.graph.drop_refuted;
   j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
   for (const auto& [type, s] : report.by_type) j["scores"][type] = ToJson(s);
   for (const auto& [type, s] : report.by_type_needs_manipulation) {
@@ -437,7 +438,8 @@ std::string ToMarkdown(const QaEvalReport& report) {
       out << " (pushing detected objects only)";
     }
     out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode)
-        << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment);
+        << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment)
+        << (report.options.graph.drop_refuted ? "" : ", refuted detections kept");
   }
   out << ", max steps " << report.options.max_steps << "\n";
   table(report.by_type, "All episodes:");

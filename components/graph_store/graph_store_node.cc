@@ -56,6 +56,8 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
       static_cast<int>(s.GetInt("mask_step_radius_px", g.relations.step_radius_px, 1, 16));
   g.relations.through_stack_overlap_px = s.GetDouble(
       "mask_through_stack_overlap_px", g.relations.through_stack_overlap_px, 0.0, 224.0 * 224.0);
+  g.drop_refuted = s.GetBool("drop_refuted", g.drop_refuted);
+  g.refute_depth_m = s.GetDouble("refute_depth_m", g.refute_depth_m, 0.0, 0.1);
   s.Finish();
   return o;
 }

@@ -179,6 +179,24 @@ std::pair<int, int> PairOf(const Edge& e) {
 
 }  // namespace
 
+namespace {
+
+// Median depth (m) over a mask's pixels with a finite depth; NaN when none (or no depth).
+float MedianDepthOver(const graph::Mask& mask, const graph::DepthMap& depth) {
+  if (depth.width == 0 || mask.width != depth.width || mask.height != depth.height) return NAN;
+  std::vector<float> z;
+  for (int v = 0; v < mask.height; ++v) {
+    for (int u = 0; u < mask.width; ++u) {
+      if (mask.At(u, v) && std::isfinite(depth.At(u, v))) z.push_back(depth.At(u, v));
+    }
+  }
+  if (z.empty()) return NAN;
+  std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+  return z[z.size() / 2];
+}
+
+}  // namespace
+
 // ---- the graph ------------------------------------------------------------------
 
 DynamicGraph::DynamicGraph(DynamicGraphOptions options) : options_(std::move(options)) {}
@@ -369,6 +387,25 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   }
   MQA_DEMAND(det_to_id.size() == dets.size());
 
+  // Refuted: detected at one step only, missed now where the frame shows the same surface.
+  std::set<int> refuted;
+  if (options_.drop_refuted && depth.width > 0) {
+    for (size_t i = 0; i < old_nodes.size(); ++i) {
+      const Node& n = nodes.at(old_nodes[i].id);
+      const auto sight = last_sight_.find(n.id);
+      if (n.visible_now || n.first_step != n.last_step || in_corridor[i] ||
+          sight == last_sight_.end()) {
+        continue;
+      }
+      const float now = MedianDepthOver(sight->second.mask, depth);
+      if (std::isfinite(now) && std::isfinite(sight->second.depth_m) &&
+          std::abs(now - sight->second.depth_m) <= options_.refute_depth_m) {
+        refuted.insert(n.id);
+      }
+    }
+    for (const int id : refuted) nodes.erase(id);
+  }
+
   // Edges of this frame, in persistent ids.
   std::vector<Edge> edges;
   std::set<std::pair<int, int>> related;
@@ -387,7 +424,7 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   std::set<std::pair<int, int>> kept_pairs;
   for (const Edge& e : graph_.edges) {
     const std::pair<int, int> pair = PairOf(e);
-    if (related.count(pair)) continue;
+    if (related.count(pair) || refuted.count(e.src) || refuted.count(e.dst)) continue;
     const bool both_visible = nodes.at(e.src).visible_now && nodes.at(e.dst).visible_now;
     // (An inferred edge describes the state before its push: only an observation replaces it.)
     const bool history =
@@ -404,6 +441,7 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   if (pushed) {
     for (size_t i = 0; i < old_nodes.size(); ++i) {
       const Node& b_old = old_nodes[i];
+      if (refuted.count(b_old.id)) continue;
       const Node& b_now = nodes.at(b_old.id);
       const bool moved =
           b_now.visible_now && moved_step.count(b_old.id) && moved_step.at(b_old.id) == frame.step;
@@ -435,7 +473,18 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   for (auto& [id, n] : nodes) next.nodes.push_back(std::move(n));
   next.edges = std::move(edges);
 
+  // Where each detected node was seen (for refutation at later frames).
+  std::map<int, LastSight> sight;
+  if (options_.drop_refuted) {
+    sight = last_sight_;
+    for (const int id : refuted) sight.erase(id);
+    for (const Detection& d : dets) {
+      sight[det_to_id.at(d.id)] = LastSight{d.mask, MedianDepthOver(d.mask, depth)};
+    }
+  }
+
   // Commit (nothing below throws).
+  last_sight_ = std::move(sight);
   graph_ = std::move(next);
   last_assignment_ = std::move(det_to_id);
   last_moved_step_ = std::move(moved_step);

@@ -81,6 +81,13 @@ struct DynamicGraphOptions {
   double unassigned_cost = 2.0;       // per unmatched detection or node
   double moved_px = 4;                // a centre displacement at least this is a move
   double min_reveal_overlap = 0.2;    // share of A's box inside B's previous box
+  // Refuted detections: a node detected at one step only, not in a later push's corridor, that
+  // a later frame does not detect although its place shows the same surface (the median depth
+  // over its last mask within refute_depth_m of what it was) is dropped with its edges: nothing
+  // came on top and nothing left, so the detector saw something that is not there. A place now
+  // nearer (covered) or farther (the object moved away) keeps the node. Off: never dropped.
+  bool drop_refuted = true;
+  double refute_depth_m = 0.005;
 };
 
 class DynamicGraph {
@@ -116,6 +123,12 @@ class DynamicGraph {
   std::map<int, int> last_assignment_;
   std::map<int, int> last_moved_step_;                    // persistent id -> last step it moved at
   std::set<std::tuple<int, int, int>> restored_history_;  // (src, dst, step) earlier at Restore
+  // Where each node was last detected: its mask and the median depth over it (drop_refuted).
+  struct LastSight {
+    graph::Mask mask;
+    float depth_m = 0;
+  };
+  std::map<int, LastSight> last_sight_;
   int next_id_ = 1;
 };
 

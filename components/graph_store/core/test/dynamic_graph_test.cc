@@ -309,5 +309,92 @@ TEST(DynamicGraphTest, RestoreContinuesIdsAndSteps) {
   EXPECT_THROW(DynamicGraph().Restore(broken), std::invalid_argument);
 }
 
+// drop_refuted: a detection the next frame does not repeat where its place shows the same surface
+// is dropped (the detector saw something that is not there); one now covered by something
+// nearer, one whose place shows the floor (it moved away), one detected at two steps, and one
+// in a push's corridor are kept, and without the option nothing is dropped.
+graph::Mask BoxMask(const BoxPx& b) {
+  graph::Mask m;
+  m.width = m.height = kSize;
+  m.data.assign(kSize * kSize, 0);
+  for (int v = static_cast<int>(b.y); v < static_cast<int>(b.y + b.h); ++v)
+    for (int u = static_cast<int>(b.x); u < static_cast<int>(b.x + b.w); ++u) m.data[v * kSize + u] = 1;
+  return m;
+}
+
+Detection MaskedDet(int id, const std::string& category, BoxPx box) {
+  Detection d = Det(id, category, box);
+  d.mask = BoxMask(box);
+  return d;
+}
+
+// The floor at 0.95 m, and each box's surface at `z` m.
+graph::DepthMap Depth(const std::vector<std::pair<BoxPx, float>>& tops) {
+  graph::DepthMap depth;
+  depth.width = depth.height = kSize;
+  depth.data.assign(kSize * kSize, 0.95f);
+  for (const auto& [b, z] : tops)
+    for (int v = static_cast<int>(b.y); v < static_cast<int>(b.y + b.h); ++v)
+      for (int u = static_cast<int>(b.x); u < static_cast<int>(b.x + b.w); ++u)
+        depth.data[v * kSize + u] = z;
+  return depth;
+}
+
+TEST(DynamicGraphTest, ARefutedDetectionIsDroppedAndAHiddenObjectIsKept) {
+  const BoxPx book{20, 60, 40, 40}, key{100, 60, 20, 10}, cup{150, 60, 20, 20},
+      pen{100, 150, 30, 6};
+  const BoxPx phone{40, 170, 30, 20};
+  const graph::DepthMap step0 =
+      Depth({{book, 0.92f}, {key, 0.94f}, {cup, 0.90f}, {pen, 0.945f}, {phone, 0.93f}});
+  const FrameDetections frame0 = Frame(
+      0, {MaskedDet(1, "book", book), MaskedDet(2, "key", key), MaskedDet(3, "cup", cup),
+          MaskedDet(4, "pen", pen), MaskedDet(6, "phone", phone)});
+  // Step 1 (no push): the key's place shows the same surface and no key; the cup's place is
+  // covered by something nearer (a box slid on top); the phone's place shows the floor (it
+  // moved away, out of sight); the pen is detected again.
+  const BoxPx box_on_cup{145, 55, 30, 30};
+  const graph::DepthMap step1 =
+      Depth({{book, 0.92f}, {key, 0.94f}, {box_on_cup, 0.86f}, {pen, 0.945f}});
+  const FrameDetections frame1 = Frame(
+      1, {MaskedDet(1, "book", book), MaskedDet(5, "box", box_on_cup), MaskedDet(4, "pen", pen)});
+  // Step 2: the pen (detected at steps 0 and 1) is missed though its place shows: kept.
+  const FrameDetections frame2 =
+      Frame(2, {MaskedDet(1, "book", book), MaskedDet(5, "box", box_on_cup)});
+
+  DynamicGraphOptions options;
+  options.drop_refuted = true;
+  DynamicGraph g(options);
+  g.Update(frame0, step0);
+  const int key_id = g.last_assignment().at(2), cup_id = g.last_assignment().at(3),
+            pen_id = g.last_assignment().at(4), phone_id = g.last_assignment().at(6);
+  g.Update(frame1, step1);
+  EXPECT_NE(g.graph().FindNode(phone_id), nullptr) << "the phone that moved away is forgotten";
+  EXPECT_EQ(g.graph().FindNode(key_id), nullptr) << "the refuted key is kept";
+  ASSERT_NE(g.graph().FindNode(cup_id), nullptr) << "the covered cup is forgotten";
+  EXPECT_FALSE(g.graph().FindNode(cup_id)->visible_now);
+  for (const Edge& e : g.graph().edges) {
+    EXPECT_NE(e.src, key_id);
+    EXPECT_NE(e.dst, key_id);
+  }
+  g.Update(frame2, step1);
+  EXPECT_NE(g.graph().FindNode(pen_id), nullptr) << "a node detected twice is dropped";
+  EXPECT_NE(g.graph().FindNode(cup_id), nullptr);
+
+  // Without the option (on by default) every node is kept.
+  EXPECT_TRUE(DynamicGraphOptions{}.drop_refuted);
+  DynamicGraphOptions keep;
+  keep.drop_refuted = false;
+  DynamicGraph keep_all(keep);
+  keep_all.Update(frame0, step0);
+  keep_all.Update(frame1, step1);
+  EXPECT_NE(keep_all.graph().FindNode(key_id), nullptr);
+
+  // A push whose corridor crosses the key: it may have moved, so it is kept.
+  DynamicGraph pushed(options);
+  pushed.Update(frame0, step0);
+  pushed.Update(frame1, step1, Push(11, 8, 0));  // from pixel (92, 68) along +u over the key
+  EXPECT_NE(pushed.graph().FindNode(key_id), nullptr);
+}
+
 }  // namespace
 }  // namespace mqa::graph_store
