@@ -189,8 +189,7 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
         "system's cores in one process (`mqa eval qa`); perception `ground-truth`, dynamic "
         "graph `"
      << graph::RelationModeName(o.graph.relations.mode) << "` relations with `"
-     << graph_store::AlignmentModeName(o.graph.alignment)
-     << "` alignment"
+     << graph_store::AlignmentModeName(o.graph.alignment) << "` alignment"
      << (o.graph.drop_refuted ? ", refuted detections dropped"
                               : ", refuted detections kept (--keep-refuted)")
      << ". Planners: `graph` (ours, no learning, reads only the estimated graph) "

@@ -318,7 +318,8 @@ graph::Mask BoxMask(const BoxPx& b) {
   m.width = m.height = kSize;
   m.data.assign(kSize * kSize, 0);
   for (int v = static_cast<int>(b.y); v < static_cast<int>(b.y + b.h); ++v)
-    for (int u = static_cast<int>(b.x); u < static_cast<int>(b.x + b.w); ++u) m.data[v * kSize + u] = 1;
+    for (int u = static_cast<int>(b.x); u < static_cast<int>(b.x + b.w); ++u)
+      m.data[v * kSize + u] = 1;
   return m;
 }
 
@@ -346,9 +347,9 @@ TEST(DynamicGraphTest, ARefutedDetectionIsDroppedAndAHiddenObjectIsKept) {
   const BoxPx phone{40, 170, 30, 20};
   const graph::DepthMap step0 =
       Depth({{book, 0.92f}, {key, 0.94f}, {cup, 0.90f}, {pen, 0.945f}, {phone, 0.93f}});
-  const FrameDetections frame0 = Frame(
-      0, {MaskedDet(1, "book", book), MaskedDet(2, "key", key), MaskedDet(3, "cup", cup),
-          MaskedDet(4, "pen", pen), MaskedDet(6, "phone", phone)});
+  const FrameDetections frame0 =
+      Frame(0, {MaskedDet(1, "book", book), MaskedDet(2, "key", key), MaskedDet(3, "cup", cup),
+                MaskedDet(4, "pen", pen), MaskedDet(6, "phone", phone)});
   // Step 1 (no push): the key's place shows the same surface and no key; the cup's place is
   // covered by something nearer (a box slid on top); the phone's place shows the floor (it
   // moved away, out of sight); the pen is detected again.
