@@ -225,31 +225,30 @@ TEST(PlannerNodeTest, ASilentDriverEndsTheExplorationFailedNamingIt) {
   EXPECT_LE(harness.pushes(), 1);
 }
 
+// The configuration error of loading `yaml` ("" when it loads).
+std::string LoadError(const std::string& yaml) {
+  try {
+    ConfigReader config = ConfigReader::Parse(yaml, "test.yaml");
+    PlannerNodeOptions::Load(config, ComponentArgs{});
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(PlannerNodeTest, UnknownPlannerIsRefusedAtLoad) {
-  ConfigReader config = ConfigReader::Parse("planner:\n  default: gpt\n", "test.yaml");
-  EXPECT_THROW(PlannerNodeOptions::Load(config, ComponentArgs{}), std::exception);
-  // The learned planner's stop rule: the two it knows, and any other refused naming the key.
+  EXPECT_NE(LoadError("planner:\n  default: gpt\n"), "");
+  // The learned planner's stop rule and push choice: the values they know, and any other
+  // refused naming the key.
   ConfigReader graph_stop = ConfigReader::Parse("planner:\n  learned_stop: graph\n", "test.yaml");
   EXPECT_EQ(PlannerNodeOptions::Load(graph_stop, ComponentArgs{}).learned_stop,
             learned::StopRule::kGraph);
-  ConfigReader bad = ConfigReader::Parse("planner:\n  learned_stop: oracle\n", "test.yaml");
-  try {
-    PlannerNodeOptions::Load(bad, ComponentArgs{});
-    ADD_FAILURE() << "learned_stop: oracle accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("learned_stop"), std::string::npos) << e.what();
-  }
-  // Where the learned planner may push: the two it knows, and any other refused naming the key.
+  EXPECT_NE(LoadError("planner:\n  learned_stop: oracle\n").find("learned_stop"),
+            std::string::npos);
   ConfigReader objects = ConfigReader::Parse("planner:\n  learned_push: objects\n", "test.yaml");
   EXPECT_EQ(PlannerNodeOptions::Load(objects, ComponentArgs{}).learned_push,
             learned::PushChoice::kObjects);
-  ConfigReader cells = ConfigReader::Parse("planner:\n  learned_push: cells\n", "test.yaml");
-  try {
-    PlannerNodeOptions::Load(cells, ComponentArgs{});
-    ADD_FAILURE() << "learned_push: cells accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("learned_push"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(LoadError("planner:\n  learned_push: cells\n").find("learned_push"), std::string::npos);
 }
 
 TEST(PlannerNodeTest, TheShippedConfigRunsTheGruOnItsShippedWeights) {
@@ -262,6 +261,19 @@ TEST(PlannerNodeTest, TheShippedConfigRunsTheGruOnItsShippedWeights) {
   EXPECT_EQ(o.model_path, std::string(source) + "/deploy/models/planner_gru.pt");
   EXPECT_TRUE(std::filesystem::is_regular_file(o.model_path)) << o.model_path;
   EXPECT_EQ(o.learned_stop, learned::StopRule::kModel);
+}
+
+// An untrained tiny GRU planner (seeded) saved under the test's temporary directory.
+std::string SaveTinyGru(const std::string& name, int seed) {
+  learned::PlannerModelConfig c;
+  c.encoder = "gru";
+  c.image_size = 16;
+  c.image_dim = c.hidden = 32;
+  c.question_dim = 16;
+  c.vocabulary = learned::Vocabulary::Build({"Is there a key in the bin?"});
+  const std::string path = ::testing::TempDir() + "/" + name;
+  learned::PlannerModel(c, seed).Save(path);
+  return path;
 }
 
 // The learned planner (components/planner/learned): a missing model refuses its requests
@@ -295,14 +307,7 @@ TEST(PlannerNodeTest, TheLearnedPlannerRunsOverDdsAndAMissingModelIsNamed) {
     EXPECT_NE(failed->reason().find("missing_planner.pt"), std::string::npos) << failed->reason();
     EXPECT_EQ(harness.pushes(), 0);
   }
-  learned::PlannerModelConfig c;
-  c.encoder = "gru";
-  c.image_size = 16;
-  c.image_dim = c.hidden = 32;
-  c.question_dim = 16;
-  c.vocabulary = learned::Vocabulary::Build({"Is there a key in the bin?"});
-  o.model_path = ::testing::TempDir() + "/planner_node_test_gru.pt";
-  learned::PlannerModel(c, 1).Save(o.model_path);
+  o.model_path = SaveTinyGru("planner_node_test_gru.pt", 1);
   setenv("MQA_DOMAIN_ID", "175", 1);
   Harness harness(/*driver_alive=*/true);
   PlannerNode node(o);
@@ -325,15 +330,8 @@ TEST(PlannerNodeTest, TheLearnedPlannerRunsOverDdsAndAMissingModelIsNamed) {
 // evidence rule on the estimated graph keeps it pushing while the key lies under the book and
 // stops it once the graph shows the key, whatever its stop class says.
 TEST(PlannerNodeTest, TheGraphStopRuleStopsTheLearnerWhenTheEvidenceShows) {
-  learned::PlannerModelConfig c;
-  c.encoder = "gru";
-  c.image_size = 16;
-  c.image_dim = c.hidden = 32;
-  c.question_dim = 16;
-  c.vocabulary = learned::Vocabulary::Build({"Is there a key in the bin?"});
   PlannerNodeOptions o = Options();
-  o.model_path = ::testing::TempDir() + "/planner_node_test_graph_stop.pt";
-  learned::PlannerModel(c, 2).Save(o.model_path);
+  o.model_path = SaveTinyGru("planner_node_test_graph_stop.pt", 2);
   o.learned_stop = learned::StopRule::kGraph;
   setenv("MQA_DOMAIN_ID", "176", 1);
   Harness harness(/*driver_alive=*/true);
