@@ -177,17 +177,21 @@ std::pair<int, int> PairOf(const Edge& e) {
   return {std::min(e.src, e.dst), std::max(e.src, e.dst)};
 }
 
-}  // namespace
+// The pixels (row-major indices) of a mask.
+std::vector<int> MaskPixels(const graph::Mask& mask) {
+  std::vector<int> pixels;
+  for (size_t i = 0; i < mask.data.size(); ++i) {
+    if (mask.data[i] != 0) pixels.push_back(static_cast<int>(i));
+  }
+  return pixels;
+}
 
-namespace {
-
-// Median depth (m) over a mask's pixels with a finite depth; NaN when none (or no depth).
-float MedianDepthOver(const graph::Mask& mask, const graph::DepthMap& depth) {
-  if (depth.width == 0 || mask.width != depth.width || mask.height != depth.height) return NAN;
+// Median depth (m) over the pixels with a finite depth; NaN when none (or no depth).
+float MedianDepthOver(const std::vector<int>& pixels, const graph::DepthMap& depth) {
   std::vector<float> z;
-  for (int v = 0; v < mask.height; ++v) {
-    for (int u = 0; u < mask.width; ++u) {
-      if (mask.At(u, v) && std::isfinite(depth.At(u, v))) z.push_back(depth.At(u, v));
+  for (const int i : pixels) {
+    if (i < static_cast<int>(depth.data.size()) && std::isfinite(depth.data[i])) {
+      z.push_back(depth.data[i]);
     }
   }
   if (z.empty()) return NAN;
@@ -397,7 +401,7 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
           sight == last_sight_.end()) {
         continue;
       }
-      const float now = MedianDepthOver(sight->second.mask, depth);
+      const float now = MedianDepthOver(sight->second.pixels, depth);
       if (std::isfinite(now) && std::isfinite(sight->second.depth_m) &&
           std::abs(now - sight->second.depth_m) <= options_.refute_depth_m) {
         refuted.insert(n.id);
@@ -479,7 +483,9 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     sight = last_sight_;
     for (const int id : refuted) sight.erase(id);
     for (const Detection& d : dets) {
-      sight[det_to_id.at(d.id)] = LastSight{d.mask, MedianDepthOver(d.mask, depth)};
+      std::vector<int> pixels = MaskPixels(d.mask);
+      const float z = MedianDepthOver(pixels, depth);
+      sight[det_to_id.at(d.id)] = LastSight{std::move(pixels), z};
     }
   }
 

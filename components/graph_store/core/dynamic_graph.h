@@ -123,9 +123,10 @@ class DynamicGraph {
   std::map<int, int> last_assignment_;
   std::map<int, int> last_moved_step_;                    // persistent id -> last step it moved at
   std::set<std::tuple<int, int, int>> restored_history_;  // (src, dst, step) earlier at Restore
-  // Where each node was last detected: its mask and the median depth over it (drop_refuted).
+  // Where each node was last detected: its mask's pixels (row-major indices) and the median
+  // depth over them (drop_refuted).
   struct LastSight {
-    graph::Mask mask;
+    std::vector<int> pixels;
     float depth_m = 0;
   };
   std::map<int, LastSight> last_sight_;

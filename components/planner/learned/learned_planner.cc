@@ -20,18 +20,30 @@ std::array<double, N> LogSoftmax(const std::array<float, N>& a, size_t n = N) {
   return out;
 }
 
+// The log-probability of a push under a step's logits: x, y and direction (the stop class left
+// out of the direction's softmax).
+class PushLogProb {
+ public:
+  explicit PushLogProb(const StepPrediction& p)
+      : lx_(LogSoftmax(p.x)), ly_(LogSoftmax(p.y)), lo_(LogSoftmax(p.direction, kDirections)) {}
+  double operator()(int x, int y, int d) const { return lx_[x] + ly_[y] + lo_[d]; }
+
+ private:
+  std::array<double, kGridCells> lx_, ly_;
+  std::array<double, kDirectionClasses> lo_;
+};
+
 }  // namespace
 
 PlannerAction BestPush(const StepPrediction& p,
                        const std::set<std::tuple<int, int, int>>& refused) {
-  const auto lx = LogSoftmax(p.x), ly = LogSoftmax(p.y);
-  const auto lo = LogSoftmax(p.direction, kDirections);
+  const PushLogProb log_prob(p);
   PlannerAction best;
   double best_score = -std::numeric_limits<double>::infinity();
   for (int x = 0; x < kGridCells; ++x)
     for (int y = 0; y < kGridCells; ++y)
       for (int d = 0; d < kDirections; ++d) {
-        const double s = lx[x] + ly[y] + lo[d];
+        const double s = log_prob(x, y, d);
         if (s > best_score && !refused.count({x, y, d})) {
           best_score = s;
           best = {x, y, d, false};
@@ -43,8 +55,7 @@ PlannerAction BestPush(const StepPrediction& p,
 PlannerAction BestObjectPush(const StepPrediction& p,
                              const std::set<std::tuple<int, int, int>>& refused,
                              const std::vector<SeenBox>& detected) {
-  const auto lx = LogSoftmax(p.x), ly = LogSoftmax(p.y);
-  const auto lo = LogSoftmax(p.direction, kDirections);
+  const PushLogProb log_prob(p);
   std::vector<graph::BoxPx> boxes;
   for (const SeenBox& b : detected) {
     boxes.push_back({static_cast<double>(b.x), static_cast<double>(b.y), static_cast<double>(b.w),
@@ -60,7 +71,7 @@ PlannerAction BestObjectPush(const StepPrediction& p,
       if (j != i) others.push_back(boxes[j]);
     for (const planner::PushCandidate& c : planner::CandidatePushes(boxes[i], boxes[i], others)) {
       const int x = c.push.grid_x, y = c.push.grid_y, d = c.push.direction;
-      const double s = lx[x] + ly[y] + lo[d];
+      const double s = log_prob(x, y, d);
       if (s > best_score && !refused.count({x, y, d})) {
         best_score = s;
         best = {x, y, d, false};
