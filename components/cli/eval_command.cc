@@ -14,6 +14,13 @@
 #include "components/eval/results_report.h"
 
 namespace mqa::cli {
+namespace {
+
+// Help of --keep-refuted, the same flag of eval qa, graph and all.
+constexpr const char* kKeepRefutedHelp =
+    "keep detections a later frame refutes (the graph store's drop_refuted: false)";
+
+}  // namespace
 
 int RunEvalCommand(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "planner")  // the learned planner (eval_planner_command.h)
@@ -55,8 +62,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   qa->add_option("--relations", relations, "relation rule of one frame")
       ->check(CLI::IsMember({"paper", "mask"}));
   bool keep_refuted = false;
-  qa->add_flag("--keep-refuted", keep_refuted,
-               "keep detections a later frame refutes (the graph store's drop_refuted: false)");
+  qa->add_flag("--keep-refuted", keep_refuted, kKeepRefutedHelp);
   qa->add_option("--limit", o.limit, "at most this many episodes (0: all)")
       ->check(CLI::Range(0, 1000000));
   qa->add_option("--json", json_path, "write the report as JSON to this file");
@@ -100,8 +106,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(0.0, 224.0 * 224.0))
       ->capture_default_str();
   bool graph_keep_refuted = false;
-  gr->add_flag("--keep-refuted", graph_keep_refuted,
-               "keep detections a later frame refutes (the graph store's drop_refuted: false)");
+  gr->add_flag("--keep-refuted", graph_keep_refuted, kKeepRefutedHelp);
   gr->add_option("--limit", go.limit, "at most this many episodes per directory (0: all)")
       ->check(CLI::Range(0, 1000000));
   gr->add_option("--json", graph_json, "write every figure as JSON to this file");
@@ -141,8 +146,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask"}));
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
   bool all_keep_refuted = false;
-  all->add_flag("--keep-refuted", all_keep_refuted,
-                "keep detections a later frame refutes (the graph store's drop_refuted: false)");
+  all->add_flag("--keep-refuted", all_keep_refuted, kKeepRefutedHelp);
 
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (gr->parsed()) {
