@@ -87,10 +87,10 @@ mqa_cc_test(NAME sim_dataset_test SRCS test/sim_dataset_test.cc
 mqa_cc_library(NAME mqa_train_planner_command SRCS train_planner_command.cc
   HDRS train_planner_command.h PRIVATE_DEPS mqa_planner_trainer)
 mqa_cc_library(NAME mqa_eval_planner_command SRCS eval_planner_command.cc
-  HDRS eval_planner_command.h PRIVATE_DEPS mqa_planner_eval)
+  HDRS eval_planner_command.h PRIVATE_DEPS mqa_planner_eval mqa_torch_threads)
 mqa_cc_library(NAME mqa_bench_planner_command SRCS bench_planner_command.cc
   HDRS bench_planner_command.h
-  PRIVATE_DEPS mqa_percentile mqa_planner_model mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS mqa_percentile mqa_planner_model mqa_torch_threads mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_train_planner_command mqa_bench_planner_command)
 
 mqa_cc_test(NAME graph_command_test SRCS test/graph_command_test.cc
@@ -101,7 +101,7 @@ mqa_cc_test(NAME wire_format_test SRCS test/wire_format_test.cc DEPS mqa_wire_fo
 
 # `mqa train|eval|bench perception`, `mqa perceive`: the learned perception (CLI11).
 mqa_cc_library(NAME mqa_perception_commands SRCS perception_commands.cc HDRS perception_commands.h
-  PRIVATE_DEPS mqa_percentile mqa_perception_trainer mqa_perception_eval mqa_learned_detector mqa_segmenter
+  PRIVATE_DEPS mqa_percentile mqa_torch_threads mqa_perception_trainer mqa_perception_eval mqa_learned_detector mqa_segmenter
   mqa_frame_dataset mqa_instance_grouping mqa_detection_picture mqa_deploy_path mqa::opencv
   mqa_perception_node mqa_dds mqa_dds_conversions mqa_mask_rle nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_perception_commands)

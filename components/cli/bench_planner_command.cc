@@ -14,6 +14,7 @@
 #include "components/common/config/deploy_path.h"
 #include "components/common/random/random.h"
 #include "components/common/stats/percentile.h"
+#include "components/common/torch/torch_threads.h"
 #include "components/planner/learned/planner_model.h"
 
 namespace mqa::cli {
@@ -67,7 +68,7 @@ int RunBenchPlannerCommand(const std::vector<std::string>& args) {
                 source.c_str(), model->config().encoder.c_str(),
                 static_cast<long long>(model->ParameterCount()), steps);
     for (int threads : {1, 2}) {
-      pl::SetTorchThreads(threads);
+      SetTorchThreads(threads);
       std::vector<double> step_ms, session_ms, features_ms;
       const int warmup = std::min(20, steps);
       std::optional<pl::PlannerSession> session;

@@ -7,6 +7,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "components/common/torch/torch_threads.h"
 #include "components/planner/learned/planner_eval.h"
 
 namespace mqa::cli {
@@ -37,7 +38,7 @@ int RunEvalPlannerCommand(const std::vector<std::string>& args) {
     };
   };
   try {
-    pl::SetTorchThreads(threads);
+    SetTorchThreads(threads);
     if (ablation) {
       if (easy.empty() || hard.empty() || models_dir.empty()) {
         std::fprintf(stderr, "mqa eval planner --ablation: needs --easy, --hard and --models\n");

@@ -24,6 +24,7 @@
 #include "components/common/dds/topics.h"
 #include "components/common/scene_graph/mask_rle.h"
 #include "components/common/stats/percentile.h"
+#include "components/common/torch/torch_threads.h"
 #include "components/eval/perception_eval.h"
 #include "components/perception/core/detection_picture.h"
 #include "components/perception/core/instance_grouping.h"
@@ -173,7 +174,7 @@ int RunPerceiveCommand(const std::vector<std::string>& args) {
   app.add_option("--out", out_dir, "output directory (detections.json, overlay.png)")->required();
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   try {
-    perception::SetModelThreads(threads);
+    SetTorchThreads(threads);
     perception::LearnedDetector detector(model);
     const cv::Mat bgr = cv::imread(rgb_path, cv::IMREAD_COLOR);
     if (bgr.empty()) throw std::runtime_error("--rgb: cannot read '" + rgb_path + "'");
@@ -342,7 +343,7 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
                 frames);
     json out = json::array();
     for (int threads : {1, 2}) {
-      perception::SetModelThreads(threads);
+      SetTorchThreads(threads);
       auto seg = perception::Segmenter::Load(model);
       perception::SegmenterMaps maps;
       std::vector<double> net_ms, group_ms, detect_ms;

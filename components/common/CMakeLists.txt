@@ -11,6 +11,7 @@ add_subdirectory(catalogue)
 add_subdirectory(questions)
 add_subdirectory(scene_graph)
 add_subdirectory(log)
+add_subdirectory(torch)
 # The DDS layer, above the ground floor and below the nodes.
 add_subdirectory(dds)
 add_subdirectory(node)

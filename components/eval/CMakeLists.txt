@@ -2,7 +2,7 @@
 # nothing below it may). Front-end: `mqa eval qa` (components/cli).
 mqa_cc_library(NAME mqa_qa_eval SRCS qa_eval.cc HDRS qa_eval.h
   DEPS mqa_dynamic_graph mqa_question mqa_learned_planner
-  PRIVATE_DEPS mqa_detector_backends mqa_graph_planner mqa_answerer mqa_question_parser
+  PRIVATE_DEPS mqa_torch_threads mqa_detector_backends mqa_graph_planner mqa_answerer mqa_question_parser
   mqa_catalogue mqa_dataset_format mqa_make_episode_world mqa_oracle mqa_answerability
   mqa_question_templates mqa_deploy_path mqa_percentile nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME qa_eval_test SRCS test/qa_eval_test.cc
@@ -20,5 +20,5 @@ mqa_cc_library(NAME mqa_results_report SRCS results_report.cc HDRS results_repor
 mqa_cc_test(NAME results_report_test SRCS test/results_report_test.cc DEPS mqa_results_report)
 # `mqa eval perception`: a detector against the exact truth of a dataset's frames.
 mqa_cc_library(NAME mqa_perception_eval SRCS perception_eval.cc HDRS perception_eval.h
-  PRIVATE_DEPS mqa_learned_detector mqa_segmenter mqa_frame_dataset mqa_instance_matching
+  PRIVATE_DEPS mqa_torch_threads mqa_learned_detector mqa_segmenter mqa_frame_dataset mqa_instance_matching
   mqa_detection_picture mqa_dataset_format mqa::opencv nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/common/torch/torch_threads.h"
 #include "components/perception/core/detection_picture.h"
 #include "components/perception/core/instance_matching.h"
 #include "components/perception/learned/frame_dataset.h"
@@ -72,7 +73,7 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
   r.model = o.model;
   r.difficulty =
       std::string(dataset::DifficultyName(dataset::ReadManifest(data_dir).config.difficulty));
-  perception::SetModelThreads(o.threads);
+  SetTorchThreads(o.threads);
   perception::LearnedDetector detector(o.model);
   detector.set_flip_average(o.flip_average);
   perception::FrameDatasetOptions fo;
@@ -231,7 +232,7 @@ GroupingScore ScoreGrouping(const perception::GroupingOptions& g,
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
                                         const std::string& model, int threads, int limit,
                                         std::vector<GroupingScore>* shape_trials) {
-  perception::SetModelThreads(threads);
+  SetTorchThreads(threads);
   perception::LearnedDetector detector(model);
   perception::FrameDatasetOptions fo;
   fo.max_frames = limit;

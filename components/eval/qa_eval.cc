@@ -12,6 +12,7 @@
 #include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
 #include "components/common/stats/percentile.h"
+#include "components/common/torch/torch_threads.h"
 #include "components/perception/backends/backend_registry.h"
 #include "components/planner/core/graph_planner.h"
 #include "components/planner/learned/learned_planner.h"
@@ -196,7 +197,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
   // The learned planner: its weights, and refused if they hold another encoder.
   std::unique_ptr<planner::learned::LearnedPlanner> learned;
   if (learned_planner) {
-    planner::learned::SetTorchThreads(options.threads);
+    SetTorchThreads(options.threads);
     learned = std::make_unique<planner::learned::LearnedPlanner>(
         options.planner_model.empty() ? DeployPath("models/planner_gru.pt") : options.planner_model,
         options.learned_push);

@@ -10,6 +10,7 @@
 #include "components/common/dds/conversions.h"
 #include "components/common/dds/scene_graph_wire.h"
 #include "components/common/log/log.h"
+#include "components/common/torch/torch_threads.h"
 
 namespace mqa::planner {
 
@@ -87,7 +88,7 @@ PlannerNode::PlannerNode(PlannerNodeOptions options)
     learned_error_ = "no model file configured (planner.model)";
   } else {
     try {
-      learned::SetTorchThreads(options_.threads);
+      SetTorchThreads(options_.threads);
       learned_ =
           std::make_unique<learned::LearnedPlanner>(options_.model_path, options_.learned_push);
     } catch (const std::exception& e) {

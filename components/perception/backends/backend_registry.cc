@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "components/common/torch/torch_threads.h"
 #include "components/perception/core/ground_truth_detector.h"
 #include "components/perception/learned/learned_detector.h"
 
@@ -25,7 +26,7 @@ std::unique_ptr<Detector> MakeLearned(const DetectorOptions& options) {
                              "backend: ground-truth)");
   }
   try {
-    SetModelThreads(options.threads);
+    SetTorchThreads(options.threads);
     auto detector = std::make_unique<LearnedDetector>(options.model_path);
     detector->set_flip_average(options.flip_average);
     return detector;

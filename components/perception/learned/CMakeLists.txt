@@ -12,7 +12,7 @@ mqa_cc_library(NAME mqa_learned_detector SRCS learned_detector.cc HDRS learned_d
   DEPS mqa_detector mqa_segmenter mqa_camera_model PRIVATE_DEPS mqa_ground_truth_detector)
 mqa_cc_library(NAME mqa_perception_trainer SRCS perception_trainer.cc HDRS perception_trainer.h
   DEPS mqa_frame_dataset
-  PRIVATE_DEPS mqa::torch mqa_segmenter mqa_segmenter_input mqa_instance_matching mqa_line_chart
+  PRIVATE_DEPS mqa::torch mqa_torch_threads mqa_segmenter mqa_segmenter_input mqa_instance_matching mqa_line_chart
   mqa_random nlohmann_json::nlohmann_json)
 
 mqa_cc_test(NAME segmenter_input_test SRCS test/segmenter_input_test.cc DEPS mqa_segmenter_input)

@@ -17,6 +17,7 @@
 
 #include "components/common/plot/line_chart.h"
 #include "components/common/random/random.h"
+#include "components/common/torch/torch_threads.h"
 #include "components/perception/core/instance_grouping.h"
 #include "components/perception/core/instance_matching.h"
 #include "components/perception/learned/segmenter_input.h"
@@ -277,7 +278,7 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
                                   ": frames of different sizes");
     }
   }
-  SetModelThreads(o.threads);
+  SetTorchThreads(o.threads);
   torch::manual_seed(o.seed);
 
   PerceptionTrainReport report;

@@ -5,7 +5,6 @@
 
 #include <cstring>
 #include <filesystem>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -56,20 +55,6 @@ std::string MetaJson(const SegmenterInfo& info) {
 }
 
 }  // namespace
-
-void SetModelThreads(int threads) {
-  if (threads < 1) throw std::invalid_argument("threads: must be >= 1");
-  torch::set_num_threads(threads);
-  // The inter-op pool can be sized only once per process.
-  static std::once_flag once;
-  std::call_once(once, [] {
-    try {
-      at::set_num_interop_threads(1);
-    } catch (const c10::Error&) {
-      // already started by an earlier model: leave it
-    }
-  });
-}
 
 void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,
                         const std::string& path) {

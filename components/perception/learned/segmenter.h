@@ -34,10 +34,6 @@ struct SegmenterInfo {
 void WriteSegmenterGrouping(const std::string& model_path, const GroupingOptions& grouping,
                             const std::string& out_path);
 
-// Sets torch's intra-op thread count (and one inter-op thread). Call before the
-// first model runs; every binary running a model calls it explicitly.
-void SetModelThreads(int threads);
-
 class Segmenter {
  public:
   // Throws std::runtime_error naming `path` when it is missing, unreadable, not a

@@ -11,7 +11,7 @@ mqa_cc_library(NAME mqa_planner_model SRCS planner_model.cc HDRS planner_model.h
 mqa_cc_library(NAME mqa_planner_eval SRCS planner_eval.cc HDRS planner_eval.h
   DEPS mqa_planner_model mqa_imitation_metrics PRIVATE_DEPS nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_planner_trainer SRCS planner_trainer.cc HDRS planner_trainer.h
-  DEPS mqa_planner_model PRIVATE_DEPS mqa_planner_eval mqa_random mqa::opencv
+  DEPS mqa_planner_model PRIVATE_DEPS mqa_torch_threads mqa_planner_eval mqa_random mqa::opencv
   nlohmann_json::nlohmann_json)
 
 mqa_cc_test(NAME planner_episodes_test SRCS test/episode_reader_test.cc
@@ -19,6 +19,7 @@ mqa_cc_test(NAME planner_episodes_test SRCS test/episode_reader_test.cc
     mqa_deploy_path)
 mqa_cc_test(NAME planner_model_test SRCS test/planner_model_test.cc
   DEPS mqa_planner_model mqa_planner_trainer mqa_planner_eval mqa_learned_planner mqa_push_geometry
+    mqa_torch_threads
     nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_learned_planner SRCS learned_planner.cc HDRS learned_planner.h
   DEPS mqa_planner_model mqa_scene_graph mqa::opencv PRIVATE_DEPS mqa_push_geometry)

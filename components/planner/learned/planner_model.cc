@@ -384,11 +384,6 @@ PlannerAction StepPrediction::Best() const {
   return a;
 }
 
-void SetTorchThreads(int threads) {
-  if (threads < 1) throw std::invalid_argument("--threads: must be at least 1");
-  torch::set_num_threads(threads);
-}
-
 PlannerModel::PlannerModel(const PlannerModelConfig& config, uint64_t seed) {
   CheckEncoderName(config.encoder);
   if (config.transformer_heads <= 0 || config.hidden % config.transformer_heads != 0)

@@ -94,9 +94,6 @@ struct TrainHyper {
   double stop_weight = 1.0;
 };
 
-// Sets torch's intra-op thread count (every binary calls this before running a model).
-void SetTorchThreads(int threads);
-
 class PlannerModel {
  public:
   // Fresh weights from `seed` (torch's generator is seeded with it).

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "components/common/random/random.h"
+#include "components/common/torch/torch_threads.h"
 #include "components/planner/learned/planner_eval.h"
 
 namespace mqa::planner::learned {

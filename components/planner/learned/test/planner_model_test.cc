@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "components/common/random/random.h"
+#include "components/common/torch/torch_threads.h"
 #include "components/planner/core/push_geometry.h"
 #include "components/planner/learned/learned_planner.h"
 #include "components/planner/learned/planner_eval.h"
