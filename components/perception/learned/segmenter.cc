@@ -170,6 +170,15 @@ std::unique_ptr<Segmenter> Segmenter::Load(const std::string& path) {
   auto impl = std::make_unique<Impl>();
   impl->model = LoadSegmenterModel(path, &impl->info);
   impl->model->eval();
+  // Inference runs channels-last (NHWC): oneDNN's convolutions are 1.3-1.6x faster so
+  // (README, Benchmarks). RunSegmenterNet gives the input the weights' layout; training
+  // keeps torch's default layout.
+  {
+    c10::InferenceMode guard;
+    for (torch::Tensor& p : impl->model->parameters()) {
+      if (p.dim() == 4) p.set_data(p.contiguous(at::MemoryFormat::ChannelsLast));
+    }
+  }
   return std::unique_ptr<Segmenter>(new Segmenter(std::move(impl)));
 }
 
@@ -188,8 +197,12 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
   FillSegmenterInput(rgb, depth, w, h, input.data());
 
   c10::InferenceMode guard;
-  const torch::Tensor x =
+  torch::Tensor x =
       torch::from_blob(input.data(), {1, kSegmenterInputChannels, h, w}, torch::kFloat32);
+  // The input takes the weights' layout (channels-last in a loaded Segmenter).
+  if (model->stem->conv->weight.is_contiguous(at::MemoryFormat::ChannelsLast)) {
+    x = x.contiguous(at::MemoryFormat::ChannelsLast);
+  }
   torch::Tensor semantic_prob, centre_map, offset_map, visible_map;
   if (!flip_average) {
     const net::SegmenterOut out = model->forward(x);

@@ -291,6 +291,37 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_EQ(shaped.grouping.category_shapes, g.category_shapes);
 }
 
+// A loaded Segmenter runs channels-last (faster convolutions); its maps are those of the
+// same weights in torch's default layout (as training runs them), up to float rounding.
+TEST(Segmenter, ChannelsLastInferenceGivesTheMapsOfTheDefaultLayout) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 9);
+  const std::string path = TrainOneEpoch(frames, "layout.pt");
+  std::unique_ptr<Segmenter> seg = Segmenter::Load(path);
+  SegmenterInfo info;
+  net::SegmenterNet plain = LoadSegmenterModel(path, &info);
+  plain->eval();
+  ASSERT_FALSE(plain->stem->conv->weight.is_contiguous(at::MemoryFormat::ChannelsLast));
+  std::vector<float> scratch;
+  for (const LabelledFrame& f : frames) {
+    SegmenterMaps a, b;
+    seg->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), a);
+    RunSegmenterNet(plain, info, f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), scratch, b);
+    ASSERT_EQ(a.semantic.size(), b.semantic.size());
+    double worst_score = 0, worst_centre = 0, worst_offset = 0;
+    for (size_t i = 0; i < a.semantic_score.size(); ++i)
+      worst_score =
+          std::max(worst_score, std::abs(double(a.semantic_score[i]) - b.semantic_score[i]));
+    for (size_t i = 0; i < a.centre.size(); ++i) {
+      worst_centre = std::max(worst_centre, std::abs(double(a.centre[i]) - b.centre[i]));
+      worst_offset = std::max(worst_offset, std::abs(double(a.offset_u[i]) - b.offset_u[i]));
+      worst_offset = std::max(worst_offset, std::abs(double(a.offset_v[i]) - b.offset_v[i]));
+    }
+    EXPECT_LT(worst_score, 1e-4);
+    EXPECT_LT(worst_centre, 1e-4);
+    EXPECT_LT(worst_offset, 1e-3);  // pixels
+  }
+}
+
 // Test-time flip averaging makes the maps exactly mirror-equivariant: the maps of a mirrored
 // frame are the mirrored maps of the frame, with the u offsets negated (a wrong flip or sign
 // breaks this for any network, trained or not).
