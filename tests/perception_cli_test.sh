@@ -36,6 +36,12 @@ check perceive-overlay test -s "$work/perceive/overlay.png"
 expect tune 0 "best grouping written to $work/tuned.pt" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/tuned.pt"
 check tuned-written test -s "$work/tuned.pt"
+# A fixed centre threshold (what a QA validation chose): every row of the grid has it.
+"$mqa" tune perception --data "$work/data" --model "$work/tiny.pt" --out "$work/fixed.pt" \
+  --centre-thresholds 0.25 > "$work/fixed.txt" 2>&1
+check tune-fixed-threshold bash -c "awk '/^centre_threshold/{t=1; next} t && NF==5 {n++; if (\$1 != \"0.25\") bad++} /^minimum area|^shape/{t=0} END {exit !(n > 0 && bad == 0)}' '$work/fixed.txt'"
+expect tune-threshold-out-of-range 2 "--centre-thresholds" -- "$mqa" tune perception \
+  --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --centre-thresholds 0.3,1.5
 expect bench 0 "threads 2: network" -- "$mqa" bench perception --model "$work/tiny.pt" --quick
 
 expect train-no-data 2 "--data is required" -- "$mqa" train perception --seed 1 --out "$work/x.pt"

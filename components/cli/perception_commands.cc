@@ -389,20 +389,26 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
   CLI::App app{"tune the learned detector's grouping on validation frames", "mqa tune perception"};
   std::vector<std::string> data;
   std::string model, out;
-  int threads = 1, limit = 0;
+  eval::TuneGroupingOptions o;
   app.add_option("--data", data, "validation dataset directories (never the test split)")
       ->required();
   app.add_option("--model", model, "model file")->required();
   app.add_option("--out", out, "write the model with the best grouping here (default: --model)");
-  app.add_option("--threads", threads, "torch threads")->check(CLI::Range(1, 64));
-  app.add_option("--limit", limit, "at most this many frames (0: all)")
+  app.add_option("--threads", o.threads, "torch threads")->check(CLI::Range(1, 64));
+  app.add_option("--limit", o.limit, "at most this many frames (0: all)")
       ->check(CLI::Range(0, 10000000));
+  app.add_option("--centre-thresholds", o.centre_thresholds,
+                 "centre thresholds to try (comma-separated; one fixes it, e.g. the one a QA "
+                 "validation chose)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (out.empty()) out = model;
   try {
     std::vector<eval::GroupingScore> shape_trials;
     const std::vector<eval::GroupingScore> scores =
-        eval::TuneGrouping(SplitDirs(data), model, threads, limit, &shape_trials);
+        eval::TuneGrouping(SplitDirs(data), model, o, &shape_trials);
     std::printf("centre_threshold nms_radius min_area  recall_seen precision_seen\n");
     for (size_t k = 0; k < std::min<size_t>(scores.size(), 10); ++k) {
       const eval::GroupingScore& g = scores[k];

@@ -230,12 +230,22 @@ GroupingScore ScoreGrouping(const perception::GroupingOptions& g,
 }  // namespace
 
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
-                                        const std::string& model, int threads, int limit,
+                                        const std::string& model,
+                                        const TuneGroupingOptions& options,
                                         std::vector<GroupingScore>* shape_trials) {
-  SetTorchThreads(threads);
+  if (options.centre_thresholds.empty()) {
+    throw std::invalid_argument("--centre-thresholds: at least one threshold");
+  }
+  for (const float t : options.centre_thresholds) {
+    if (!(t > 0 && t < 1)) {
+      throw std::invalid_argument("--centre-thresholds: " + std::to_string(t) +
+                                  " is outside (0, 1)");
+    }
+  }
+  SetTorchThreads(options.threads);
   perception::LearnedDetector detector(model);
   perception::FrameDatasetOptions fo;
-  fo.max_frames = limit;
+  fo.max_frames = options.limit;
   const std::vector<perception::LabelledFrame> frames =
       perception::LoadLabelledFrames(val_dirs, fo);
   if (frames.empty()) throw std::invalid_argument("--data: no frames to tune on");
@@ -247,7 +257,7 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   }
   const std::vector<std::string>& names = detector.model_info().categories;
   std::vector<GroupingScore> scores;
-  for (float threshold : {0.1f, 0.15f, 0.2f, 0.3f, 0.4f}) {
+  for (const float threshold : options.centre_thresholds) {
     for (int radius : {2, 3, 4}) {
       for (int min_area : {10, 25, 50, 80}) {
         perception::GroupingOptions g;

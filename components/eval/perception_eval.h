@@ -75,9 +75,19 @@ struct GroupingScore {
   double category_accuracy = 0, right_seen = 0;
   double score() const { return recall_seen + precision_seen; }
 };
+struct TuneGroupingOptions {
+  int threads = 1;
+  int limit = 0;  // at most this many frames (0: all)
+  // The centre thresholds of the grid (each in (0, 1)). The detection score favours the
+  // precision of seen objects; a question answerer may need more recall of the partly
+  // hidden ones, so a caller can fix the threshold chosen on a QA validation split.
+  std::vector<float> centre_thresholds = {0.1f, 0.15f, 0.2f, 0.3f, 0.4f};
+};
 // `shape_trials`, when given, receives the shape prior's candidates (weight 0 first).
+// Throws std::invalid_argument for no frames or a threshold outside (0, 1).
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
-                                        const std::string& model, int threads, int limit,
+                                        const std::string& model,
+                                        const TuneGroupingOptions& options,
                                         std::vector<GroupingScore>* shape_trials = nullptr);
 
 std::string FormatPerceptionReport(const PerceptionEvalReport& r);

@@ -1,6 +1,5 @@
 #include "components/perception/learned/segmenter.h"
 
-#include <ATen/Parallel.h>
 #include <torch/torch.h>
 
 #include <cstring>

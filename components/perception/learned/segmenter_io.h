@@ -21,10 +21,11 @@ void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,
 net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* info);
 
 // One frame through `model` (in eval mode, no gradient) into `maps`; `input` is
-// scratch space reused between calls. With `flip_average` the frame and its mirror image
-// (left-right) go through in one batch of two, and the maps are the mean of the two (the
-// mirror's mapped back: semantic probabilities, centres, visible fractions, and offsets with
-// their u component negated): test-time augmentation, at twice the network's time.
+// scratch space reused between calls, and the frame takes the layout of the model's
+// weights (channels-last in a loaded Segmenter, torch's default in training). With `flip_average`
+// the frame and its mirror image (left-right) go through in one batch of two, and the maps are the
+// mean of the two (the mirror's mapped back: semantic probabilities, centres, visible fractions,
+// and offsets with their u component negated): test-time augmentation, at twice the network's time.
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
                      const float* depth, std::vector<float>& input, SegmenterMaps& maps,
                      bool flip_average = false);
