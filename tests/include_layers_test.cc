@@ -3,8 +3,8 @@
 // include and the rule it breaks.
 //
 //   ground     components/common/{demand.h,random,config,plot,setup,stats,geometry,camera,
-//              robot,catalogue,questions,scene_graph,log}: ground floor only; no DDS, no
-//              simulation.
+//              robot,catalogue,questions,scene_graph,log,torch}: ground floor only; no DDS,
+//              no simulation.
 //   simulation simulation/<folder>: the ground floor and the simulation folders before it in
 //              kSimulationOrder (tests beside them: any simulation folder).
 //   core       components/<c>/{core,learned,backends}: the ground floor and the cores of the
@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kGroundFolders = {
     "demand.h", "random", "config",    "plot",      "setup",       "stats", "geometry",
-    "camera",   "robot",  "catalogue", "questions", "scene_graph", "log"};
+    "camera",   "robot",  "catalogue", "questions", "scene_graph", "log",   "torch"};
 // Lower folders first; a folder may include the ones before it.
 const std::vector<std::string> kSimulationOrder = {"scene",        "physics", "render",
                                                    "ground_truth", "world",   "robot",
