@@ -6,8 +6,8 @@ planner:
                             # graph: reads the dynamic scene graph (no weights) | none: never pushes
   model: models/planner_gru.pt  # the learned planner's weights (relative paths are under deploy/)
   threads: 1                # the learned planner's torch threads (1..64)
-  learned_stop: model       # who stops the learned planner: model (its stop class, the paper's) |
-                            # graph (the graph planner's evidence rule on the estimated graph)
+  learned_stop: graph       # who stops the learned planner: graph (the graph planner's evidence rule
+                            # on the estimated graph; README, Results) | model (its stop class, the paper's)
   learned_push: grid        # where the learned planner may push: grid (any cell and direction, the
                             # paper's decoder) | objects (the push geometry's pushes of the detected objects)
   seen_threshold: 0.5       # estimated visible fraction at which an object counts as seen

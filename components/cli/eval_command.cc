@@ -147,6 +147,12 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
   bool all_keep_refuted = false;
   all->add_flag("--keep-refuted", all_keep_refuted, kKeepRefutedHelp);
+  std::string all_learned_stop = "graph";
+  all->add_option("--learned-stop", all_learned_stop,
+                  "who stops the GRU rows: graph (the shipped planner.learned_stop) or model (its "
+                  "stop class, the paper's)")
+      ->check(CLI::IsMember(planner::learned::kStopRuleNames))
+      ->capture_default_str();
 
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (gr->parsed()) {
@@ -198,6 +204,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
     ro.learned = !no_learned;
     ro.graph.alignment = graph_store::ParseAlignmentMode(all_alignment);
     ro.graph.drop_refuted = !all_keep_refuted;
+    ro.learned_stop = planner::learned::ParseStopRule(all_learned_stop);
     ro.graph.relations.mode = graph::ParseRelationMode(all_relations);
     try {
       std::printf("%s", eval::RunAllEvaluations(ro).c_str());

@@ -153,6 +153,7 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
       q.model = o.perception_model;
       q.planner = planner;
       q.planner_model = o.planner_model;
+      q.learned_stop = o.learned_stop;
       q.threads = o.threads;
       q.max_steps = steps;
       q.limit = o.limit;
@@ -185,6 +186,9 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
      << o.hard_dir << " --out " << o.out_dir
      << (o.limit > 0 ? " --limit " + std::to_string(o.limit) : std::string())
      << (o.learned ? "" : " --no-learned") << (o.graph.drop_refuted ? "" : " --keep-refuted")
+     << (o.learned
+             ? " --learned-stop " + std::string(planner::learned::StopRuleName(o.learned_stop))
+             : std::string())
      << "` (every figure below; nothing typed by hand). Closed loop in the simulator, the "
         "system's cores in one process (`mqa eval qa`); perception `ground-truth`, dynamic "
         "graph `"
@@ -312,8 +316,11 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
   if (o.learned) {
     rows.push_back({"learned", "oracle", 5, "oracle (truth: the ceiling)"});
     rows.push_back({"learned", "graph", 5, "graph (ours)"});
-    rows.push_back({"ground-truth", "gru", 5, "gru (the paper's learner)"});
-    rows.push_back({"learned", "gru", 5, "gru (the paper's learner)"});
+    const std::string gru = o.learned_stop == planner::learned::StopRule::kGraph
+                                ? "gru (the paper's learner; the graph's evidence rule stops it)"
+                                : "gru (the paper's learner; its stop class stops it)";
+    rows.push_back({"ground-truth", "gru", 5, gru});
+    rows.push_back({"learned", "gru", 5, gru});
   }
   for (const auto& [perception, planner, steps, label] : rows) {
     md << "| " << perception << " | " << label << " |";

@@ -29,6 +29,8 @@ struct ResultsOptions {
   std::string perception_model;  // "" = deploy/models/perception.pt
   std::string planner_model;     // "" = deploy/models/planner_gru.pt
   int threads = 2;               // torch threads of the learned parts
+  // Who stops the GRU: the shipped system's rule (deploy/planner.yaml, planner.learned_stop).
+  planner::learned::StopRule learned_stop = planner::learned::StopRule::kGraph;
   graph_store::DynamicGraphOptions graph;
   bool progress = true;
 };

@@ -260,7 +260,7 @@ TEST(PlannerNodeTest, TheShippedConfigRunsTheGruOnItsShippedWeights) {
   EXPECT_EQ(o.default_planner, "gru");
   EXPECT_EQ(o.model_path, std::string(source) + "/deploy/models/planner_gru.pt");
   EXPECT_TRUE(std::filesystem::is_regular_file(o.model_path)) << o.model_path;
-  EXPECT_EQ(o.learned_stop, learned::StopRule::kModel);
+  EXPECT_EQ(o.learned_stop, learned::StopRule::kGraph);
 }
 
 // An untrained tiny GRU planner (seeded) saved under the test's temporary directory.
