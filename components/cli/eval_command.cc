@@ -20,6 +20,17 @@ namespace {
 constexpr const char* kKeepRefutedHelp =
     "keep detections a later frame refutes (the graph store's drop_refuted: false)";
 
+// --learned-stop of eval qa and all: who stops the learned planner (their defaults differ).
+CLI::Option* AddLearnedStopOption(CLI::App* app, std::string& value) {
+  return app
+      ->add_option("--learned-stop", value,
+                   "who stops the learned planner: model (its stop class, the paper's) or graph "
+                   "(the graph planner's evidence rule on the estimated graph; the shipped "
+                   "planner.learned_stop)")
+      ->check(CLI::IsMember(planner::learned::kStopRuleNames))
+      ->capture_default_str();
+}
+
 }  // namespace
 
 int RunEvalCommand(const std::vector<std::string>& args) {
@@ -46,11 +57,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   qa->add_option("--planner-model", o.planner_model,
                  "learned planner: the model file (default deploy/models/planner_gru.pt)");
   std::string learned_stop = "model";
-  qa->add_option("--learned-stop", learned_stop,
-                 "learned planner: model (its stop class, the paper's) or graph (the graph "
-                 "planner's evidence rule on the estimated graph stops it)")
-      ->check(CLI::IsMember(planner::learned::kStopRuleNames))
-      ->capture_default_str();
+  AddLearnedStopOption(qa, learned_stop);
   std::string learned_push = "grid";
   qa->add_option("--learned-push", learned_push,
                  "learned planner: grid (any cell and direction, the paper's decoder) or objects "
@@ -147,12 +154,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
   bool all_keep_refuted = false;
   all->add_flag("--keep-refuted", all_keep_refuted, kKeepRefutedHelp);
-  std::string all_learned_stop = "graph";
-  all->add_option("--learned-stop", all_learned_stop,
-                  "who stops the GRU rows: graph (the shipped planner.learned_stop) or model (its "
-                  "stop class, the paper's)")
-      ->check(CLI::IsMember(planner::learned::kStopRuleNames))
-      ->capture_default_str();
+  std::string all_learned_stop = "graph";  // the GRU rows run as shipped
+  AddLearnedStopOption(all, all_learned_stop);
 
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (gr->parsed()) {
