@@ -5,8 +5,8 @@
 
 namespace mqa {
 
-// Sets torch's intra-op thread count (the only knob that changes speed on CPU; the
-// results of a model can change with it, since float sums are split differently).
+// Sets torch's intra-op thread count (the results of a model can change with it, since
+// float sums are split differently).
 // Once per process it also
 //   - gives the inter-op pool one thread (it can be sized only before first use), and
 //   - keeps large buffers on the heap (glibc mallopt: mmap threshold 256 MiB, trim
