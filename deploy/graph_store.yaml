@@ -23,3 +23,5 @@ graph_store:
   drop_refuted: true          # drop a node detected at one step only that a later frame refutes: not
                               # detected where its place shows the same surface (README, scene graph)
   refute_depth_m: 0.005       # "the same surface": median depth over its last mask within this (m)
+  reveal_min_px: 16           # a push moved B away: A, which stayed put, showing on this many of B's last
+                              # pixels (no nearer than B was) lay under B (0: off; README, scene graph)

@@ -58,6 +58,7 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
       "mask_through_stack_overlap_px", g.relations.through_stack_overlap_px, 0.0, 224.0 * 224.0);
   g.drop_refuted = s.GetBool("drop_refuted", g.drop_refuted);
   g.refute_depth_m = s.GetDouble("refute_depth_m", g.refute_depth_m, 0.0, 0.1);
+  g.reveal_min_px = static_cast<int>(s.GetInt("reveal_min_px", g.reveal_min_px, 0, 224 * 224));
   s.Finish();
   return o;
 }

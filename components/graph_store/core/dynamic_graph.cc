@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -186,6 +187,13 @@ std::vector<int> MaskPixels(const graph::Mask& mask) {
   return pixels;
 }
 
+// The pixels in both of two ascending lists.
+std::vector<int> SortedIntersection(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> out;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
 // Median depth (m) over the pixels with a finite depth; NaN when none (or no depth).
 float MedianDepthOver(const std::vector<int>& pixels, const graph::DepthMap& depth) {
   std::vector<float> z;
@@ -232,6 +240,7 @@ void DynamicGraph::Restore(SceneGraph g) {
   next_id_ = max_id + 1;
   last_assignment_.clear();
   last_moved_step_.clear();
+  last_sight_.clear();  // the stored graph has no masks
 }
 
 const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
@@ -412,12 +421,13 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
 
   // Edges of this frame, in persistent ids.
   std::vector<Edge> edges;
-  std::set<std::pair<int, int>> related;
+  std::set<std::pair<int, int>> related, stacked_now;
   for (Edge e : frame_edges) {
     e.src = det_to_id.at(e.src);
     e.dst = det_to_id.at(e.dst);
     if (e.relation == Relation::kNearby && e.src > e.dst) std::swap(e.src, e.dst);
     related.insert(PairOf(e));
+    if (e.relation != Relation::kNearby) stacked_now.insert(PairOf(e));
     edges.push_back(e);
   }
   // Older edges: kept as history unless this frame contradicts them.
@@ -425,24 +435,37 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     const auto it = moved_step.find(id);
     return it != moved_step.end() && it->second > step;
   };
-  std::set<std::pair<int, int>> kept_pairs;
+  std::set<std::pair<int, int>> kept_stacked;  // pairs with an older above/below kept
   for (const Edge& e : graph_.edges) {
     const std::pair<int, int> pair = PairOf(e);
-    if (related.count(pair) || refuted.count(e.src) || refuted.count(e.dst)) continue;
+    if (refuted.count(e.src) || refuted.count(e.dst)) continue;
     const bool both_visible = nodes.at(e.src).visible_now && nodes.at(e.dst).visible_now;
     // (An inferred edge describes the state before its push: only an observation replaces it.)
     const bool history =
         e.source == EdgeSource::kInferred || restored_history_.count({e.src, e.dst, e.step}) > 0;
-    if (!history && both_visible && !moved_since(e.src, e.step) && !moved_since(e.dst, e.step)) {
+    const bool moved = moved_since(e.src, e.step) || moved_since(e.dst, e.step);
+    if (related.count(pair)) {
+      // This frame relates the pair. It replaces the older edge, except that "A lay under B"
+      // stays history beside "nearby" once a push has moved one of them (B pushed off A and
+      // left beside it).
+      const bool separated = e.relation != Relation::kNearby && !stacked_now.count(pair) &&
+                             (history || moved);
+      if (!separated) continue;
+    } else if (!history && both_visible && !moved) {
       continue;
     }
     Edge kept = e;
     if (kept.source == EdgeSource::kObservedNow) kept.source = EdgeSource::kObservedEarlier;
-    kept_pairs.insert(pair);
+    if (kept.relation != Relation::kNearby) kept_stacked.insert(pair);
     edges.push_back(kept);
   }
+  // Each detection's mask pixels (ascending), by persistent id: for the reveal rule below and
+  // for the sightings kept for the next frame.
+  std::map<int, std::vector<int>> pixels_now;
+  for (const Detection& d : dets) pixels_now[det_to_id.at(d.id)] = MaskPixels(d.mask);
   // Inferred: a push moved B away and A shows where B lay.
   if (pushed) {
+    std::set<std::pair<int, int>> inferred;
     for (size_t i = 0; i < old_nodes.size(); ++i) {
       const Node& b_old = old_nodes[i];
       if (refuted.count(b_old.id)) continue;
@@ -454,22 +477,49 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
       for (const auto& [a_id, a] : nodes) {
         if (a_id == b_old.id || !a.visible_now) continue;
         const Node* a_old = graph_.FindNode(a_id);
+        const std::pair<int, int> pair{std::min(a_id, b_old.id), std::max(a_id, b_old.id)};
+        if (stacked_now.count(pair) || kept_stacked.count(pair)) continue;
+        // By boxes: A is new, was hidden, or grew by a fifth, inside B's previous box.
         const bool revealed = new_ids.count(a_id) || (a_old && !a_old->visible_now) ||
                               (a_old && a.mask_area_px >= 1.2 * a_old->mask_area_px &&
                                a.mask_area_px > a_old->mask_area_px);
-        if (!revealed) continue;
         const double a_area = Area(a.bbox);
-        if (a_area <= 0 ||
-            IntersectionArea(a.bbox, b_old.bbox) < options_.min_reveal_overlap * a_area) {
-          continue;
+        const bool by_box =
+            revealed && a_area > 0 &&
+            IntersectionArea(a.bbox, b_old.bbox) >= options_.min_reveal_overlap * a_area;
+        // By pixels: A stayed put and now shows on pixels where B was seen at the last frame,
+        // no nearer to the camera than B was. This catches a small B on a large A (a key on a
+        // clock), whose removal grows A by little.
+        bool by_pixels = false;
+        if (!by_box && options_.reveal_min_px > 0 && a_old && a_old->visible_now &&
+            b_old.visible_now) {
+          const auto b_sight = last_sight_.find(b_old.id);
+          const auto a_sight = last_sight_.find(a_id);
+          if (b_sight != last_sight_.end() && a_sight != last_sight_.end()) {
+            const std::vector<int>& a_pixels = pixels_now.at(a_id);
+            const std::vector<int> shown = SortedIntersection(a_pixels, b_sight->second.pixels);
+            const size_t kept = SortedIntersection(a_pixels, a_sight->second.pixels).size();
+            const bool stayed = 2 * kept >= a_sight->second.pixels.size();
+            if (stayed && static_cast<int>(shown.size()) >= options_.reveal_min_px) {
+              const float z_shown = MedianDepthOver(shown, depth);
+              const float z_b = b_sight->second.depth_m;
+              by_pixels = !std::isfinite(z_shown) || !std::isfinite(z_b) ||
+                          z_shown >= z_b - options_.reveal_depth_tolerance_m;
+            }
+          }
         }
-        const std::pair<int, int> pair{std::min(a_id, b_old.id), std::max(a_id, b_old.id)};
-        if (related.count(pair) || kept_pairs.count(pair)) continue;
-        kept_pairs.insert(pair);
+        if (!by_box && !by_pixels) continue;
+        kept_stacked.insert(pair);
+        inferred.insert(pair);
         edges.push_back(Edge{a_id, b_old.id, Relation::kBelow, frame.step, EdgeSource::kInferred});
         edges.push_back(Edge{b_old.id, a_id, Relation::kAbove, frame.step, EdgeSource::kInferred});
       }
     }
+    // An inference replaces the pair's older "nearby" (a depth step too small to see at the time).
+    std::erase_if(edges, [&](const Edge& e) {
+      return e.relation == Relation::kNearby && e.source != EdgeSource::kObservedNow &&
+             inferred.count(PairOf(e)) > 0;
+    });
   }
   std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) {
     return std::tie(a.src, a.dst, a.relation) < std::tie(b.src, b.dst, b.relation);
@@ -478,15 +528,11 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   next.edges = std::move(edges);
 
   // Where each detected node was seen (for refutation at later frames).
-  std::map<int, LastSight> sight;
-  if (options_.drop_refuted) {
-    sight = last_sight_;
-    for (const int id : refuted) sight.erase(id);
-    for (const Detection& d : dets) {
-      std::vector<int> pixels = MaskPixels(d.mask);
-      const float z = MedianDepthOver(pixels, depth);
-      sight[det_to_id.at(d.id)] = LastSight{std::move(pixels), z};
-    }
+  std::map<int, LastSight> sight = last_sight_;
+  for (const int id : refuted) sight.erase(id);
+  for (auto& [id, pixels] : pixels_now) {
+    const float z = MedianDepthOver(pixels, depth);
+    sight[id] = LastSight{std::move(pixels), z};
   }
 
   // Commit (nothing below throws).

@@ -29,7 +29,9 @@
 //
 // Relations (the frame's own, relations.h, mapped to persistent ids):
 //   - an edge of this frame is kObservedNow at this step, and replaces any
-//     older edge of the same pair;
+//     older edge of the same pair, except an older above/below (observed or
+//     inferred) of a pair this frame calls only nearby after one of them moved
+//     since: that stays beside it as history (B pushed off A, left beside it);
 //   - an older edge of a pair not related in this frame is kept (kObservedEarlier,
 //     or kInferred as it was, with its step) unless both ends are visible now
 //     and neither moved since the edge's step: then this frame contradicts it
@@ -38,8 +40,12 @@
 //   - when a push moved B away (B's centre moved >= moved_px, or B was in the
 //     push corridor and is gone) and A is newly visible where B lay (A is new,
 //     was hidden, or its mask grew by >= 20 %, and A's box overlaps B's
-//     previous box by >= min_reveal_overlap of A's box), `A below B` and
-//     `B above A` are added as kInferred, unless this frame relates them.
+//     previous box by >= min_reveal_overlap of A's box), or A stayed put (at least
+//     half of its last mask is in its mask now) and shows on >= reveal_min_px
+//     pixels of B's last mask, there no nearer the camera than B was (within
+//     reveal_depth_tolerance_m), `A below B` and `B above A` are added as
+//     kInferred, unless this frame or an older above/below edge stacks them (an
+//     older "nearby" of the pair is replaced: its depth step was too small to see).
 
 #include <map>
 #include <optional>
@@ -81,6 +87,8 @@ struct DynamicGraphOptions {
   double unassigned_cost = 2.0;       // per unmatched detection or node
   double moved_px = 4;                // a centre displacement at least this is a move
   double min_reveal_overlap = 0.2;    // share of A's box inside B's previous box
+  int reveal_min_px = 16;             // A's pixels where B lay (0: no pixel rule)
+  double reveal_depth_tolerance_m = 0.001;
   // Refuted detections: a node detected at one step only, not in a later push's corridor, that
   // a later frame does not detect although its place shows the same surface (the median depth
   // over its last mask within refute_depth_m of what it was) is dropped with its edges: nothing
@@ -124,7 +132,7 @@ class DynamicGraph {
   std::map<int, int> last_moved_step_;                    // persistent id -> last step it moved at
   std::set<std::tuple<int, int, int>> restored_history_;  // (src, dst, step) earlier at Restore
   // Where each node was last detected: its mask's pixels (row-major indices) and the median
-  // depth over them (drop_refuted).
+  // depth over them (for refutation and the reveal rule).
   struct LastSight {
     std::vector<int> pixels;
     float depth_m = 0;

@@ -397,5 +397,75 @@ TEST(DynamicGraphTest, ARefutedDetectionIsDroppedAndAHiddenObjectIsKept) {
   EXPECT_NE(pushed.graph().FindNode(key_id), nullptr);
 }
 
+// A key on a clock, too thin for the depth step at frame 0, is pushed off: the clock grows by
+// only 5 % (the box rule's fifth is not reached) but shows where the key lay, no nearer than the
+// key was, so `clock below key` is inferred by the pixel rule, and only by it.
+TEST(DynamicGraphTest, ASmallObjectPushedOffALargeOneRevealsWhatItLayOn) {
+  const BoxPx clock{60, 60, 60, 60}, key0{80, 80, 20, 8}, key1{140, 80, 20, 8};
+  graph::Mask clock0 = BoxMask(clock);
+  for (int v = 80; v < 88; ++v)
+    for (int u = 80; u < 100; ++u) clock0.data[v * kSize + u] = 0;
+  Detection clock_det = Det(1, "clock", clock);
+  clock_det.mask = clock0;
+  const graph::DepthMap step0 = Depth({{clock, 0.930f}, {key0, 0.928f}});
+  const graph::DepthMap step1 = Depth({{clock, 0.930f}, {key1, 0.947f}});
+  for (const int reveal_min_px : {16, 0}) {
+    DynamicGraphOptions options;
+    options.relations.mode = graph::RelationMode::kMask;
+    options.reveal_min_px = reveal_min_px;
+    DynamicGraph g(options);
+    g.Update(Frame(0, {clock_det, MaskedDet(2, "key", key0)}), step0);
+    const int clock_id = g.last_assignment().at(1), key_id = g.last_assignment().at(2);
+    ASSERT_FALSE(g.graph().IsUnder(clock_id, key_id)) << "related at frame 0 already";
+    // From pixel (76, 84) along +u: the key slides off the clock onto the floor.
+    g.Update(Frame(1, {MaskedDet(1, "clock", clock), MaskedDet(2, "key", key1)}), step1,
+             Push(9, 10, 0));
+    ASSERT_EQ(g.last_assignment().at(1), clock_id);
+    ASSERT_EQ(g.last_assignment().at(2), key_id);
+    if (reveal_min_px > 0) {
+      EXPECT_TRUE(
+          HasEdge(g.graph(), {clock_id, key_id, Relation::kBelow, 1, EdgeSource::kInferred}));
+      EXPECT_TRUE(g.graph().IsUnder(clock_id, key_id));
+    } else {
+      EXPECT_FALSE(g.graph().IsUnder(clock_id, key_id)) << "the box rule alone inferred it";
+    }
+  }
+  // The same push, but what shows where the key lay is nearer the camera than the key was: not
+  // something it lay on.
+  DynamicGraphOptions options;
+  options.relations.mode = graph::RelationMode::kMask;
+  DynamicGraph g(options);
+  g.Update(Frame(0, {clock_det, MaskedDet(2, "key", key0)}), step0);
+  g.Update(Frame(1, {MaskedDet(1, "clock", clock), MaskedDet(2, "key", key1)}),
+           Depth({{clock, 0.930f}, {key0, 0.920f}, {key1, 0.947f}}), Push(9, 10, 0));
+  EXPECT_FALSE(g.graph().IsUnder(g.last_assignment().at(1), g.last_assignment().at(2)));
+}
+
+// A book seen lying on a cup is pushed off and left beside it: the frame now calls them nearby,
+// and "the cup lay under the book" stays beside that as history.
+TEST(DynamicGraphTest, AStackPushedApartKeepsItsHistoryBesideNearby) {
+  const BoxPx cup{60, 60, 30, 30}, book0{75, 60, 40, 30}, book1{100, 60, 40, 30};
+  graph::Mask cup0 = BoxMask(cup);
+  for (int v = 60; v < 90; ++v)
+    for (int u = 75; u < 90; ++u) cup0.data[v * kSize + u] = 0;
+  Detection cup_det = Det(1, "cup", cup, 0.5);  // the book hides half of it
+  cup_det.mask = cup0;
+  DynamicGraphOptions options;
+  options.relations.mode = graph::RelationMode::kMask;
+  DynamicGraph g(options);
+  g.Update(Frame(0, {cup_det, MaskedDet(2, "book", book0)}), Depth({{cup, 0.93f}, {book0, 0.90f}}));
+  const int cup_id = g.last_assignment().at(1), book_id = g.last_assignment().at(2);
+  ASSERT_TRUE(HasEdge(g.graph(), {book_id, cup_id, Relation::kAbove, 0, EdgeSource::kObservedNow}));
+  // From pixel (68, 76) along +u: the book slides 25 px and lies beside the cup.
+  g.Update(Frame(1, {MaskedDet(1, "cup", cup), MaskedDet(2, "book", book1)}),
+           Depth({{cup, 0.93f}, {book1, 0.93f}}), Push(8, 9, 0));
+  ASSERT_EQ(g.last_assignment().at(2), book_id);
+  EXPECT_TRUE(
+      HasEdge(g.graph(), {book_id, cup_id, Relation::kAbove, 0, EdgeSource::kObservedEarlier}));
+  EXPECT_TRUE(
+      HasEdge(g.graph(), {cup_id, book_id, Relation::kNearby, 1, EdgeSource::kObservedNow}));
+  EXPECT_TRUE(g.graph().IsUnder(cup_id, book_id));
+}
+
 }  // namespace
 }  // namespace mqa::graph_store
