@@ -448,8 +448,8 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
       // This frame relates the pair. It replaces the older edge, except that "A lay under B"
       // stays history beside "nearby" once a push has moved one of them (B pushed off A and
       // left beside it).
-      const bool separated = e.relation != Relation::kNearby && !stacked_now.count(pair) &&
-                             (history || moved);
+      const bool separated =
+          e.relation != Relation::kNearby && !stacked_now.count(pair) && (history || moved);
       if (!separated) continue;
     } else if (!history && both_visible && !moved) {
       continue;
