@@ -527,7 +527,7 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   for (auto& [id, n] : nodes) next.nodes.push_back(std::move(n));
   next.edges = std::move(edges);
 
-  // Where each detected node was seen (for refutation at later frames).
+  // Where each detected node was seen (for refutation and the reveal rule at later frames).
   std::map<int, LastSight> sight = last_sight_;
   for (const int id : refuted) sight.erase(id);
   for (auto& [id, pixels] : pixels_now) {
