@@ -156,13 +156,38 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
       }
     }
   }
+  // Where a row's run of one label covers the pixel's whole row window (u - radius .. u +
+  // radius, clipped to the image): a pixel whose column window is all such pixels of its own
+  // label touches no other mask, and the loop below skips its neighbours.
+  std::vector<uint8_t> row_uniform(static_cast<size_t>(w) * h, 0);
+  for (int v = 0; v < h; ++v) {
+    const int* row = &label[static_cast<size_t>(v) * w];
+    for (int start = 0; start < w;) {
+      int end = start;
+      while (end + 1 < w && row[end + 1] == row[start]) ++end;
+      for (int u = start; u <= end; ++u) {
+        row_uniform[static_cast<size_t>(v) * w + u] =
+            std::max(u - radius, 0) >= start && std::min(u + radius, w - 1) <= end;
+      }
+      start = end + 1;
+    }
+  }
+  const auto interior = [&](int u, int v, int a) {
+    for (int vv = std::max(v - radius, 0); vv <= std::min(v + radius, h - 1); ++vv) {
+      const size_t k = static_cast<size_t>(vv) * w + u;
+      if (!row_uniform[k] || label[k] != a) return false;
+    }
+    return true;
+  };
   // Each pixel against its neighbours within the radius.
-  std::vector<int> others;  // labels touching this pixel
+  std::vector<int> others;                        // labels touching this pixel
+  std::vector<std::vector<float>*> others_steps;  // their steps with this pixel's label
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const int a = label[static_cast<size_t>(v) * w + u];
       if (a < 0) continue;
       ++c.area_px[static_cast<size_t>(a)];
+      if (interior(u, v, a)) continue;  // no other label within the radius
       const float za = depth.width > 0 ? depth.At(u, v) : std::nanf("");
       bool occluded = false;
       others.clear();
@@ -193,6 +218,9 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
       // Farther pairs from this touching pixel to the masks it touches sample the depth step
       // too (from the touching pixels of either mask, whichever side the boundary is off).
       if (others.empty() || step_radius <= radius || !std::isfinite(za)) continue;
+      // The steps vector of (a, b) for each touched b (map nodes do not move).
+      others_steps.clear();
+      for (int b : others) others_steps.push_back(&c.steps[{std::min(a, b), std::max(a, b)}]);
       for (int dv = -step_radius; dv <= step_radius; ++dv) {
         const int vv = v + dv;
         if (vv < 0 || vv >= h) continue;
@@ -201,16 +229,14 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
           const int uu = u + du;
           if (uu < 0 || uu >= w) continue;
           const int b = label[static_cast<size_t>(vv) * w + uu];
-          if (b < 0 || b == a || std::find(others.begin(), others.end(), b) == others.end())
-            continue;
+          if (b < 0 || b == a) continue;
+          const auto it = std::find(others.begin(), others.end(), b);
+          if (it == others.end()) continue;
           const float zb = depth.At(uu, vv);
           if (!std::isfinite(zb)) continue;
           // steps[{i, j}] holds depth(j's pixel) - depth(i's pixel), i < j.
-          if (a < b) {
-            c.steps[{a, b}].push_back(zb - za);
-          } else {
-            c.steps[{b, a}].push_back(za - zb);
-          }
+          others_steps[static_cast<size_t>(it - others.begin())]->push_back(a < b ? zb - za
+                                                                                  : za - zb);
         }
       }
     }

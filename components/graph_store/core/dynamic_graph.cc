@@ -161,30 +161,25 @@ double IntersectionArea(const BoxPx& a, const BoxPx& b) {
 }
 
 // Mask pixels inside the detection's box (the box is the mask's; cheaper than Mask::Area).
-int MaskAreaInBox(const Detection& d) {
-  if (d.mask.data.empty()) return 0;
+// The mask's pixels inside the detection's box (the box is the mask's), as row-major indices,
+// ascending.
+std::vector<int> MaskPixels(const Detection& d) {
+  std::vector<int> pixels;
+  if (d.mask.data.empty()) return pixels;
   const int u0 = std::max(static_cast<int>(std::floor(d.bbox.x)), 0);
   const int v0 = std::max(static_cast<int>(std::floor(d.bbox.y)), 0);
   const int u1 = std::min(static_cast<int>(std::ceil(d.bbox.x + d.bbox.w)), d.mask.width);
   const int v1 = std::min(static_cast<int>(std::ceil(d.bbox.y + d.bbox.h)), d.mask.height);
-  int n = 0;
   for (int v = v0; v < v1; ++v) {
-    for (int u = u0; u < u1; ++u) n += d.mask.At(u, v) ? 1 : 0;
+    for (int u = u0; u < u1; ++u) {
+      if (d.mask.At(u, v)) pixels.push_back(v * d.mask.width + u);
+    }
   }
-  return n;
+  return pixels;
 }
 
 std::pair<int, int> PairOf(const Edge& e) {
   return {std::min(e.src, e.dst), std::max(e.src, e.dst)};
-}
-
-// The pixels (row-major indices) of a mask.
-std::vector<int> MaskPixels(const graph::Mask& mask) {
-  std::vector<int> pixels;
-  for (size_t i = 0; i < mask.data.size(); ++i) {
-    if (mask.data[i] != 0) pixels.push_back(static_cast<int>(i));
-  }
-  return pixels;
 }
 
 // The pixels in both of two ascending lists.
@@ -363,6 +358,9 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   std::map<int, int> moved_step = last_moved_step_;
   std::set<int> new_ids;
   int next_id = next_id_;
+  // Each detection's mask pixels (ascending), by persistent id: its area, the reveal rule below
+  // and the sightings kept for the next frame.
+  std::map<int, std::vector<int>> pixels_now;
   for (size_t j = 0; j < dets.size(); ++j) {
     const Detection& d = dets[j];
     Node n;
@@ -388,7 +386,9 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     n.category = d.category;
     n.score = d.score;
     n.bbox = d.bbox;
-    n.mask_area_px = MaskAreaInBox(d);
+    std::vector<int>& pixels = pixels_now[n.id];
+    pixels = MaskPixels(d);
+    n.mask_area_px = static_cast<int>(pixels.size());
     n.visible_fraction = d.visible_fraction;
     n.max_visible_fraction = std::max(n.max_visible_fraction, d.visible_fraction);
     n.p_W = d.p_W;
@@ -459,10 +459,6 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     if (kept.relation != Relation::kNearby) kept_stacked.insert(pair);
     edges.push_back(kept);
   }
-  // Each detection's mask pixels (ascending), by persistent id: for the reveal rule below and
-  // for the sightings kept for the next frame.
-  std::map<int, std::vector<int>> pixels_now;
-  for (const Detection& d : dets) pixels_now[det_to_id.at(d.id)] = MaskPixels(d.mask);
   // Inferred: a push moved B away and A shows where B lay.
   if (pushed) {
     std::set<std::pair<int, int>> inferred;
