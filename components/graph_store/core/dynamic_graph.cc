@@ -160,7 +160,6 @@ double IntersectionArea(const BoxPx& a, const BoxPx& b) {
   return (iw > 0 && ih > 0) ? iw * ih : 0.0;
 }
 
-// Mask pixels inside the detection's box (the box is the mask's; cheaper than Mask::Area).
 // The mask's pixels inside the detection's box (the box is the mask's), as row-major indices,
 // ascending.
 std::vector<int> MaskPixels(const Detection& d) {
@@ -187,6 +186,21 @@ std::vector<int> SortedIntersection(const std::vector<int>& a, const std::vector
   std::vector<int> out;
   std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
   return out;
+}
+
+// How many pixels two ascending lists share (SortedIntersection's size, without the list).
+size_t CountShared(const std::vector<int>& a, const std::vector<int>& b) {
+  size_t n = 0;
+  for (auto i = a.begin(), j = b.begin(); i != a.end() && j != b.end();) {
+    if (*i < *j) {
+      ++i;
+    } else if (*j < *i) {
+      ++j;
+    } else {
+      ++n, ++i, ++j;
+    }
+  }
+  return n;
 }
 
 // Median depth (m) over the pixels with a finite depth; NaN when none (or no depth).
@@ -494,7 +508,7 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
           if (b_sight != last_sight_.end() && a_sight != last_sight_.end()) {
             const std::vector<int>& a_pixels = pixels_now.at(a_id);
             const std::vector<int> shown = SortedIntersection(a_pixels, b_sight->second.pixels);
-            const size_t kept = SortedIntersection(a_pixels, a_sight->second.pixels).size();
+            const size_t kept = CountShared(a_pixels, a_sight->second.pixels);
             const bool stayed = 2 * kept >= a_sight->second.pixels.size();
             if (stayed && static_cast<int>(shown.size()) >= options_.reveal_min_px) {
               const float z_shown = MedianDepthOver(shown, depth);
