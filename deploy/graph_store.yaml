@@ -16,6 +16,9 @@ graph_store:
   push_half_width_px: 12
   max_match_distance_px: 48
   unassigned_cost: 2.0
+  category_switch_min_iou: 0.5  # a detection may continue a node of another category where the boxes
+                                # overlap this much (a flipped category; > 1: never; README, scene graph)
+  category_switch_cost: 1.0     # added to the pair's cost when the categories differ
   mask_touch_radius_px: 2
   mask_depth_step_m: 0.003     # depth step across the contact that means stacked (the evaluations' value)
   mask_step_radius_px: 5      # pixel pairs this far apart sample the depth step (>= touch radius)

@@ -73,6 +73,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   qa->add_option("--limit", o.limit, "at most this many episodes (0: all)")
       ->check(CLI::Range(0, 1000000));
   qa->add_option("--json", json_path, "write the report as JSON to this file");
+  qa->add_option("--trace", o.trace_dir,
+                 "write each episode's steps here: detections, the nodes they continue, the "
+                 "truth's objects (JSON) and the graph over each frame (PNG)");
   qa->add_flag("--quiet", quiet, "no progress on stderr");
   bool over_dds = false;
   OverDdsOptions dds_options;
@@ -88,7 +91,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->needs(over_dds_flag);
   for (const char* in_process :
        {"--perception", "--model", "--planner", "--planner-model", "--learned-stop",
-        "--learned-push", "--alignment", "--relations", "--keep-refuted"}) {
+        "--learned-push", "--alignment", "--relations", "--keep-refuted", "--trace"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 

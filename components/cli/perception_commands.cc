@@ -403,17 +403,24 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app.add_option("--min-scores", o.min_scores,
+                 "minimum instance scores to try (comma-separated; lower-scored instances are "
+                 "dropped)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (out.empty()) out = model;
   try {
     std::vector<eval::GroupingScore> shape_trials;
     const std::vector<eval::GroupingScore> scores =
         eval::TuneGrouping(SplitDirs(data), model, o, &shape_trials);
-    std::printf("centre_threshold nms_radius min_area  recall_seen precision_seen\n");
+    std::printf("centre_threshold nms_radius min_area min_score  recall_seen precision_seen\n");
     for (size_t k = 0; k < std::min<size_t>(scores.size(), 10); ++k) {
       const eval::GroupingScore& g = scores[k];
-      std::printf("%16.2f %10d %8d  %11.3f %14.3f\n", g.grouping.centre_threshold,
-                  g.grouping.nms_radius, g.grouping.min_area_px, g.recall_seen, g.precision_seen);
+      std::printf("%16.2f %10d %8d %9.2f  %11.3f %14.3f\n", g.grouping.centre_threshold,
+                  g.grouping.nms_radius, g.grouping.min_area_px, g.grouping.min_score,
+                  g.recall_seen, g.precision_seen);
     }
     if (const auto& by = scores.front().grouping.min_area_px_by_category; !by.empty()) {
       const std::vector<std::string> names = perception::Segmenter::Load(model)->info().categories;
@@ -421,6 +428,13 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
           "minimum area by category (the first row; tuned after its threshold and radius):");
       for (size_t k = 0; k < by.size() && k < names.size(); ++k)
         std::printf(" %s %d", names[k].c_str(), by[k]);
+      std::printf("\n");
+    }
+    if (const auto& by = scores.front().grouping.min_score_by_category; !by.empty()) {
+      const std::vector<std::string> names = perception::Segmenter::Load(model)->info().categories;
+      std::printf("minimum score by category (tuned after the areas):");
+      for (size_t k = 0; k < by.size() && k < names.size(); ++k)
+        std::printf(" %s %.2f", names[k].c_str(), by[k]);
       std::printf("\n");
     }
     std::printf(

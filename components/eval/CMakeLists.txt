@@ -4,9 +4,11 @@ mqa_cc_library(NAME mqa_qa_eval SRCS qa_eval.cc HDRS qa_eval.h
   DEPS mqa_dynamic_graph mqa_question mqa_learned_planner
   PRIVATE_DEPS mqa_torch_threads mqa_detector_backends mqa_graph_planner mqa_answerer mqa_question_parser
   mqa_catalogue mqa_dataset_format mqa_make_episode_world mqa_oracle mqa_answerability
-  mqa_question_templates mqa_deploy_path mqa_percentile nlohmann_json::nlohmann_json)
+  mqa_question_templates mqa_deploy_path mqa_percentile mqa_graph_picture mqa::opencv
+  nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME qa_eval_test SRCS test/qa_eval_test.cc
-  DEPS mqa_qa_eval mqa_planner_trainer mqa_dataset_generator mqa_question_templates mqa_deploy_path)
+  DEPS mqa_qa_eval mqa_planner_trainer mqa_dataset_generator mqa_question_templates mqa_deploy_path
+  nlohmann_json::nlohmann_json)
 # `mqa eval graph`: the dynamic graph replayed over a dataset's recorded frames and actions,
 # scored against the frames' truth (relations, alignment).
 mqa_cc_library(NAME mqa_graph_eval SRCS graph_eval.cc HDRS graph_eval.h

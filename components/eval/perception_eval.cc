@@ -242,6 +242,12 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
                                   " is outside (0, 1)");
     }
   }
+  if (options.min_scores.empty()) throw std::invalid_argument("--min-scores: at least one score");
+  for (const double m : options.min_scores) {
+    if (!(m >= 0 && m < 1)) {
+      throw std::invalid_argument("--min-scores: " + std::to_string(m) + " is outside [0, 1)");
+    }
+  }
   SetTorchThreads(options.threads);
   perception::LearnedDetector detector(model);
   perception::FrameDatasetOptions fo;
@@ -260,11 +266,14 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   for (const float threshold : options.centre_thresholds) {
     for (int radius : {2, 3, 4}) {
       for (int min_area : {10, 25, 50, 80}) {
-        perception::GroupingOptions g;
-        g.centre_threshold = threshold;
-        g.nms_radius = radius;
-        g.min_area_px = min_area;
-        scores.push_back(ScoreGrouping(g, frames, maps, names));
+        for (const double min_score : options.min_scores) {
+          perception::GroupingOptions g;
+          g.centre_threshold = threshold;
+          g.nms_radius = radius;
+          g.min_area_px = min_area;
+          g.min_score = min_score;
+          scores.push_back(ScoreGrouping(g, frames, maps, names));
+        }
       }
     }
   }
@@ -273,83 +282,120 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
       [](const GroupingScore& a, const GroupingScore& b) { return a.score() > b.score(); });
 
   // Per category: the best grouping's threshold and radius, then a minimum area of each
-  // category's own. An instance's category decides only its own threshold, and a match needs
-  // mask IoU >= 0.5 (one-to-one), so each category's matched, detected and mostly-hidden counts
-  // depend on its own minimum alone: coordinate ascent on the total score over the grid.
-  const GroupingScore& best = scores.front();
+  // category's own, then a minimum score of its own. An instance's category decides only its own
+  // minimum, and a match needs mask IoU >= 0.5 (one-to-one), so each category's matched, detected
+  // and mostly-hidden counts depend on its own minimum alone: coordinate ascent on the total
+  // score over each level list.
   const int categories = static_cast<int>(detector.model_info().categories.size());
-  const std::vector<int> areas = {5, 10, 25, 50, 80, 120};
-  struct Counts {
-    int matched = 0, detections = 0, low_vis = 0;
-  };
-  std::vector<std::vector<Counts>> counts(areas.size(), std::vector<Counts>(categories));
   int seen = 0;
-  for (size_t a = 0; a < areas.size(); ++a) {
-    perception::GroupingOptions g = best.grouping;
-    g.min_area_px = areas[a];
-    g.min_area_px_by_category.clear();
-    for (size_t k = 0; k < frames.size(); ++k) {
-      const perception::LabelledFrame& f = frames[k];
-      const std::vector<perception::GroupedInstance> inst = perception::GroupInstances(maps[k], g);
-      const perception::InstanceMatch m = MatchToTruth(inst, f);
-      if (a == 0) {
-        for (size_t t = 0; t < f.objects.size(); ++t)
-          seen += m.truth_area[t] > 0 && f.objects[t].visible_fraction >= kSeen;
-      }
-      for (size_t d = 0; d < inst.size(); ++d) {
-        const int c = inst[d].category_index;
-        if (c < 0 || c >= categories) continue;
-        Counts& n = counts[a][c];
-        ++n.detections;
-        const int t = m.truth_of_detection[d];
-        if (t < 0) continue;
-        if (f.objects[t].visible_fraction < kSeen) {
-          ++n.low_vis;
-        } else {
-          ++n.matched;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const perception::InstanceMatch m = MatchToTruth({}, frames[k]);
+    for (size_t t = 0; t < frames[k].objects.size(); ++t)
+      seen += m.truth_area[t] > 0 && frames[k].objects[t].visible_fraction >= kSeen;
+  }
+  // `apply(g, level)` sets one level for every category; `start` is the level to begin from;
+  // `keep(g, choice)` writes the per-category choice (indices into the levels) into g.
+  const auto per_category = [&](const perception::GroupingOptions& base, size_t levels,
+                                size_t start, const auto& apply, const auto& keep) {
+    struct Counts {
+      int matched = 0, detections = 0, low_vis = 0;
+    };
+    std::vector<std::vector<Counts>> counts(levels, std::vector<Counts>(categories));
+    for (size_t a = 0; a < levels; ++a) {
+      perception::GroupingOptions g = base;
+      apply(g, a);
+      for (size_t k = 0; k < frames.size(); ++k) {
+        const perception::LabelledFrame& f = frames[k];
+        const std::vector<perception::GroupedInstance> inst =
+            perception::GroupInstances(maps[k], g);
+        const perception::InstanceMatch m = MatchToTruth(inst, f);
+        for (size_t d = 0; d < inst.size(); ++d) {
+          const int c = inst[d].category_index;
+          if (c < 0 || c >= categories) continue;
+          Counts& n = counts[a][c];
+          ++n.detections;
+          const int t = m.truth_of_detection[d];
+          if (t < 0) continue;
+          if (f.objects[t].visible_fraction < kSeen) {
+            ++n.low_vis;
+          } else {
+            ++n.matched;
+          }
         }
       }
     }
-  }
-  const auto index_of = [&](int area) {
-    return static_cast<size_t>(std::find(areas.begin(), areas.end(), area) - areas.begin());
-  };
-  // Start from the best global minimum (one of the grid's), then improve category by category.
-  std::vector<size_t> choice(categories,
-                             std::min(index_of(best.grouping.min_area_px), areas.size() - 1));
-  const auto total = [&](const std::vector<size_t>& ch) {
-    int matched = 0, detections = 0, low = 0;
-    for (int c = 0; c < categories; ++c) {
-      matched += counts[ch[c]][c].matched;
-      detections += counts[ch[c]][c].detections;
-      low += counts[ch[c]][c].low_vis;
-    }
-    GroupingScore g;
-    g.recall_seen = Ratio(matched, seen);
-    g.precision_seen = Ratio(matched, detections - low);
-    return g;
-  };
-  for (int pass = 0; pass < 3; ++pass) {
-    for (int c = 0; c < categories; ++c) {
-      size_t best_a = choice[c];
-      double best_score = total(choice).score();
-      for (size_t a = 0; a < areas.size(); ++a) {
-        std::vector<size_t> trial = choice;
-        trial[c] = a;
-        const double s = total(trial).score();
-        if (s > best_score + 1e-12) {
-          best_score = s;
-          best_a = a;
-        }
+    std::vector<size_t> choice(categories, start);
+    const auto total = [&](const std::vector<size_t>& ch) {
+      int matched = 0, detections = 0, low = 0;
+      for (int c = 0; c < categories; ++c) {
+        matched += counts[ch[c]][c].matched;
+        detections += counts[ch[c]][c].detections;
+        low += counts[ch[c]][c].low_vis;
       }
-      choice[c] = best_a;
+      GroupingScore g;
+      g.recall_seen = Ratio(matched, seen);
+      g.precision_seen = Ratio(matched, detections - low);
+      return g;
+    };
+    for (int pass = 0; pass < 3; ++pass) {
+      for (int c = 0; c < categories; ++c) {
+        size_t best_a = choice[c];
+        double best_score = total(choice).score();
+        for (size_t a = 0; a < levels; ++a) {
+          std::vector<size_t> trial = choice;
+          trial[c] = a;
+          const double sc = total(trial).score();
+          if (sc > best_score + 1e-12) {
+            best_score = sc;
+            best_a = a;
+          }
+        }
+        choice[c] = best_a;
+      }
     }
+    GroupingScore per = total(choice);
+    per.grouping = base;
+    keep(per.grouping, choice);
+    return per;
+  };
+  // Minimum areas, from the best global minimum (one of the grid's).
+  const std::vector<int> areas = {5, 10, 25, 50, 80, 120};
+  {
+    const GroupingScore& best = scores.front();
+    const size_t start = std::min<size_t>(
+        std::find(areas.begin(), areas.end(), best.grouping.min_area_px) - areas.begin(),
+        areas.size() - 1);
+    const GroupingScore per = per_category(
+        best.grouping, areas.size(), start,
+        [&](perception::GroupingOptions& g, size_t a) {
+          g.min_area_px = areas[a];
+          g.min_area_px_by_category.clear();
+        },
+        [&](perception::GroupingOptions& g, const std::vector<size_t>& choice) {
+          g.min_area_px_by_category.clear();
+          for (const size_t a : choice) g.min_area_px_by_category.push_back(areas[a]);
+        });
+    if (per.score() > best.score() + 1e-12) scores.insert(scores.begin(), per);
   }
-  GroupingScore per = total(choice);
-  per.grouping = best.grouping;
-  for (int c = 0; c < categories; ++c)
-    per.grouping.min_area_px_by_category.push_back(areas[choice[c]]);
-  if (per.score() > best.score() + 1e-12) scores.insert(scores.begin(), per);
+  // Minimum scores, from the grid's best global minimum, when the grid tried more than one.
+  if (options.min_scores.size() > 1) {
+    const GroupingScore& best = scores.front();
+    const std::vector<double>& levels = options.min_scores;
+    const size_t start = std::min<size_t>(
+        std::find(levels.begin(), levels.end(), best.grouping.min_score) - levels.begin(),
+        levels.size() - 1);
+    const GroupingScore per = per_category(
+        best.grouping, levels.size(), start,
+        [&](perception::GroupingOptions& g, size_t a) {
+          g.min_score = levels[a];
+          g.min_score_by_category.clear();
+        },
+        [&](perception::GroupingOptions& g, const std::vector<size_t>& choice) {
+          g.min_score_by_category.clear();
+          for (const size_t a : choice) g.min_score_by_category.push_back(levels[a]);
+        });
+    if (per.score() > best.score() + 1e-12) scores.insert(scores.begin(), per);
+  }
 
   // The shape prior (instance_grouping.h, step 3), under the grouping chosen so far: each
   // category's log full area and log elongation fitted to the detections matched to an object

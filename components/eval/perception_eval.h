@@ -82,9 +82,12 @@ struct TuneGroupingOptions {
   // precision of seen objects; a question answerer may need more recall of the partly
   // hidden ones, so a caller can fix the threshold chosen on a QA validation split.
   std::vector<float> centre_thresholds = {0.1f, 0.15f, 0.2f, 0.3f, 0.4f};
+  // The minimum scores of the grid (instances scored below are dropped; each in [0, 1)).
+  std::vector<double> min_scores = {0.0};
 };
 // `shape_trials`, when given, receives the shape prior's candidates (weight 0 first).
-// Throws std::invalid_argument for no frames or a threshold outside (0, 1).
+// Throws std::invalid_argument for no frames, a threshold outside (0, 1) or a minimum score
+// outside [0, 1).
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
                                         const std::string& model,
                                         const TuneGroupingOptions& options,

@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
+#include "components/common/scene_graph/graph_picture.h"
 #include "components/common/stats/percentile.h"
 #include "components/common/torch/torch_threads.h"
 #include "components/perception/backends/backend_registry.h"
@@ -112,6 +116,35 @@ Scores ScoreOf(const std::vector<const EpisodeResult*>& rs, bool yes_no) {
     s.recall = rc / classes.size();
   }
   return s;
+}
+
+// One step of an episode's trace: the push, the detections with the node each continues, and
+// the truth's objects (evaluation only: nothing downstream of the camera reads them).
+json TraceStep(const graph::FrameDetections& d, const graph_store::DynamicGraph& graph,
+               const sim::FrameTruth& truth, const std::optional<graph_store::PushCore>& push) {
+  json dets = json::array();
+  for (const graph::Detection& x : d.detections) {
+    const auto node = graph.last_assignment().find(x.id);
+    dets.push_back({{"category", x.category},
+                    {"score", x.score},
+                    {"bbox", {x.bbox.x, x.bbox.y, x.bbox.w, x.bbox.h}},
+                    {"visible", x.visible_fraction},
+                    {"node", node == graph.last_assignment().end() ? -1 : node->second}});
+  }
+  json objects = json::array();
+  for (const sim::ObjectTruth& o : truth.objects) {
+    if (o.visible_pixels == 0) continue;
+    objects.push_back({{"id", o.id},
+                       {"category", o.category},
+                       {"visible", o.visible_fraction},
+                       {"bbox", {o.bbox_x, o.bbox_y, o.bbox_w, o.bbox_h}}});
+  }
+  json j = {{"step", d.step},
+            {"nodes", graph.graph().nodes.size()},
+            {"detections", dets},
+            {"truth_visible", objects}};
+  if (push) j["push"] = {push->grid_x, push->grid_y, push->direction};
+  return j;
 }
 
 json ToJson(const Scores& s) {
@@ -222,6 +255,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     seen.Add(obs.truth);
     graph_store::DynamicGraph graph(options.graph);
     int step = 0;
+    json trace_steps = json::array();
     const auto perceive = [&](const std::optional<graph_store::PushCore>& push) {
       const dataset::Frame& f = world->LastFrame();
       const perception::RgbdFrame frame = ToRgbdFrame(f, step);
@@ -230,7 +264,18 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
           detector->Detect(frame, detector->needs_truth() ? &truth : nullptr);
       d.episode_id = id;
       graph.Update(d, frame.depth, push);
+      // The trace: this step's detections and nodes, and the graph drawn over the frame.
+      if (!options.trace_dir.empty()) {
+        trace_steps.push_back(TraceStep(d, graph, obs.truth, push));
+        graph::PictureOptions po;
+        if (push) po.push = graph::PicturePush{push->grid_x, push->grid_y, push->direction};
+        cv::Mat bgr;
+        cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
+        cv::imwrite(options.trace_dir + "/" + id + "_step" + std::to_string(step) + ".png",
+                    graph::DrawGraphPicture(graph.graph(), bgr, po));
+      }
     };
+    if (!options.trace_dir.empty()) std::filesystem::create_directories(options.trace_dir);
     perceive(std::nullopt);
 
     // Explore.
@@ -306,6 +351,16 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     }
     r.correct = r.error.empty() && r.answer == r.truth;
     r.answerable = questions::IsAnswerable(question.program, initial, seen);
+    if (!options.trace_dir.empty()) {
+      const json t = {{"id", id},
+                      {"text", question.text},
+                      {"truth", r.truth},
+                      {"answer", r.answer},
+                      {"evidence", r.evidence},
+                      {"steps", trace_steps},
+                      {"graph", json::parse(graph::ToJson(graph.graph()))}};
+      std::ofstream(options.trace_dir + "/" + id + ".json") << t.dump(1) << "\n";
+    }
     report.episodes.push_back(std::move(r));
     if (progress) progress(++done, static_cast<int>(specs.size()));
   }

@@ -50,6 +50,10 @@ struct QaEvalOptions {
   graph_store::DynamicGraphOptions graph;
   int limit = 0;           // at most this many episodes (0: all)
   int max_rejections = 8;  // refused pushes per episode before the planner gives up
+  // "" = none; else, per episode, <id>.json (each step's push, detections with the node each
+  // continues, the truth's objects for comparison, and the final graph) and <id>_step<k>.png
+  // (the graph over the frame, with the push that led to it).
+  std::string trace_dir;
 };
 
 struct EpisodeResult {

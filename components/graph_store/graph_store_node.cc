@@ -49,6 +49,9 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
   g.max_match_distance_px =
       s.GetDouble("max_match_distance_px", g.max_match_distance_px, 1.0, 448.0);
   g.unassigned_cost = s.GetDouble("unassigned_cost", g.unassigned_cost, 0.01, 100.0);
+  g.category_switch_min_iou =
+      s.GetDouble("category_switch_min_iou", g.category_switch_min_iou, 0.0, 2.0);
+  g.category_switch_cost = s.GetDouble("category_switch_cost", g.category_switch_cost, 0.0, 100.0);
   g.relations.touch_radius_px =
       static_cast<int>(s.GetInt("mask_touch_radius_px", g.relations.touch_radius_px, 1, 10));
   g.relations.depth_step_m = s.GetDouble("mask_depth_step_m", g.relations.depth_step_m, 0.0, 1.0);

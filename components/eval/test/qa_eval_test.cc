@@ -6,6 +6,8 @@
 #include <algorithm>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -49,6 +51,38 @@ TEST(QaEvalTest, SameSplitSameOptionsSameJson) {
   // Every episode got an answer or names why not; the scores count every episode.
   for (const EpisodeResult& e : a.episodes) EXPECT_TRUE(!e.answer.empty() || !e.error.empty());
   EXPECT_EQ(a.by_type.at("ALL").episodes, 8);
+}
+
+// The trace: per episode, its steps (each push, the detections with their nodes, the truth's
+// objects) and the final graph as JSON, and the graph over each frame as a picture; the answers
+// are those without it.
+TEST(QaEvalTest, TheTraceHasEveryStepOfEveryEpisode) {
+  QaEvalOptions o;
+  o.planner = "graph";
+  o.limit = 3;
+  const QaEvalReport plain = RunQaEval(ToySplit(), o);
+  o.trace_dir = ::testing::TempDir() + "/qa_eval_test/trace";
+  std::filesystem::remove_all(o.trace_dir);
+  const QaEvalReport traced = RunQaEval(ToySplit(), o);
+  EXPECT_EQ(ToJson(plain), ToJson(traced));
+  for (const EpisodeResult& e : traced.episodes) {
+    std::ifstream in(o.trace_dir + "/" + e.id + ".json");
+    ASSERT_TRUE(in) << e.id;
+    const nlohmann::json t = nlohmann::json::parse(in);
+    EXPECT_EQ(t.at("answer").get<std::string>(), e.answer);
+    const nlohmann::json& steps = t.at("steps");
+    ASSERT_EQ(steps.size(), static_cast<size_t>(e.pushes + 1)) << e.id;
+    for (size_t k = 0; k < steps.size(); ++k) {
+      EXPECT_EQ(steps[k].at("step").get<int>(), static_cast<int>(k));
+      EXPECT_EQ(steps[k].contains("push"), k > 0);
+      for (const nlohmann::json& d : steps[k].at("detections"))
+        EXPECT_GE(d.at("node").get<int>(), 1);
+      EXPECT_TRUE(std::filesystem::is_regular_file(o.trace_dir + "/" + e.id + "_step" +
+                                                   std::to_string(k) + ".png"));
+    }
+    EXPECT_FALSE(steps[0].at("truth_visible").empty());
+    EXPECT_EQ(t.at("graph").at("nodes").size(), steps.back().at("nodes").get<size_t>());
+  }
 }
 
 // The closed-loop figure of a planner: answerable by the strict rule at the end. With no

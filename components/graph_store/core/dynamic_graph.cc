@@ -249,7 +249,8 @@ void DynamicGraph::Restore(SceneGraph g) {
   next_id_ = max_id + 1;
   last_assignment_.clear();
   last_moved_step_.clear();
-  last_sight_.clear();  // the stored graph has no masks
+  last_sight_.clear();      // the stored graph has no masks
+  category_votes_.clear();  // nor votes: a node's next detection starts from its category
 }
 
 const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
@@ -291,17 +292,21 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
         const Node& o = old_nodes[i];
         for (int j = 0; j < cols; ++j) {
           const Detection& d = dets[j];
-          if (d.category != o.category) continue;
+          const bool same_category = d.category == o.category;
+          if (!same_category && options_.category_switch_min_iou > 1) continue;
           const auto [dist, travel] =
               DistanceToPath(predicted[i], d.bbox.CentreX(), d.bbox.CentreY());
           if (dist > options_.max_match_distance_px) continue;
           const BoxPx at = Shifted(o.bbox, travel * predicted[i].du, travel * predicted[i].dv);
           const double iou = graph::BoxIou(at, d.bbox);
+          // Another category: only in (nearly) the same place, at a price.
+          if (!same_category && iou < options_.category_switch_min_iou) continue;
           const double size = std::abs(std::log((Area(d.bbox) + 1.0) / (Area(o.bbox) + 1.0)));
           const double t = options_.push_length_px > 0 ? travel / options_.push_length_px : 0.0;
-          cost[static_cast<size_t>(i) * cols + j] = dist / options_.position_scale_px +
-                                                    options_.iou_weight * (1.0 - iou) +
-                                                    options_.size_weight * size + 0.25 * t * t;
+          cost[static_cast<size_t>(i) * cols + j] =
+              dist / options_.position_scale_px + options_.iou_weight * (1.0 - iou) +
+              options_.size_weight * size + 0.25 * t * t +
+              (same_category ? 0.0 : options_.category_switch_cost);
         }
       }
       const Assignment a = SolveAssignment(cost, rows, cols, options_.unassigned_cost);
@@ -375,6 +380,7 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   // Each detection's mask pixels (ascending), by persistent id: its area, the reveal rule below
   // and the sightings kept for the next frame.
   std::map<int, std::vector<int>> pixels_now;
+  std::map<int, std::map<std::string, double>> votes_now;  // of the nodes detected now
   for (size_t j = 0; j < dets.size(); ++j) {
     const Detection& d = dets[j];
     Node n;
@@ -397,7 +403,22 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     if (relocated || n.placements.empty()) {
       n.placements.push_back(graph::Placement{frame.step, d.bbox, d.p_W});
     }
-    n.category = d.category;
+    // Category: the highest summed score over the node's detections (a restored node starts
+    // from its stored category and score).
+    std::map<std::string, double>& votes = votes_now[n.id];
+    if (votes.empty()) {
+      if (const auto it = category_votes_.find(n.id); it != category_votes_.end()) {
+        votes = it->second;
+      } else if (det_to_old[j] >= 0) {
+        votes[n.category] = n.score;
+      }
+    }
+    votes[d.category] += d.score;
+    std::string best = votes.count(n.category) ? n.category : d.category;
+    for (const auto& [category, total] : votes) {
+      if (total > votes.at(best)) best = category;  // ties keep the node's category
+    }
+    n.category = best;
     n.score = d.score;
     n.bbox = d.bbox;
     std::vector<int>& pixels = pixels_now[n.id];
@@ -545,8 +566,13 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
     sight[id] = LastSight{std::move(pixels), z};
   }
 
+  std::map<int, std::map<std::string, double>> category_votes = category_votes_;
+  for (const int id : refuted) category_votes.erase(id);
+  for (auto& [id, votes] : votes_now) category_votes[id] = std::move(votes);
+
   // Commit (nothing below throws).
   last_sight_ = std::move(sight);
+  category_votes_ = std::move(category_votes);
   graph_ = std::move(next);
   last_assignment_ = std::move(det_to_id);
   last_moved_step_ = std::move(moved_step);

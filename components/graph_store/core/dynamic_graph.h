@@ -14,9 +14,15 @@
 //             max_match_distance_px). A push that moves objects differently
 //             misaligns it, as the paper reports.
 //   kTracked: (default) every detection assigned to the previous nodes at once
-//             (Hungarian, assignment.h). Category is a hard constraint; the cost
-//             adds the distance of the new box centre to the predicted path of
-//             the old one, 1 - IoU of the boxes there, and the change of size.
+//             (Hungarian, assignment.h). The cost adds the distance of the new box
+//             centre to the predicted path of the old one, 1 - IoU of the boxes
+//             there, and the change of size. A detection continues a node of
+//             another category only where its box overlaps the node's predicted
+//             box by IoU >= category_switch_min_iou, for category_switch_cost
+//             more (a learned detector's category flips between frames; without
+//             this the flip makes a second node and a count too high). A node's
+//             category is the one with the highest summed detection score over
+//             the frames that detected it (ties: the earlier).
 //             A node whose box meets the push's swept corridor is predicted to
 //             move along the push by up to its length (the tool's travel after
 //             it reaches the box), so its path is a segment; others stay put.
@@ -77,17 +83,19 @@ struct PushCore {
 struct DynamicGraphOptions {
   AlignmentMode alignment = AlignmentMode::kTracked;
   graph::RelationOptions relations;
-  double seen_threshold = 0.5;        // visible fraction that makes a node `seen`
-  double push_length_px = 56;         // tool travel at the bin floor
-  double push_half_width_px = 12;     // corridor half width around the tool path
-  double max_match_distance_px = 48;  // beyond this from its predicted path: no match
-  double position_scale_px = 16;      // cost: distance / scale
-  double iou_weight = 1.0;            // cost: weight of 1 - IoU
-  double size_weight = 0.5;           // cost: weight of |log(area ratio)|
-  double unassigned_cost = 2.0;       // per unmatched detection or node
-  double moved_px = 4;                // a centre displacement at least this is a move
-  double min_reveal_overlap = 0.2;    // share of A's box inside B's previous box
-  int reveal_min_px = 16;             // A's pixels where B lay (0: no pixel rule)
+  double seen_threshold = 0.5;           // visible fraction that makes a node `seen`
+  double push_length_px = 56;            // tool travel at the bin floor
+  double push_half_width_px = 12;        // corridor half width around the tool path
+  double max_match_distance_px = 48;     // beyond this from its predicted path: no match
+  double position_scale_px = 16;         // cost: distance / scale
+  double iou_weight = 1.0;               // cost: weight of 1 - IoU
+  double size_weight = 0.5;              // cost: weight of |log(area ratio)|
+  double unassigned_cost = 2.0;          // per unmatched detection or node
+  double category_switch_min_iou = 0.5;  // > 1: category is a hard constraint
+  double category_switch_cost = 1.0;
+  double moved_px = 4;              // a centre displacement at least this is a move
+  double min_reveal_overlap = 0.2;  // share of A's box inside B's previous box
+  int reveal_min_px = 16;           // A's pixels where B lay (0: no pixel rule)
   double reveal_depth_tolerance_m = 0.001;
   // Refuted detections: a node detected at one step only, not in a later push's corridor, that
   // a later frame does not detect although its place shows the same surface (the median depth
@@ -138,6 +146,8 @@ class DynamicGraph {
     float depth_m = 0;
   };
   std::map<int, LastSight> last_sight_;
+  // Summed detection score per category, by persistent id (a node's category is the highest).
+  std::map<int, std::map<std::string, double>> category_votes_;
   int next_id_ = 1;
 };
 

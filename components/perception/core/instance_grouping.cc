@@ -215,6 +215,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
     g.score = peaks[k].value > 1.0f ? 1.0 : peaks[k].value;
     g.score *= score_count > 0 ? score_sum / score_count : 0.0;
     g.visible_fraction = visible;
+    if (g.score < options.MinScoreOf(g.category_index)) continue;
     out.push_back(std::move(g));
   }
   std::stable_sort(out.begin(), out.end(), [](const GroupedInstance& a, const GroupedInstance& b) {

@@ -28,7 +28,8 @@
 //      pixels half vote "screwdriver" is still an eraser. score = centre peak x
 //      mean semantic_score over the mask pixels of that class; visible fraction =
 //      mean of `visible` over the mask, clamped to [0, 1]; instances below the
-//      minimum area of their category are dropped.
+//      minimum area of their category, or scored below its minimum score, are dropped (a
+//      weak centre on a part of a large object, or on nothing, makes a low score).
 // Instances come out in descending score order with ids 1, 2, ...
 
 #include <cstdint>
@@ -66,6 +67,10 @@ struct GroupingOptions {
   int max_instances = 64;
   float max_vote_distance_px = 40.0f;
   int min_area_px = 10;
+  // The minimum score, and per category index as min_area_px_by_category (a keyboard split in
+  // two scores low; a pen scores low and is there).
+  double min_score = 0;
+  std::vector<double> min_score_by_category;
   // Per category index (the model's category list): an instance of that category needs this
   // many pixels instead of min_area_px (a key is about 80 px whole). Empty, or shorter than the
   // list: min_area_px for the rest. `mqa tune perception` chooses them on validation frames.
@@ -77,6 +82,11 @@ struct GroupingOptions {
     return category_index >= 0 && category_index < static_cast<int>(min_area_px_by_category.size())
                ? min_area_px_by_category[category_index]
                : min_area_px;
+  }
+  double MinScoreOf(int category_index) const {
+    return category_index >= 0 && category_index < static_cast<int>(min_score_by_category.size())
+               ? min_score_by_category[category_index]
+               : min_score;
   }
 };
 

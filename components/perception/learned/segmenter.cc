@@ -30,6 +30,14 @@ std::string MetaJson(const SegmenterInfo& info) {
   j["grouping"] = {{"centre_threshold", info.grouping.centre_threshold},
                    {"nms_radius", info.grouping.nms_radius},
                    {"min_area_px", info.grouping.min_area_px}};
+  if (info.grouping.min_score > 0) j["grouping"]["min_score"] = info.grouping.min_score;
+  if (!info.grouping.min_score_by_category.empty()) {
+    json by = json::object();
+    for (size_t k = 0; k < info.grouping.min_score_by_category.size() && k < info.categories.size();
+         ++k)
+      by[info.categories[k]] = info.grouping.min_score_by_category[k];
+    j["grouping"]["min_score_by_category"] = by;
+  }
   // By category name, so that the file says which is which.
   if (!info.grouping.min_area_px_by_category.empty()) {
     json by = json::object();
@@ -100,6 +108,20 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       info.grouping.centre_threshold = g.at("centre_threshold").get<float>();
       info.grouping.nms_radius = g.at("nms_radius").get<int>();
       info.grouping.min_area_px = g.at("min_area_px").get<int>();
+      info.grouping.min_score = g.value("min_score", 0.0);
+      if (!(info.grouping.min_score >= 0 && info.grouping.min_score <= 1)) {
+        throw std::runtime_error("grouping.min_score: expected 0..1");
+      }
+      if (g.contains("min_score_by_category")) {
+        const json& by = g.at("min_score_by_category");
+        for (const std::string& c : j.at("categories").get<std::vector<std::string>>()) {
+          const double m = by.contains(c) ? by.at(c).get<double>() : info.grouping.min_score;
+          if (!(m >= 0 && m <= 1)) {
+            throw std::runtime_error("grouping.min_score_by_category." + c + ": expected 0..1");
+          }
+          info.grouping.min_score_by_category.push_back(m);
+        }
+      }
       if (g.contains("min_area_px_by_category")) {
         const json& by = g.at("min_area_px_by_category");
         for (const std::string& c : j.at("categories").get<std::vector<std::string>>())

@@ -114,6 +114,50 @@ TEST(DynamicGraphTest, NoPushNoInference) {
   EXPECT_EQ(g.graph().edges[0].source, EdgeSource::kObservedNow);
 }
 
+// A learned detector's category flips between frames: a detection of another category in the
+// same place continues the node (one object, counted once) and the node takes the category with
+// the highest summed score. Elsewhere, or with the switch off, another category is a new node.
+TEST(DynamicGraphTest, AFlippedCategoryInPlaceContinuesTheNode) {
+  auto det = [](int id, const std::string& category, BoxPx box, double score) {
+    Detection d = Det(id, category, box);
+    d.score = score;
+    return d;
+  };
+  DynamicGraph g;
+  g.Update(Frame(0, {det(1, "keyboard", {40, 40, 80, 30}, 0.9)}), {});
+  const int keyboard = g.last_assignment().at(1);
+  // The same box called a calculator, less sure: the same node, still a keyboard.
+  g.Update(Frame(1, {det(1, "calculator", {42, 41, 78, 30}, 0.4)}), {});
+  EXPECT_EQ(g.last_assignment().at(1), keyboard);
+  ASSERT_EQ(g.graph().nodes.size(), 1u);
+  EXPECT_EQ(g.graph().FindNode(keyboard)->category, "keyboard");
+  EXPECT_TRUE(g.graph().NodesOf("calculator").empty());
+  // Called a calculator twice more: 0.9 against 0.4 + 0.4 (a keyboard), then + 0.4 (a calculator).
+  g.Update(Frame(2, {det(1, "calculator", {42, 41, 78, 30}, 0.4)}), {});
+  EXPECT_EQ(g.graph().FindNode(keyboard)->category, "keyboard");
+  g.Update(Frame(3, {det(1, "calculator", {42, 41, 78, 30}, 0.4)}), {});
+  EXPECT_EQ(g.last_assignment().at(1), keyboard);
+  EXPECT_EQ(g.graph().FindNode(keyboard)->category, "calculator");
+  EXPECT_EQ(g.graph().nodes.size(), 1u);
+  // Another category away from the node's place (IoU < 0.5) is another object.
+  g.Update(Frame(4, {det(1, "calculator", {42, 41, 78, 30}, 0.9),
+                     det(2, "keyboard", {120, 120, 80, 30}, 0.9)}),
+           {});
+  EXPECT_EQ(g.last_assignment().at(1), keyboard);
+  EXPECT_NE(g.last_assignment().at(2), keyboard);
+  EXPECT_EQ(g.graph().nodes.size(), 2u);
+
+  // With the switch off, the flip makes a second node.
+  DynamicGraphOptions strict;
+  strict.category_switch_min_iou = 1.5;
+  DynamicGraph h(strict);
+  h.Update(Frame(0, {det(1, "keyboard", {40, 40, 80, 30}, 0.9)}), {});
+  h.Update(Frame(1, {det(1, "calculator", {42, 41, 78, 30}, 0.6)}), {});
+  EXPECT_EQ(h.graph().nodes.size(), 2u);
+  EXPECT_EQ(h.graph().NodesOf("keyboard").size(), 1u);
+  EXPECT_EQ(h.graph().NodesOf("calculator").size(), 1u);
+}
+
 // A box pushed over the cup hides it (kept, not visible), pushed back reveals
 // it: the same id, counted once.
 TEST(DynamicGraphTest, HiddenThenRevealedKeepsItsIdAndIsCountedOnce) {

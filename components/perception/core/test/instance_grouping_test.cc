@@ -92,6 +92,29 @@ TEST(InstanceGrouping, WeakPeaksAndTinyInstancesAreDropped) {
   EXPECT_TRUE(GroupInstances(m, o).empty());
 }
 
+// Scores are peak x mean class probability: A 0.95 x 0.9 = 0.855, B 0.9 x 0.9 = 0.81. A
+// minimum score between them keeps A alone; B's pixels stay unassigned, not given to A.
+TEST(InstanceGrouping, InstancesBelowTheMinimumScoreAreDropped) {
+  GroupingOptions o;
+  o.min_score = 0.83;
+  const std::vector<GroupedInstance> out = GroupInstances(TwoSquares(1, 2), o);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].category_index, 0);
+  EXPECT_EQ(out[0].mask.Area(), 64);
+  o.min_score = 0.8;
+  EXPECT_EQ(GroupInstances(TwoSquares(1, 2), o).size(), 2u);
+  o.min_score = 0.9;
+  EXPECT_TRUE(GroupInstances(TwoSquares(1, 2), o).empty());
+  // Per category: B's class (index 1) needs 0.9, A's keeps the global 0.5.
+  o.min_score = 0.5;
+  o.min_score_by_category = {0.5, 0.9};
+  const std::vector<GroupedInstance> by = GroupInstances(TwoSquares(1, 2), o);
+  ASSERT_EQ(by.size(), 1u);
+  EXPECT_EQ(by[0].category_index, 0);
+  EXPECT_DOUBLE_EQ(o.MinScoreOf(1), 0.9);
+  EXPECT_DOUBLE_EQ(o.MinScoreOf(7), 0.5);  // beyond the list
+}
+
 TEST(InstanceGrouping, AMinimumAreaPerCategory) {
   // Both squares have 64 px: a minimum of 65 for class 2 (index 1) drops B only; the other
   // categories keep min_area_px.

@@ -282,13 +282,18 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_EQ(LearnedDetector(TempPath("grouping_tuned.pt")).grouping().min_area_px, 50);
   EXPECT_EQ(info.grouping.shape_weight, 0);
   EXPECT_TRUE(info.grouping.category_shapes.empty());
-  // The shape prior travels too, by category name.
+  EXPECT_EQ(info.grouping.min_score, 0);
+  // The minimum score and the shape prior (by category name) travel too.
+  g.min_score = 0.35;
+  g.min_score_by_category = {0.2, 0.45};
   g.shape_weight = 0.5;
   g.category_shapes = {{5.0, 0.4, 0.1, 0.2}, {7.0, 0.3, 1.5, 0.25}};
   WriteSegmenterGrouping(model, g, TempPath("grouping_shaped.pt"));
   const SegmenterInfo shaped = Segmenter::Load(TempPath("grouping_shaped.pt"))->info();
   EXPECT_EQ(shaped.grouping.shape_weight, 0.5);
   EXPECT_EQ(shaped.grouping.category_shapes, g.category_shapes);
+  EXPECT_DOUBLE_EQ(shaped.grouping.min_score, 0.35);
+  EXPECT_EQ(shaped.grouping.min_score_by_category, g.min_score_by_category);
 }
 
 // A loaded Segmenter runs channels-last (faster convolutions); its maps are those of the
