@@ -293,17 +293,21 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
     for (size_t t = 0; t < frames[k].objects.size(); ++t)
       seen += m.truth_area[t] > 0 && frames[k].objects[t].visible_fraction >= kSeen;
   }
-  // `apply(g, level)` sets one level for every category; `start` is the level to begin from;
-  // `keep(g, choice)` writes the per-category choice (indices into the levels) into g.
-  const auto per_category = [&](const perception::GroupingOptions& base, size_t levels,
-                                size_t start, const auto& apply, const auto& keep) {
+  // One minimum (`global`, and per category `by_category`, members of GroupingOptions) over
+  // `values`, from the best grouping so far; the result goes first when it scores better.
+  const auto tune_minimum = [&](const auto& values, auto global, auto by_category) {
+    const perception::GroupingOptions base = scores.front().grouping;
+    const size_t levels = values.size();
+    const size_t start = std::min<size_t>(
+        std::find(values.begin(), values.end(), base.*global) - values.begin(), levels - 1);
     struct Counts {
       int matched = 0, detections = 0, low_vis = 0;
     };
     std::vector<std::vector<Counts>> counts(levels, std::vector<Counts>(categories));
     for (size_t a = 0; a < levels; ++a) {
-      perception::GroupingOptions g = base;
-      apply(g, a);
+      perception::GroupingOptions g = base;  // level a for every category
+      g.*global = values[a];
+      (g.*by_category).clear();
       for (size_t k = 0; k < frames.size(); ++k) {
         const perception::LabelledFrame& f = frames[k];
         const std::vector<perception::GroupedInstance> inst =
@@ -355,46 +359,16 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
     }
     GroupingScore per = total(choice);
     per.grouping = base;
-    keep(per.grouping, choice);
-    return per;
+    (per.grouping.*by_category).clear();
+    for (const size_t a : choice) (per.grouping.*by_category).push_back(values[a]);
+    if (per.score() > scores.front().score() + 1e-12) scores.insert(scores.begin(), per);
   };
-  // Minimum areas, from the best global minimum (one of the grid's).
-  const std::vector<int> areas = {5, 10, 25, 50, 80, 120};
-  {
-    const GroupingScore& best = scores.front();
-    const size_t start = std::min<size_t>(
-        std::find(areas.begin(), areas.end(), best.grouping.min_area_px) - areas.begin(),
-        areas.size() - 1);
-    const GroupingScore per = per_category(
-        best.grouping, areas.size(), start,
-        [&](perception::GroupingOptions& g, size_t a) {
-          g.min_area_px = areas[a];
-          g.min_area_px_by_category.clear();
-        },
-        [&](perception::GroupingOptions& g, const std::vector<size_t>& choice) {
-          g.min_area_px_by_category.clear();
-          for (const size_t a : choice) g.min_area_px_by_category.push_back(areas[a]);
-        });
-    if (per.score() > best.score() + 1e-12) scores.insert(scores.begin(), per);
-  }
-  // Minimum scores, from the grid's best global minimum, when the grid tried more than one.
+  tune_minimum(std::vector<int>{5, 10, 25, 50, 80, 120}, &perception::GroupingOptions::min_area_px,
+               &perception::GroupingOptions::min_area_px_by_category);
+  // Scores only when the grid tried more than one.
   if (options.min_scores.size() > 1) {
-    const GroupingScore& best = scores.front();
-    const std::vector<double>& levels = options.min_scores;
-    const size_t start = std::min<size_t>(
-        std::find(levels.begin(), levels.end(), best.grouping.min_score) - levels.begin(),
-        levels.size() - 1);
-    const GroupingScore per = per_category(
-        best.grouping, levels.size(), start,
-        [&](perception::GroupingOptions& g, size_t a) {
-          g.min_score = levels[a];
-          g.min_score_by_category.clear();
-        },
-        [&](perception::GroupingOptions& g, const std::vector<size_t>& choice) {
-          g.min_score_by_category.clear();
-          for (const size_t a : choice) g.min_score_by_category.push_back(levels[a]);
-        });
-    if (per.score() > best.score() + 1e-12) scores.insert(scores.begin(), per);
+    tune_minimum(options.min_scores, &perception::GroupingOptions::min_score,
+                 &perception::GroupingOptions::min_score_by_category);
   }
 
   // The shape prior (instance_grouping.h, step 3), under the grouping chosen so far: each
