@@ -422,16 +422,20 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
                   g.grouping.nms_radius, g.grouping.min_area_px, g.grouping.min_score,
                   g.recall_seen, g.precision_seen);
     }
-    if (const auto& by = scores.front().grouping.min_area_px_by_category; !by.empty()) {
-      const std::vector<std::string> names = perception::Segmenter::Load(model)->info().categories;
+    // The model's category names, read once for both per-category lines.
+    const perception::GroupingOptions& chosen = scores.front().grouping;
+    std::vector<std::string> names;
+    if (!chosen.min_area_px_by_category.empty() || !chosen.min_score_by_category.empty()) {
+      names = perception::Segmenter::Load(model)->info().categories;
+    }
+    if (const auto& by = chosen.min_area_px_by_category; !by.empty()) {
       std::printf(
           "minimum area by category (the first row; tuned after its threshold and radius):");
       for (size_t k = 0; k < by.size() && k < names.size(); ++k)
         std::printf(" %s %d", names[k].c_str(), by[k]);
       std::printf("\n");
     }
-    if (const auto& by = scores.front().grouping.min_score_by_category; !by.empty()) {
-      const std::vector<std::string> names = perception::Segmenter::Load(model)->info().categories;
+    if (const auto& by = chosen.min_score_by_category; !by.empty()) {
       std::printf("minimum score by category (tuned after the areas):");
       for (size_t k = 0; k < by.size() && k < names.size(); ++k)
         std::printf(" %s %.2f", names[k].c_str(), by[k]);
