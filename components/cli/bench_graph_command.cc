@@ -107,12 +107,14 @@ int RunBenchGraphCommand(const std::vector<std::string>& args) {
     for (const BenchMedian& m : medians) {
       const bool update = m.name.rfind("BM_Update", 0) == 0;
       const bool write = m.name.rfind("BM_StoreWrite", 0) == 0;
+      const bool relations = m.name.rfind("BM_FrameRelations", 0) == 0;
       const double target_ms = update ? 1.0 : write ? 5.0 : 0.0;
       const double ms = m.real_time_us / 1e3;
       std::printf("| %s | %s | %.3f | %.3f | %s | %s |\n",
-                  update  ? "graph update, 30 objects"
-                  : write ? "store write per step"
-                          : m.name.c_str(),
+                  update      ? "graph update, 30 objects"
+                  : write     ? "store write per step"
+                  : relations ? "of which the frame's relations"
+                              : m.name.c_str(),
                   m.label.c_str(), ms, m.cpu_time_us / 1e3,
                   target_ms > 0
                       ? ("<= " + std::to_string(static_cast<int>(target_ms)) + " ms").c_str()

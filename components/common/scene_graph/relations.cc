@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <stdexcept>
 #include <string>
-#include <utility>
+#include <tuple>
 
 namespace mqa::graph {
 
@@ -123,28 +122,29 @@ bool CalcUpper(const Detection& a, const Detection& b, const DepthMap& depth) {
 
 namespace {
 
-// What touches what in one frame (mode `mask`).
-struct Contacts {
-  // Depth steps (depth of j's pixel - depth of i's pixel, metres) across every contact
-  // between the masks of detections i < j, keyed by (i, j).
-  std::map<std::pair<int, int>, std::vector<float>> steps;
-  // (a, b) -> how many pixels of a touch a pixel of b (any order of a and b).
-  std::map<std::pair<int, int>, int> touching_px;
-  // Per detection: its pixels touching a pixel of another mask nearer than them by more
-  // than occluding_step_m (its occluded boundary).
-  std::vector<int> occluded_px;
-  std::vector<int> area_px;  // per detection: its pixels in the label image
-};
-
-Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int radius,
-                      int step_radius, double occluding_step_m) {
-  Contacts c;
+// What touches what in one frame (mode `mask`), into `s` (n = the number of detections):
+//   steps[i * n + j], i < j: depth steps (depth of j's pixel - depth of i's pixel, metres)
+//     across every contact between the masks of detections i and j;
+//   touching_px[a * n + b]: how many pixels of a touch a pixel of b (any order of a and b);
+//   occluded_px[i]: i's pixels touching a pixel of another mask nearer than them by more
+//     than occluding_step_m (its occluded boundary);
+//   area_px[i]: i's pixels in the label image.
+void CalcContacts(const FrameDetections& frame, const DepthMap& depth, int radius, int step_radius,
+                  double occluding_step_m, RelationScratch& s) {
   const int w = frame.width, h = frame.height;
-  c.occluded_px.assign(frame.detections.size(), 0);
-  c.area_px.assign(frame.detections.size(), 0);
+  const size_t n = frame.detections.size();
+  // Reset the buffers (their capacity stays).
+  s.label.assign(static_cast<size_t>(w) * h, -1);
+  s.run_end.resize(s.label.size());
+  s.uniform.resize(s.label.size());
+  if (s.steps.size() < n * n) s.steps.resize(n * n);
+  for (size_t k = 0; k < n * n; ++k) s.steps[k].clear();
+  s.touching_px.assign(n * n, 0);
+  s.occluded_px.assign(n, 0);
+  s.area_px.assign(n, 0);
+  std::vector<int>& label = s.label;
   // Label image: the index of the detection owning each pixel, -1 for none.
-  std::vector<int> label(static_cast<size_t>(w) * h, -1);
-  for (size_t i = 0; i < frame.detections.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     const Detection& d = frame.detections[i];
     if (d.mask.width == 0) continue;
     // Inside the detection's box only (the box is the mask's).
@@ -156,18 +156,18 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
       }
     }
   }
-  // Where a row's run of one label covers the pixel's whole row window (u - radius .. u +
-  // radius, clipped to the image): a pixel whose column window is all such pixels of its own
-  // label touches no other mask, and the loop below skips its neighbours.
-  std::vector<uint8_t> row_uniform(static_cast<size_t>(w) * h, 0);
+  // Row runs of one label: where each pixel's run ends, and whether the run covers the pixel's
+  // whole row window (u - radius .. u + radius, clipped to the image). A pixel whose column
+  // window is all such pixels of its own label touches no other mask, and the loop below skips
+  // its neighbours.
   for (int v = 0; v < h; ++v) {
-    const int* row = &label[static_cast<size_t>(v) * w];
+    const size_t r0 = static_cast<size_t>(v) * w;
     for (int start = 0; start < w;) {
       int end = start;
-      while (end + 1 < w && row[end + 1] == row[start]) ++end;
+      while (end + 1 < w && label[r0 + end + 1] == label[r0 + start]) ++end;
       for (int u = start; u <= end; ++u) {
-        row_uniform[static_cast<size_t>(v) * w + u] =
-            std::max(u - radius, 0) >= start && std::min(u + radius, w - 1) <= end;
+        s.run_end[r0 + u] = end;
+        s.uniform[r0 + u] = std::max(u - radius, 0) >= start && std::min(u + radius, w - 1) <= end;
       }
       start = end + 1;
     }
@@ -175,10 +175,11 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
   const auto interior = [&](int u, int v, int a) {
     for (int vv = std::max(v - radius, 0); vv <= std::min(v + radius, h - 1); ++vv) {
       const size_t k = static_cast<size_t>(vv) * w + u;
-      if (!row_uniform[k] || label[k] != a) return false;
+      if (!s.uniform[k] || label[k] != a) return false;
     }
     return true;
   };
+  const bool has_depth = depth.width > 0;
   // Each pixel against its neighbours within the radius.
   std::vector<int> others;                        // labels touching this pixel
   std::vector<std::vector<float>*> others_steps;  // their steps with this pixel's label
@@ -186,71 +187,72 @@ Contacts CalcContacts(const FrameDetections& frame, const DepthMap& depth, int r
     for (int u = 0; u < w; ++u) {
       const int a = label[static_cast<size_t>(v) * w + u];
       if (a < 0) continue;
-      ++c.area_px[static_cast<size_t>(a)];
+      ++s.area_px[static_cast<size_t>(a)];
       if (interior(u, v, a)) continue;  // no other label within the radius
-      const float za = depth.width > 0 ? depth.At(u, v) : std::nanf("");
+      const float za = has_depth ? depth.At(u, v) : std::nanf("");
       bool occluded = false;
       others.clear();
-      int cached_b = -1;  // the steps of (a, cached_b): neighbours mostly share one label
-      std::vector<float>* cached_steps = nullptr;
-      for (int dv = -radius; dv <= radius; ++dv) {
-        const int vv = v + dv;
-        if (vv < 0 || vv >= h) continue;
-        for (int du = -radius; du <= radius; ++du) {
-          const int uu = u + du;
-          if (uu < 0 || uu >= w) continue;
+      for (int vv = std::max(v - radius, 0); vv <= std::min(v + radius, h - 1); ++vv) {
+        for (int uu = std::max(u - radius, 0); uu <= std::min(u + radius, w - 1); ++uu) {
           const int b = label[static_cast<size_t>(vv) * w + uu];
           if (b < 0 || b == a) continue;
           if (std::find(others.begin(), others.end(), b) == others.end()) others.push_back(b);
-          const float zb = depth.width > 0 ? depth.At(uu, vv) : std::nanf("");
+          const float zb = has_depth ? depth.At(uu, vv) : std::nanf("");
           const bool finite = std::isfinite(za) && std::isfinite(zb);
           if (finite && zb < za - occluding_step_m) occluded = true;
-          if (b < a) continue;
-          if (b != cached_b) {
-            cached_steps = &c.steps[{a, b}];
-            cached_b = b;
-          }
-          if (finite) cached_steps->push_back(zb - za);
+          if (b > a && finite) s.steps[static_cast<size_t>(a) * n + b].push_back(zb - za);
         }
       }
-      for (int b : others) ++c.touching_px[{a, b}];
-      if (occluded) ++c.occluded_px[static_cast<size_t>(a)];
+      for (int b : others) ++s.touching_px[static_cast<size_t>(a) * n + b];
+      if (occluded) ++s.occluded_px[static_cast<size_t>(a)];
       // Farther pairs from this touching pixel to the masks it touches sample the depth step
       // too (from the touching pixels of either mask, whichever side the boundary is off).
       if (others.empty() || step_radius <= radius || !std::isfinite(za)) continue;
-      // The steps vector of (a, b) for each touched b (map nodes do not move).
+      // The steps vector of (a, b) for each touched b.
       others_steps.clear();
-      for (int b : others) others_steps.push_back(&c.steps[{std::min(a, b), std::max(a, b)}]);
-      for (int dv = -step_radius; dv <= step_radius; ++dv) {
-        const int vv = v + dv;
-        if (vv < 0 || vv >= h) continue;
-        for (int du = -step_radius; du <= step_radius; ++du) {
-          if (std::abs(du) <= radius && std::abs(dv) <= radius) continue;  // counted above
-          const int uu = u + du;
-          if (uu < 0 || uu >= w) continue;
-          const int b = label[static_cast<size_t>(vv) * w + uu];
-          if (b < 0 || b == a) continue;
-          const auto it = std::find(others.begin(), others.end(), b);
-          if (it == others.end()) continue;
-          const float zb = depth.At(uu, vv);
-          if (!std::isfinite(zb)) continue;
-          // steps[{i, j}] holds depth(j's pixel) - depth(i's pixel), i < j.
-          others_steps[static_cast<size_t>(it - others.begin())]->push_back(a < b ? zb - za
-                                                                                  : za - zb);
+      for (int b : others) {
+        others_steps.push_back(&s.steps[static_cast<size_t>(std::min(a, b)) * n + std::max(a, b)]);
+      }
+      // Row by row over the window, a run of one label at a time: runs of no mask, of a and of
+      // masks a does not touch here are skipped whole.
+      for (int vv = std::max(v - step_radius, 0); vv <= std::min(v + step_radius, h - 1); ++vv) {
+        const size_t r0 = static_cast<size_t>(vv) * w;
+        const bool inner_row = std::abs(vv - v) <= radius;  // its middle was counted above
+        const int last = std::min(u + step_radius, w - 1);
+        for (int uu = std::max(u - step_radius, 0); uu <= last;) {
+          const int b = label[r0 + uu];
+          const int end = std::min(s.run_end[r0 + uu], last);
+          const auto it =
+              b < 0 || b == a ? others.end() : std::find(others.begin(), others.end(), b);
+          if (it != others.end()) {
+            std::vector<float>& steps = *others_steps[static_cast<size_t>(it - others.begin())];
+            // steps of {i, j} hold depth(j's pixel) - depth(i's pixel), i < j.
+            const auto sample = [&](int x0, int x1) {
+              for (int x = x0; x <= x1; ++x) {
+                const float zb = depth.data[r0 + x];
+                if (std::isfinite(zb)) steps.push_back(a < b ? zb - za : za - zb);
+              }
+            };
+            if (inner_row) {
+              sample(uu, std::min(end, u - radius - 1));
+              sample(std::max(uu, u + radius + 1), end);
+            } else {
+              sample(uu, end);
+            }
+          }
+          uu = end + 1;
         }
       }
     }
   }
-  return c;
 }
 
 // Rule 4: the estimated area of `lower` (index l) that `upper` (index u) covers.
-double CoveredPx(const Contacts& c, int u, int l, const Detection& lower) {
+double CoveredPx(const RelationScratch& c, size_t n, int u, int l, const Detection& lower) {
   const int area = c.area_px[static_cast<size_t>(l)];
   const double vis = std::max(lower.visible_fraction, 0.01);
   const double hidden = area * (1.0 / vis - 1.0);
-  const auto it = c.touching_px.find({l, u});
-  const int along = it == c.touching_px.end() ? 0 : it->second;
+  const int along = c.touching_px[static_cast<size_t>(l) * n + u];
   const int boundary = std::max(c.occluded_px[static_cast<size_t>(l)], 1);
   return hidden * std::min(1.0, static_cast<double>(along) / boundary);
 }
@@ -269,7 +271,7 @@ void AddNearby(int a, int b, int step, std::vector<Edge>& edges) {
 }  // namespace
 
 std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMap& depth,
-                                     const RelationOptions& options) {
+                                     const RelationOptions& options, RelationScratch* scratch) {
   // Sizes must agree where masks or depth are given.
   if (depth.width != 0 && (depth.width != frame.width || depth.height != frame.height ||
                            depth.data.size() != static_cast<size_t>(depth.width) * depth.height)) {
@@ -302,25 +304,28 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
   } else {
     // Ours: stacked only across touching masks with a depth step, where the upper one
     // covers enough of the lower one.
-    Contacts contacts = CalcContacts(frame, depth, std::max(options.touch_radius_px, 1),
-                                     std::max(options.step_radius_px, options.touch_radius_px),
-                                     options.occluding_step_m);
+    RelationScratch local;
+    RelationScratch& contacts = scratch != nullptr ? *scratch : local;
+    CalcContacts(frame, depth, std::max(options.touch_radius_px, 1),
+                 std::max(options.step_radius_px, options.touch_radius_px),
+                 options.occluding_step_m, contacts);
     const size_t n = dets.size();
     // above[u * n + l]: detection u lies on detection l (indices).
     std::vector<char> above(n * n, 0);
     for (size_t i = 0; i < n; ++i) {
       for (size_t j = i + 1; j < n; ++j) {
         const int ii = static_cast<int>(i), jj = static_cast<int>(j);
-        const auto it = contacts.steps.find({ii, jj});
-        if (it == contacts.steps.end() || it->second.empty()) continue;
-        const double step_m = Median(it->second);  // > 0: j farther, i on top
+        std::vector<float>& steps = contacts.steps[i * n + j];
+        if (steps.empty()) continue;
+        const double step_m = Median(steps);  // > 0: j farther, i on top
         const bool i_up = step_m > 0;
         // The lower one must be partly covered: side by side, a taller neighbour also
         // makes a depth step across the contact, but hides nothing of the other.
         const Detection& lower = i_up ? dets[j] : dets[i];
         if (std::abs(step_m) > options.depth_step_m &&
             lower.visible_fraction < options.max_lower_visible_fraction &&
-            CoveredPx(contacts, i_up ? ii : jj, i_up ? jj : ii, lower) >= options.min_covered_px) {
+            CoveredPx(contacts, n, i_up ? ii : jj, i_up ? jj : ii, lower) >=
+                options.min_covered_px) {
           above[i_up ? i * n + j : j * n + i] = 1;
         }
       }

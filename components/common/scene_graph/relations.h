@@ -107,9 +107,25 @@ PairClass ClassifyPaper(const BoxPx& a, const BoxPx& b, const RelationOptions& o
 // (width 0): then rule 3 decides.
 bool CalcUpper(const Detection& a, const Detection& b, const DepthMap& depth);
 
+// Buffers of mode `mask` reused from frame to frame (the label image, row runs, the depth
+// steps of every pair), so that a caller that keeps one allocates nothing once they have
+// grown. They carry nothing from one call to the next.
+struct RelationScratch {
+  std::vector<int> label;        // per pixel: index of the detection owning it, -1 for none
+  std::vector<int> run_end;      // per pixel: the last column of its row's run of one label
+  std::vector<uint8_t> uniform;  // per pixel: its run covers its row window
+  std::vector<std::vector<float>> steps;  // per pair (i * n + j, i < j): depth steps
+  std::vector<int> touching_px;           // per pair (a * n + b): a's pixels touching b
+  std::vector<int> occluded_px;           // per detection: its occluded boundary
+  std::vector<int> area_px;               // per detection: its pixels in the label image
+};
+
 // The relations of one frame. Throws std::invalid_argument when a mask or the
 // depth map does not match the frame's size (an empty mask, width 0, is allowed).
+// `scratch` (may be null) is used for the buffers of mode `mask`; the result does not depend
+// on it.
 std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMap& depth,
-                                     const RelationOptions& options = {});
+                                     const RelationOptions& options = {},
+                                     RelationScratch* scratch = nullptr);
 
 }  // namespace mqa::graph

@@ -260,7 +260,8 @@ const SceneGraph& DynamicGraph::Update(const graph::FrameDetections& frame,
   const std::vector<Detection>& dets = frame.detections;
   const std::vector<Node>& old_nodes = graph_.nodes;
   // The frame's own relations (in detection ids).
-  const std::vector<Edge> frame_edges = graph::CalcFrameRelations(frame, depth, options_.relations);
+  const std::vector<Edge> frame_edges =
+      graph::CalcFrameRelations(frame, depth, options_.relations, &relation_scratch_);
 
   // Predicted paths of the old nodes under the accepted push.
   const bool pushed = push && push->accepted;

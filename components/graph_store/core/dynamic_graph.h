@@ -149,6 +149,9 @@ class DynamicGraph {
   // Summed detection score per category, by persistent id (a node's category is the highest).
   std::map<int, std::map<std::string, double>> category_votes_;
   int next_id_ = 1;
+  // The relation rule's buffers, reused from frame to frame (no state: results never depend
+  // on them).
+  graph::RelationScratch relation_scratch_;
 };
 
 }  // namespace mqa::graph_store

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <tuple>
 
 namespace mqa::graph {
@@ -435,6 +436,55 @@ TEST(RelationsTest, MaskModeOnePartlyCoveringAnotherSharesTheHiddenArea) {
   phone.visible_fraction = 400.0 / 420.0;
   edges = CalcFrameRelations(Frame({phone, notebook, wallet}), d, MaskMode());
   for (const Edge& e : edges) EXPECT_EQ(e.relation, Relation::kNearby) << e.src << " " << e.dst;
+}
+
+// Rectangles painted in order (a later one covers an earlier one), each nearer the camera than
+// the one before, some depth pixels missing; visible fractions from what was painted.
+FrameDetections PaintedFrame(std::mt19937& rng, int objects, DepthMap* depth) {
+  *depth = FlatDepth(1.0f);
+  std::vector<int> owner(kW * kH, -1), painted(objects, 0);
+  std::uniform_int_distribution<int> size(6, 20), pos(0, kW - 20);
+  for (int i = 0; i < objects; ++i) {
+    const int u0 = pos(rng), v0 = pos(rng), u1 = u0 + size(rng), v1 = v0 + size(rng);
+    for (int v = v0; v < v1; ++v) {
+      for (int u = u0; u < u1; ++u) {
+        owner[v * kW + u] = i;
+        depth->data[v * kW + u] = 0.99f - 0.01f * static_cast<float>(i);
+      }
+    }
+    painted[i] = (u1 - u0) * (v1 - v0);
+  }
+  for (int k = 0; k < kW * kH; k += 37) depth->data[k] = std::nanf("");
+  std::vector<Detection> dets;
+  for (int i = 0; i < objects; ++i) {
+    Detection d = BoxDet(10 + i, {});
+    d.mask = Mask{kW, kH, std::vector<uint8_t>(kW * kH, 0)};
+    int shown = 0;
+    for (int k = 0; k < kW * kH; ++k) shown += d.mask.data[k] = owner[k] == i;
+    if (shown == 0) continue;
+    d.bbox = BoxOf(d.mask);
+    d.visible_fraction = static_cast<double>(shown) / painted[i];
+    dets.push_back(std::move(d));
+  }
+  return Frame(std::move(dets));
+}
+
+// The buffers a caller keeps are only buffers: frames of every size give with one reused
+// scratch what they give alone.
+TEST(RelationsTest, MaskModeScratchIsOnlyABuffer) {
+  std::mt19937 rng(5);
+  RelationScratch scratch;
+  int stacked = 0, nearby = 0;
+  for (int frame = 0; frame < 40; ++frame) {
+    DepthMap depth;
+    const FrameDetections f = PaintedFrame(rng, 2 + frame % 11, &depth);
+    if (frame % 10 == 9) depth = DepthMap{};  // now and then a frame without depth
+    const std::vector<Edge> alone = CalcFrameRelations(f, depth, MaskMode());
+    EXPECT_EQ(CalcFrameRelations(f, depth, MaskMode(), &scratch), alone) << "frame " << frame;
+    for (const Edge& e : alone) (e.relation == Relation::kNearby ? nearby : stacked) += 1;
+  }
+  EXPECT_GT(stacked, 20);  // the frames are not trivial
+  EXPECT_GT(nearby, 20);
 }
 
 TEST(RelationsTest, SizeMismatchThrows) {

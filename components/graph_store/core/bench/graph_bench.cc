@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "components/common/random/random.h"
+#include "components/common/scene_graph/relations.h"
 #include "components/graph_store/core/dynamic_graph.h"
 #include "components/graph_store/core/graph_db.h"
 
@@ -80,6 +81,19 @@ void BM_Update(benchmark::State& state) {
                  std::string(AlignmentModeName(o.alignment)));
 }
 BENCHMARK(BM_Update)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMicrosecond);
+
+// The frame's relations alone (the part of the update that reads every mask pixel).
+void BM_FrameRelations(benchmark::State& state) {
+  graph::RelationOptions o;
+  o.mode = state.range(0) ? graph::RelationMode::kMask : graph::RelationMode::kPaper;
+  const Scene s = MakeScene(30, 7);
+  graph::RelationScratch scratch;  // as the dynamic graph keeps one
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(graph::CalcFrameRelations(s.frame, s.depth, o, &scratch));
+  }
+  state.SetLabel(std::string(graph::RelationModeName(o.mode)));
+}
+BENCHMARK(BM_FrameRelations)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_StoreWrite(benchmark::State& state) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mqa_graph_bench";
