@@ -15,7 +15,7 @@ int RunTrainPlannerCommand(const std::vector<std::string>& args) {
   CLI::App app{"mqa train planner: imitation training of the learned planner", "mqa train planner"};
   pl::TrainPlannerOptions o;
   std::vector<std::string> data;
-  bool no_augment = false, no_resume = false;
+  bool no_augment = false, flips_only = false, no_resume = false;
   app.add_option("--data", data, "dataset directories (comma-separated or repeated)")
       ->required()
       ->delimiter(',');
@@ -57,11 +57,15 @@ int RunTrainPlannerCommand(const std::vector<std::string>& args) {
   app.add_option("--val-fraction", o.val_fraction, "scenes held out for validation")
       ->check(CLI::Range(0.0, 0.9))
       ->capture_default_str();
-  app.add_flag("--no-augment", no_augment, "no random flips");
+  app.add_flag("--no-augment", no_augment, "no random flips or diagonal mirror");
+  app.add_flag("--flips-only", flips_only,
+               "augment with the two flips only, not the diagonal mirror (4 symmetries of the "
+               "square, as models trained before 2026-12-24)");
   app.add_flag("--no-resume", no_resume, "ignore an existing MODEL.ckpt (it is overwritten)");
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.data_dirs = data;
   o.augment = !no_augment;
+  o.augment_transpose = !flips_only;
   o.model.question_channels = question_channels ? pl::kQuestionChannels : 0;
   o.resume = !no_resume;
   try {

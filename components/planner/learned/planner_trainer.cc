@@ -41,6 +41,7 @@ nlohmann::json Fingerprint(const TrainPlannerOptions& o, size_t episodes) {
                       {"episodes", episodes}};
   // Only when set, so checkpoints written before the option existed still resume.
   if (o.stop_weight != 1.0) f["stop_weight"] = o.stop_weight;
+  if (o.augment && o.augment_transpose) f["augment_symmetries"] = 8;
   return f;
 }
 
@@ -124,6 +125,29 @@ PlannerSample FlipSample(const PlannerSample& in, bool horizontal, bool vertical
       a.grid_y = kGridCells - 1 - a.grid_y;
       a.direction = (kDirections - a.direction) % kDirections;
     }
+  }
+  return out;
+}
+
+PlannerSample TransposeSample(const PlannerSample& in, int image_size) {
+  PlannerSample out = in;
+  const int s = image_size;
+  for (size_t f = 0; f < in.frames.size(); ++f) {
+    const std::vector<float>& src = in.frames[f];
+    std::vector<float>& dst = out.frames[f];
+    const int channels = static_cast<int>(src.size() / (static_cast<size_t>(s) * s));
+    for (int ch = 0; ch < channels; ++ch)
+      for (int r = 0; r < s; ++r)
+        for (int c = 0; c < s; ++c) {
+          dst[(static_cast<size_t>(ch) * s + r) * s + c] =
+              src[(static_cast<size_t>(ch) * s + c) * s + r];
+        }
+  }
+  // Direction d points along angle 45 d in (u, v); swapping u and v maps it to 90 - angle.
+  for (PlannerAction& a : out.actions) {
+    if (a.stop) continue;
+    std::swap(a.grid_x, a.grid_y);
+    a.direction = (kDirections + 2 - a.direction) % kDirections;
   }
   return out;
 }
@@ -313,7 +337,9 @@ TrainPlannerReport TrainPlanner(const TrainPlannerOptions& o,
         if (o.augment) {
           Rng frng = rng.Fork(static_cast<uint64_t>(order[i]));
           const bool h = frng.Bernoulli(0.5), v = frng.Bernoulli(0.5);
-          flipped.push_back(FlipSample(s, h, v, side));
+          const bool t = o.augment_transpose && frng.Bernoulli(0.5);
+          flipped.push_back(t ? FlipSample(TransposeSample(s, side), h, v, side)
+                              : FlipSample(s, h, v, side));
           batch.push_back(&flipped.back());
         } else {
           batch.push_back(&s);

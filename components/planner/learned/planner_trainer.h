@@ -4,7 +4,8 @@
 // Validation split by scene (every question of a scene on one side), deterministic from the
 // seed; Adam over shuffled mini-batches (order from the seed and the epoch); random
 // horizontal/vertical flips of the frames with the actions mirrored to match (from the seed,
-// the epoch and the episode); early stopping on the validation loss; the best model written to
+// the epoch and the episode; and the mirror about the diagonal, so every symmetry of the
+// square bin); early stopping on the validation loss; the best model written to
 // MODEL, MODEL.ckpt after every epoch (a killed run started again with the same command
 // resumes from it and continues the same sequence), a training curve MODEL_STEM.curve.png.
 // With a fixed thread count and --epochs (no --minutes cut) a seed gives the same model.
@@ -35,8 +36,9 @@ struct TrainPlannerOptions {
   double val_fraction = 0.1;
   int patience = 25;  // epochs without a better validation loss before stopping
   bool augment = true;
-  bool resume = true;        // continue from MODEL.ckpt when it exists
-  PlannerModelConfig model;  // sizes; encoder and vocabulary are filled in
+  bool augment_transpose = true;  // with augment: the diagonal mirror too (8 symmetries, not 4)
+  bool resume = true;             // continue from MODEL.ckpt when it exists
+  PlannerModelConfig model;       // sizes; encoder and vocabulary are filled in
 };
 
 struct EpochRecord {
@@ -72,6 +74,9 @@ SceneSplit SplitByScene(const std::vector<PlannerEpisode>& episodes, double val_
 // The sample mirrored left-right (u -> 223 - u) and/or top-bottom, actions to match.
 PlannerSample FlipSample(const PlannerSample& sample, bool horizontal, bool vertical,
                          int image_size);
+// The sample mirrored about the main diagonal (u <-> v), actions to match. With the two flips
+// it gives all eight symmetries of the square.
+PlannerSample TransposeSample(const PlannerSample& sample, int image_size);
 
 std::string CheckpointPath(const std::string& model_path);  // MODEL.ckpt
 std::string CurvePath(const std::string& model_path);       // MODEL without .pt + .curve.png

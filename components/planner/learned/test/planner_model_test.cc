@@ -220,6 +220,31 @@ TEST(PlannerModelTest, FlipsMirrorTheActions) {
   }
 }
 
+TEST(PlannerModelTest, TheDiagonalMirrorSwapsTheAxesAndTheDirections) {
+  PlannerModelConfig c = Small("gru");
+  PlannerSample s = RandomSample(c, 3, 4);
+  s.actions[0] = {3, 5, 0, false};
+  s.actions[1] = {10, 20, 3, false};
+  const PlannerSample t = TransposeSample(s, c.image_size);
+  EXPECT_EQ(t.actions[0].grid_x, 5);
+  EXPECT_EQ(t.actions[0].grid_y, 3);
+  EXPECT_EQ(t.actions[0].direction, 2);  // +u -> +v
+  EXPECT_EQ(t.actions[1].direction, 7);  // down-left (-u, +v) -> up-right (+u, -v)
+  EXPECT_TRUE(t.actions[2].stop);
+  const int n = c.image_size;
+  EXPECT_EQ(t.frames[1][1 * n + 4], s.frames[1][4 * n + 1]);  // pixel (u 4, v 1) -> (u 1, v 4)
+  EXPECT_NE(t.frames, s.frames);
+  const PlannerSample back = TransposeSample(t, n);
+  EXPECT_EQ(back.frames, s.frames);
+  // Every direction: mirrored twice it is itself; the diagonal directions 1 and 5 stay.
+  for (int d = 0; d < kDirections; ++d) {
+    s.actions[0].direction = d;
+    const int td = TransposeSample(s, n).actions[0].direction;
+    EXPECT_EQ(TransposeSample(TransposeSample(s, n), n).actions[0].direction, d);
+    EXPECT_EQ(td == d, d == 1 || d == 5) << d;
+  }
+}
+
 TEST(PlannerModelTest, SplitBySceneIsDeterministicAndKeepsScenesTogether) {
   std::vector<PlannerEpisode> eps;
   for (int s = 0; s < 20; ++s)
