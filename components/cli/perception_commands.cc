@@ -80,6 +80,10 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(1, 64));
   app.add_option("--batch", o.batch, "frames per batch")->check(CLI::Range(1, 256));
   app.add_option("--lr", o.lr, "AdamW learning rate")->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--small-instance-weight", o.small_instance_weight,
+                 "small instances weigh up to this much more in the centre and offset losses "
+                 "(sqrt(1000 px / area), clamped; 1: every pixel alike)")
+      ->check(CLI::Range(1.0, 100.0));
   app.add_option("--channels", o.base_channels, "base width of the network")
       ->check(CLI::Range(2, 128));
   app.add_option("--val-fraction", o.val_fraction, "share of scenes for validation")

@@ -122,7 +122,31 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
         ++c.seen;
       }
       const int di = m.detection_of_truth[t];
-      if (di < 0) continue;
+      if (di < 0) {
+        if (seen) {
+          // The largest share of its visible pixels that one detection covers.
+          double best = 0;
+          const graph::Detection* covering = nullptr;
+          const uint16_t* id = f.ids.ptr<uint16_t>();
+          for (const graph::Detection& det : d.detections) {
+            int inside = 0;
+            for (size_t k = 0; k < det.mask.data.size(); ++k) {
+              inside += det.mask.data[k] != 0 && id[k] == ob.id;
+            }
+            const double share = static_cast<double>(inside) / m.truth_area[t];
+            if (share > best) {
+              best = share;
+              covering = &det;
+            }
+          }
+          if (best < 0.5) {
+            ++c.missed_absent;
+          } else {
+            ++(covering->category == ob.category ? c.missed_loose : c.missed_merged);
+          }
+        }
+        continue;
+      }
       const graph::Detection& det = d.detections[di];
       ++r.matched_all;
       ++c.matched;
@@ -445,13 +469,18 @@ std::string FormatPerceptionReport(const PerceptionEvalReport& r) {
                 r.mask_miou, r.recall_all, r.precision_all, r.category_accuracy, r.visible_mae,
                 r.net_ms_median);
   s << buf;
-  s << "  category      objects  seen  recall_seen  cat_acc  mIoU\n";
+  s << "  category      objects  seen  recall_seen  cat_acc  mIoU   missed: merged  loose  "
+       "absent\n";
   for (const auto& [name, c] : r.per_category) {
-    std::snprintf(buf, sizeof(buf), "  %-12s %8d %5d  %11.3f  %7.3f  %.3f\n", name.c_str(),
-                  c.objects, c.seen, Ratio(c.seen_matched, c.seen), Ratio(c.correct, c.matched),
-                  Ratio(c.iou_sum, c.seen_matched));
+    std::snprintf(buf, sizeof(buf), "  %-12s %8d %5d  %11.3f  %7.3f  %.3f  %14d  %5d  %6d\n",
+                  name.c_str(), c.objects, c.seen, Ratio(c.seen_matched, c.seen),
+                  Ratio(c.correct, c.matched), Ratio(c.iou_sum, c.seen_matched), c.missed_merged,
+                  c.missed_loose, c.missed_absent);
     s << buf;
   }
+  s << "  (missed: seen objects unmatched. One detection covers >= half of the object but "
+       "spreads beyond it: merged = of another category, loose = of its own; absent = none "
+       "covers half)\n";
   return s.str();
 }
 
@@ -464,7 +493,10 @@ std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& report
                    {"seen", c.seen},
                    {"recall_seen", Ratio(c.seen_matched, c.seen)},
                    {"category_accuracy", Ratio(c.correct, c.matched)},
-                   {"mask_miou", Ratio(c.iou_sum, c.seen_matched)}};
+                   {"mask_miou", Ratio(c.iou_sum, c.seen_matched)},
+                   {"missed_seen_merged", c.missed_merged},
+                   {"missed_seen_loose", c.missed_loose},
+                   {"missed_seen_absent", c.missed_absent}};
     }
     out.push_back({{"data", r.data_dir},
                    {"difficulty", r.difficulty},

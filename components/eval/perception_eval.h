@@ -39,6 +39,10 @@ struct PerceptionEvalOptions {
 struct CategoryFigures {
   int objects = 0, seen = 0, seen_matched = 0, matched = 0, correct = 0;
   double iou_sum = 0;
+  // Seen objects left unmatched, by why: one detection covers at least half of the object's
+  // visible pixels but spreads beyond it, a detection of another category (merged into a
+  // neighbour) or of its own (a loose mask); or none does (no detection, or fragments of it).
+  int missed_merged = 0, missed_loose = 0, missed_absent = 0;
 };
 
 struct PerceptionEvalReport {

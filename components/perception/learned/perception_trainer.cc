@@ -36,6 +36,10 @@ constexpr int kStride = 2;
 constexpr int kMinInstancePx = 8;
 constexpr double kSigma = 2.0;  // head pixels
 constexpr double kSeenThreshold = 0.5;
+// Instances smaller than this (visible px, full resolution) weigh more in the centre and offset
+// losses with PerceptionTrainOptions::small_instance_weight > 1: sqrt(kSmallRefPx / area),
+// clamped to [1, small_instance_weight]. A pen (~120 px) or a key against a book (~3000 px).
+constexpr double kSmallRefPx = 1000.0;
 
 // One frame's network input and targets.
 struct Sample {
@@ -44,6 +48,7 @@ struct Sample {
   std::vector<float> centre;                        // h x w (head)
   std::vector<float> offset;                        // 2 x h x w
   std::vector<float> offset_w, visible, visible_w;  // h x w
+  std::vector<float> centre_w;                      // h x w; empty: every pixel weighs 1
 };
 
 // The frame, augmented (same geometric transform for image, depth and ids).
@@ -77,7 +82,7 @@ void Augment(const LabelledFrame& f, bool augment, Rng& rng, cv::Mat& rgb, cv::M
 }
 
 void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_of, bool augment,
-                Rng rng, Sample& s) {
+                Rng rng, double small_weight, Sample& s) {
   cv::Mat rgb, depth, ids;
   Augment(f, augment, rng, rgb, depth, ids);
   const int w = rgb.cols, h = rgb.rows, hw = w / kStride, hh = h / kStride;
@@ -117,6 +122,14 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
   s.offset_w.assign(hn, 0.0f);
   s.visible.assign(hn, 0.0f);
   s.visible_w.assign(hn, 0.0f);
+  const auto instance_weight = [&](int area) {
+    return static_cast<float>(std::clamp(std::sqrt(kSmallRefPx / area), 1.0, small_weight));
+  };
+  if (small_weight > 1) {
+    s.centre_w.assign(hn, 1.0f);
+  } else {
+    s.centre_w.clear();
+  }
   for (int hv = 0; hv < hh; ++hv) {
     for (int hu = 0; hu < hw; ++hu) {
       const size_t j = static_cast<size_t>(hv) * hw + hu;
@@ -131,7 +144,7 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
       const double pu = u + 0.5 * (kStride - 1), pv = v + 0.5 * (kStride - 1);
       s.offset[j] = static_cast<float>((cu - pu) / net::kOffsetScale);
       s.offset[hn + j] = static_cast<float>((cv - pv) / net::kOffsetScale);
-      s.offset_w[j] = 1.0f;
+      s.offset_w[j] = small_weight > 1 ? instance_weight(a->second.area) : 1.0f;
     }
   }
   const int r = static_cast<int>(std::ceil(3 * kSigma));
@@ -146,6 +159,10 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
         const float g = static_cast<float>(std::exp(-d2 / (2 * kSigma * kSigma)));
         float& c = s.centre[static_cast<size_t>(hv) * hw + hu];
         c = std::max(c, g);
+        if (small_weight > 1) {
+          float& cw = s.centre_w[static_cast<size_t>(hv) * hw + hu];
+          cw = std::max(cw, instance_weight(a.area));
+        }
       }
     }
   }
@@ -153,6 +170,7 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
 
 struct Batch {
   torch::Tensor x, sem, centre, offset, offset_w, visible, visible_w;
+  torch::Tensor centre_w;  // undefined: the plain mean squared error
 };
 
 Batch Stack(const std::vector<Sample>& samples, int w, int h) {
@@ -167,6 +185,7 @@ Batch Stack(const std::vector<Sample>& samples, int w, int h) {
   out.offset_w = torch::empty({b, 1, hh, hw});
   out.visible = torch::empty({b, 1, hh, hw});
   out.visible_w = torch::empty({b, 1, hh, hw});
+  if (!samples.empty() && !samples[0].centre_w.empty()) out.centre_w = torch::empty({b, 1, hh, hw});
   for (int64_t k = 0; k < b; ++k) {
     const Sample& s = samples[k];
     std::copy(s.input.begin(), s.input.end(),
@@ -177,6 +196,9 @@ Batch Stack(const std::vector<Sample>& samples, int w, int h) {
     std::copy(s.offset_w.begin(), s.offset_w.end(), out.offset_w.data_ptr<float>() + k * hn);
     std::copy(s.visible.begin(), s.visible.end(), out.visible.data_ptr<float>() + k * hn);
     std::copy(s.visible_w.begin(), s.visible_w.end(), out.visible_w.data_ptr<float>() + k * hn);
+    if (out.centre_w.defined()) {
+      std::copy(s.centre_w.begin(), s.centre_w.end(), out.centre_w.data_ptr<float>() + k * hn);
+    }
   }
   return out;
 }
@@ -194,7 +216,9 @@ LossParts Loss(net::SegmenterNet& model, const Batch& b) {
       std::max<int64_t>(1, static_cast<int64_t>(0.3 * static_cast<double>(ce.numel())));
   LossParts l;
   l.sem = std::get<0>(ce.topk(k)).mean();
-  l.centre = 200.0 * F::mse_loss(out.centre, b.centre);
+  l.centre = b.centre_w.defined()
+                 ? 200.0 * (b.centre_w * (out.centre - b.centre).square()).sum() / b.centre_w.sum()
+                 : 200.0 * F::mse_loss(out.centre, b.centre);
   l.offset = ((out.offset - b.offset).abs() * b.offset_w).sum() / (2.0 * b.offset_w.sum() + 1.0);
   l.visible = ((out.visible - b.visible).abs() * b.visible_w).sum() / (b.visible_w.sum() + 1.0);
   l.total = l.sem + l.centre + l.offset + l.visible;
@@ -210,18 +234,21 @@ std::string Hms(double seconds) {
 
 json Fingerprint(const PerceptionTrainOptions& o, const std::vector<std::string>& categories,
                  const FrameSplit& split) {
-  return {{"seed", o.seed},
-          {"epochs", o.epochs},
-          {"batch", o.batch},
-          {"lr", o.lr},
-          {"val_fraction", o.val_fraction},
-          {"base_channels", o.base_channels},
-          {"augment", o.augment},
-          {"init", o.init},
-          {"init_bytes", o.init.empty() ? std::uintmax_t{0} : std::filesystem::file_size(o.init)},
-          {"categories", categories},
-          {"train_frames", split.train.size()},
-          {"val_frames", split.val.size()}};
+  json f = {{"seed", o.seed},
+            {"epochs", o.epochs},
+            {"batch", o.batch},
+            {"lr", o.lr},
+            {"val_fraction", o.val_fraction},
+            {"base_channels", o.base_channels},
+            {"augment", o.augment},
+            {"init", o.init},
+            {"init_bytes", o.init.empty() ? std::uintmax_t{0} : std::filesystem::file_size(o.init)},
+            {"categories", categories},
+            {"train_frames", split.train.size()},
+            {"val_frames", split.val.size()}};
+  // Only when set, so checkpoints written before the option existed still resume.
+  if (o.small_instance_weight > 1) f["small_instance_weight"] = o.small_instance_weight;
+  return f;
 }
 
 json ToJson(const EpochRecord& r) {
@@ -390,7 +417,7 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
       samples.resize(hi - lo);
       for (size_t i = lo; i < hi; ++i) {
         MakeSample(frames[order[i]], class_of, o.augment, epoch_rng.Fork(static_cast<uint64_t>(i)),
-                   samples[i - lo]);
+                   o.small_instance_weight, samples[i - lo]);
       }
       const Batch batch = Stack(samples, w, h);
       optimizer.zero_grad();
@@ -426,7 +453,8 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
         const size_t hi = std::min(split.val.size(), lo + o.batch);
         samples.resize(hi - lo);
         for (size_t i = lo; i < hi; ++i) {
-          MakeSample(frames[split.val[i]], class_of, false, Rng(0), samples[i - lo]);
+          MakeSample(frames[split.val[i]], class_of, false, Rng(0), o.small_instance_weight,
+                     samples[i - lo]);
         }
         val_loss += Loss(model, Stack(samples, w, h)).total.item<double>();
         ++val_batches;

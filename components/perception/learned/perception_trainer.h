@@ -52,6 +52,9 @@ struct PerceptionTrainOptions {
   bool resume = true;
   std::string init;  // a model file to start from ("" = the seeded initialisation)
   bool augment = true;
+  // Small instances weigh up to this much more in the centre and offset losses
+  // (sqrt(1000 px / visible area), clamped to [1, this]); 1: every pixel alike, as before.
+  double small_instance_weight = 1;
   int log_every_batches = 20;
 };
 
