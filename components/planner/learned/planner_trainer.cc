@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include "components/common/random/random.h"
 #include "components/common/torch/torch_threads.h"
@@ -97,9 +98,12 @@ SceneSplit SplitByScene(const std::vector<PlannerEpisode>& episodes, double val_
   return s;
 }
 
-PlannerSample FlipSample(const PlannerSample& in, bool horizontal, bool vertical, int image_size) {
-  PlannerSample out = in;
-  if (!horizontal && !vertical) return out;
+namespace {
+
+// Every channel of every frame of `out` (a copy of `in`) read from `in` at source(r, c): the
+// (row, column) of the square image that lands at (r, c).
+template <typename Source>
+void RemapFrames(const PlannerSample& in, int image_size, Source source, PlannerSample& out) {
   const int s = image_size;
   for (size_t f = 0; f < in.frames.size(); ++f) {
     const std::vector<float>& src = in.frames[f];
@@ -108,11 +112,25 @@ PlannerSample FlipSample(const PlannerSample& in, bool horizontal, bool vertical
     for (int ch = 0; ch < channels; ++ch)
       for (int r = 0; r < s; ++r)
         for (int c = 0; c < s; ++c) {
-          const int sr = vertical ? s - 1 - r : r, sc = horizontal ? s - 1 - c : c;
+          const auto [sr, sc] = source(r, c);
           dst[(static_cast<size_t>(ch) * s + r) * s + c] =
               src[(static_cast<size_t>(ch) * s + sr) * s + sc];
         }
   }
+}
+
+}  // namespace
+
+PlannerSample FlipSample(const PlannerSample& in, bool horizontal, bool vertical, int image_size) {
+  PlannerSample out = in;
+  if (!horizontal && !vertical) return out;
+  const int s = image_size;
+  RemapFrames(
+      in, s,
+      [&](int r, int c) {
+        return std::pair{vertical ? s - 1 - r : r, horizontal ? s - 1 - c : c};
+      },
+      out);
   for (PlannerAction& a : out.actions) {
     if (a.stop) continue;
     // Direction d points along angle 45 d in (u, v): mirroring u maps it to 180 - angle,
@@ -131,18 +149,12 @@ PlannerSample FlipSample(const PlannerSample& in, bool horizontal, bool vertical
 
 PlannerSample TransposeSample(const PlannerSample& in, int image_size) {
   PlannerSample out = in;
-  const int s = image_size;
-  for (size_t f = 0; f < in.frames.size(); ++f) {
-    const std::vector<float>& src = in.frames[f];
-    std::vector<float>& dst = out.frames[f];
-    const int channels = static_cast<int>(src.size() / (static_cast<size_t>(s) * s));
-    for (int ch = 0; ch < channels; ++ch)
-      for (int r = 0; r < s; ++r)
-        for (int c = 0; c < s; ++c) {
-          dst[(static_cast<size_t>(ch) * s + r) * s + c] =
-              src[(static_cast<size_t>(ch) * s + c) * s + r];
-        }
-  }
+  RemapFrames(
+      in, image_size,
+      [](int r, int c) {
+        return std::pair{c, r};
+      },
+      out);
   // Direction d points along angle 45 d in (u, v); swapping u and v maps it to 90 - angle.
   for (PlannerAction& a : out.actions) {
     if (a.stop) continue;
