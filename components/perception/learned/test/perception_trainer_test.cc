@@ -167,6 +167,28 @@ TEST(PerceptionTrainer, SameSeedSameThreadsSameWeights) {
   EXPECT_NE(ma.centre, mc.centre);
 }
 
+// Weighing small instances more changes the centre and offset losses, so the same seed learns
+// other weights; the option's default (1) is the plain loss (the test above).
+TEST(PerceptionTrainer, TheSmallInstanceWeightChangesWhatIsLearned) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 2);
+  const PerceptionTrainOptions plain = TinyOptions(TempPath("plain.pt"));
+  PerceptionTrainOptions weighted = plain;
+  weighted.out = TempPath("weighted.pt");
+  weighted.small_instance_weight = 3;
+  std::ostringstream log;
+  const PerceptionTrainReport rp = TrainPerception(frames, plain, log);
+  const PerceptionTrainReport rw = TrainPerception(frames, weighted, log);
+  EXPECT_NE(rp.history.front().train_loss, rw.history.front().train_loss);
+  SegmenterMaps mp, mw;
+  const LabelledFrame& f = frames[0];
+  Segmenter::Load(plain.out + ".ckpt/model.pt")
+      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mp);
+  Segmenter::Load(weighted.out + ".ckpt/model.pt")
+      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mw);
+  EXPECT_NE(mp.centre, mw.centre);
+  EXPECT_EQ(mp.semantic.size(), mw.semantic.size());
+}
+
 TEST(PerceptionTrainer, AStoppedRunResumesFromItsCheckpoint) {
   const std::vector<LabelledFrame> frames = SyntheticFrames(8, 5);
   PerceptionTrainOptions o = TinyOptions(TempPath("resume.pt"));
