@@ -144,7 +144,7 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
       const double pu = u + 0.5 * (kStride - 1), pv = v + 0.5 * (kStride - 1);
       s.offset[j] = static_cast<float>((cu - pu) / net::kOffsetScale);
       s.offset[hn + j] = static_cast<float>((cv - pv) / net::kOffsetScale);
-      s.offset_w[j] = small_weight > 1 ? instance_weight(a->second.area) : 1.0f;
+      s.offset_w[j] = instance_weight(a->second.area);  // 1 unless small_weight > 1
     }
   }
   const int r = static_cast<int>(std::ceil(3 * kSigma));
@@ -292,6 +292,9 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   if (o.batch < 1) throw std::invalid_argument("--batch: must be >= 1");
   if (o.threads < 1) throw std::invalid_argument("--threads: must be >= 1");
   if (o.base_channels < 2) throw std::invalid_argument("--channels: must be >= 2");
+  if (!(o.small_instance_weight >= 1)) {
+    throw std::invalid_argument("--small-instance-weight: must be >= 1");
+  }
   if (frames.empty()) throw std::invalid_argument("--data: no labelled frames");
   const int w = frames.front().rgb.cols, h = frames.front().rgb.rows;
   if (w % 16 != 0 || h % 16 != 0) {

@@ -254,6 +254,14 @@ TEST(PerceptionTrainer, BadInputGivesClearErrors) {
   EXPECT_THROW(TrainPerception(frames, o, log), std::invalid_argument);
   o = TinyOptions("");
   EXPECT_THROW(TrainPerception(frames, o, log), std::invalid_argument);
+  o = TinyOptions(TempPath("bad.pt"));
+  o.small_instance_weight = 0.5;  // below 1 would weigh large instances more
+  try {
+    TrainPerception(frames, o, log);
+    ADD_FAILURE() << "a small-instance weight below 1 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--small-instance-weight"), std::string::npos);
+  }
   frames[1].rgb = cv::Mat(48, 48, CV_8UC3);
   EXPECT_THROW(TrainPerception(frames, TinyOptions(TempPath("bad.pt")), log),
                std::invalid_argument);
