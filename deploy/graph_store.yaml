@@ -9,7 +9,9 @@ graph_store:
   fsync_each_step: false      # true: synchronous=FULL (survives power loss, slower)
   frame_cache: 8              # observations / unjoined detections kept, by (episode, step)
   episode_cache: 4            # episodes' dynamic graphs kept in memory
-  relations: mask             # mask: touching masks + depth step (ours) | paper: the paper's box rule
+  relations: mask             # mask: touching masks + depth step (ours) | learned: a forest over the pairs'
+                              # evidence (ours, trained) | paper: the paper's box rule
+  relation_model: models/relations.forest  # relations: learned: the forest (relative to deploy/, or absolute)
   alignment: tracked          # tracked: Hungarian over all nodes | paper: key-node shift
   seen_threshold: 0.5         # visible fraction that counts an object as seen
   push_length_px: 56

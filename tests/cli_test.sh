@@ -22,6 +22,8 @@ expect bench-episode-bad-difficulty 2 "--difficulty" -- "$mqa" bench episode --d
 expect eval-perception-no-data 2 "/nonexistent/manifest.json" -- "$mqa" eval perception --data /nonexistent
 expect bench-perception-no-model 2 "'/nonexistent.pt' not found" -- "$mqa" bench perception --model /nonexistent.pt
 expect train-perception-no-data 2 "/nonexistent/manifest.json" -- "$mqa" train perception --data /nonexistent --seed 1 --out /tmp/mqa_cli_test_unused.pt
+expect train-relations-no-data 2 "/nonexistent/manifest.json" -- "$mqa" train relations --data /nonexistent --seed 1 --out /tmp/mqa_cli_test_unused.forest
+expect eval-graph-missing-relation-model 2 "/nonexistent.forest: cannot read the relation model" -- "$mqa" eval graph --data /nonexistent --relations learned --relation-model /nonexistent.forest
 # eval qa --over-dds: its options, and no system on the domain.
 toy=$(mktemp -d)
 trap 'rm -rf "$toy"' EXIT
@@ -55,7 +57,7 @@ commands=("topic" "topic list" "topic echo" "topic hz" "ask" "parse" "graph" "gr
   "reset" "push" "launch" "bench" "bench dds" "bench sim" "bench graph" "bench perception"
   "bench planner" "bench episode" "sim" "sim snapshot" "sim push" "dataset" "dataset generate"
   "dataset stats" "dataset show" "dataset bench" "eval" "eval qa" "eval graph" "eval all" "eval perception"
-  "eval planner" "train" "train perception" "train planner" "perceive" "tune"
+  "eval planner" "train" "train perception" "train planner" "train relations" "perceive" "tune"
   "tune perception" "watch")
 groups=" bench sim train tune "  # command words that only lead to a subcommand
 expect help 0 "usage: mqa" -- "$mqa" --help

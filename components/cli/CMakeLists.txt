@@ -47,7 +47,7 @@ mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
 
 mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
   PRIVATE_DEPS mqa_qa_eval mqa_qa_eval_over_dds mqa_results_report mqa_graph_eval
-  mqa_eval_planner_command)
+  mqa_eval_planner_command mqa_relation_forest mqa_deploy_path)
 mqa_cc_library(NAME mqa_watch_command SRCS watch_command.cc HDRS watch_command.h
   PRIVATE_DEPS mqa_dds mqa_scene_graph_wire mqa_graph_picture mqa_signals mqa::opencv)
 mqa_cc_binary(NAME mqa SRCS main.cc
@@ -92,6 +92,10 @@ mqa_cc_library(NAME mqa_bench_planner_command SRCS bench_planner_command.cc
   HDRS bench_planner_command.h
   PRIVATE_DEPS mqa_percentile mqa_planner_model mqa_torch_threads mqa_deploy_path mqa_random nlohmann_json::nlohmann_json)
 target_link_libraries(mqa PRIVATE mqa_train_planner_command mqa_bench_planner_command)
+# `mqa train relations`: relation mode `learned`'s forest (components/eval/relation_training).
+mqa_cc_library(NAME mqa_train_relations_command SRCS train_relations_command.cc
+  HDRS train_relations_command.h PRIVATE_DEPS mqa_relation_training mqa_catalogue)
+target_link_libraries(mqa PRIVATE mqa_train_relations_command)
 
 mqa_cc_test(NAME graph_command_test SRCS test/graph_command_test.cc
   DEPS mqa_graph_command mqa_graph_db mqa::opencv)

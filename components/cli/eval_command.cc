@@ -9,6 +9,8 @@
 
 #include "components/cli/eval_planner_command.h"
 #include "components/cli/qa_eval_over_dds.h"
+#include "components/common/config/deploy_path.h"
+#include "components/common/scene_graph/relation_forest.h"
 #include "components/eval/graph_eval.h"
 #include "components/eval/qa_eval.h"
 #include "components/eval/results_report.h"
@@ -29,6 +31,13 @@ CLI::Option* AddLearnedStopOption(CLI::App* app, std::string& value) {
                    "planner.learned_stop)")
       ->check(CLI::IsMember(planner::learned::kStopRuleNames))
       ->capture_default_str();
+}
+
+// --relation-model of eval qa, graph and all.
+constexpr const char* kRelationModelHelp =
+    "relations learned: the forest (default deploy/models/relations.forest)";
+std::string RelationModel(const std::string& given) {
+  return given.empty() ? DeployPath("models/relations.forest") : given;
 }
 
 }  // namespace
@@ -66,8 +75,10 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->capture_default_str();
   qa->add_option("--alignment", alignment, "dynamic-graph alignment")
       ->check(CLI::IsMember({"paper", "tracked"}));
+  std::string relation_model, graph_relation_model, all_relation_model;
+  qa->add_option("--relation-model", relation_model, kRelationModelHelp);
   qa->add_option("--relations", relations, "relation rule of one frame")
-      ->check(CLI::IsMember({"paper", "mask"}));
+      ->check(CLI::IsMember({"paper", "mask", "learned"}));
   bool keep_refuted = false;
   qa->add_flag("--keep-refuted", keep_refuted, kKeepRefutedHelp);
   qa->add_option("--limit", o.limit, "at most this many episodes (0: all)")
@@ -110,7 +121,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   gr->add_option("--alignment", graph_alignment, "dynamic-graph alignment")
       ->check(CLI::IsMember({"paper", "tracked"}));
   gr->add_option("--relations", graph_relations, "relation rule of one frame")
-      ->check(CLI::IsMember({"paper", "mask"}));
+      ->check(CLI::IsMember({"paper", "mask", "learned"}));
+  gr->add_option("--relation-model", graph_relation_model, kRelationModelHelp);
   gr->add_option("--mask-through-stack-px", go.graph.relations.through_stack_overlap_px,
                  "mask: box overlap (px) that relates A on C on B as A over B (0: off)")
       ->check(CLI::Range(0.0, 224.0 * 224.0))
@@ -153,7 +165,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                   "learned planner: the model file (default deploy/models/planner_gru.pt)");
   all->add_option("--threads", ro.threads, "torch threads of the learned parts")
       ->check(CLI::Range(1, 64));
-  all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask"}));
+  all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask", "learned"}));
+  all->add_option("--relation-model", all_relation_model, kRelationModelHelp);
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
   bool all_keep_refuted = false;
   all->add_flag("--keep-refuted", all_keep_refuted, kKeepRefutedHelp);
@@ -164,10 +177,11 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   if (gr->parsed()) {
     go.graph.alignment = graph_store::ParseAlignmentMode(graph_alignment);
     go.graph.drop_refuted = !graph_keep_refuted;
-    go.graph.relations.mode = graph::ParseRelationMode(graph_relations);
     go.collect_errors = graph_errors > 0 || !graph_errors_tsv.empty();
     go.collect_pairs = !graph_pairs_tsv.empty();
     try {
+      graph::UseRelationMode(graph_relations, RelationModel(graph_relation_model),
+                             &go.graph.relations);
       std::vector<eval::GraphEvalReport> reports;
       for (const std::string& dir : graph_data) {
         reports.push_back(eval::RunGraphEval(dir, go, [&](int done, int total) {
@@ -211,8 +225,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
     ro.graph.alignment = graph_store::ParseAlignmentMode(all_alignment);
     ro.graph.drop_refuted = !all_keep_refuted;
     ro.learned_stop = planner::learned::ParseStopRule(all_learned_stop);
-    ro.graph.relations.mode = graph::ParseRelationMode(all_relations);
     try {
+      graph::UseRelationMode(all_relations, RelationModel(all_relation_model), &ro.graph.relations);
       std::printf("%s", eval::RunAllEvaluations(ro).c_str());
       std::printf("written: %s.md, %s/\n", ro.out_dir.c_str(), ro.out_dir.c_str());
     } catch (const std::exception& e) {
@@ -225,8 +239,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   o.graph.drop_refuted = !keep_refuted;
   o.learned_stop = planner::learned::ParseStopRule(learned_stop);
   o.learned_push = planner::learned::ParsePushChoice(learned_push);
-  o.graph.relations.mode = graph::ParseRelationMode(relations);
   try {
+    graph::UseRelationMode(relations, RelationModel(relation_model), &o.graph.relations);
     const auto show = [&](int done, int total) {
       if (!quiet) std::fprintf(stderr, "\r[eval qa] %d/%d episodes", done, total);
     };

@@ -39,6 +39,7 @@
 #include "components/cli/snapshot_command.h"
 #include "components/cli/topic_command.h"
 #include "components/cli/train_planner_command.h"
+#include "components/cli/train_relations_command.h"
 #include "components/cli/watch_command.h"
 
 namespace {
@@ -68,6 +69,7 @@ void Usage() {
       "  tune perception --data VAL --model MODEL   the grouping, on validation frames\n"
       "  train planner --data DIR --encoder E --seed S --out MODEL   train the planner\n"
       "  eval planner --data DIR --model MODEL | --ablation ...   Table III errors\n"
+      "  train relations --data DIR --seed S --out MODEL   train relation mode learned\n"
       "  bench planner [--model MODEL]     learned planning step time (1 and 2 threads)\n"
       "  bench episode [--launch FILE]     question -> answer over DDS, where the time goes\n"
       "  watch --out DIR                   a picture per step while the system runs\n");
@@ -84,6 +86,9 @@ int Dispatch(const std::vector<std::string>& args) {
   if (cmd == "ask") return mqa::cli::RunAskCommand(rest);
   if (cmd == "parse") return mqa::cli::RunParseCommand(rest);
   if (cmd == "train" && sub == "planner") return mqa::cli::RunTrainPlannerCommand(rest_after(2));
+  if (cmd == "train" && sub == "relations") {
+    return mqa::cli::RunTrainRelationsCommand(rest_after(2));
+  }
   if (cmd == "bench" && sub == "planner") return mqa::cli::RunBenchPlannerCommand(rest_after(2));
   if (cmd == "train" && sub == "perception") {
     return mqa::cli::RunTrainPerceptionCommand(rest_after(2));

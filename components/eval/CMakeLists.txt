@@ -12,11 +12,16 @@ mqa_cc_test(NAME qa_eval_test SRCS test/qa_eval_test.cc
 # `mqa eval graph`: the dynamic graph replayed over a dataset's recorded frames and actions,
 # scored against the frames' truth (relations, alignment).
 mqa_cc_library(NAME mqa_graph_eval SRCS graph_eval.cc HDRS graph_eval.h
-  DEPS mqa_dynamic_graph mqa_scene_graph
+  DEPS mqa_dynamic_graph mqa_scene_graph mqa_relation_forest
   PRIVATE_DEPS mqa_detector_backends mqa_instance_matching
   mqa_deploy_path mqa_dataset_format mqa_graph_db mqa::opencv nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME graph_eval_test SRCS test/graph_eval_test.cc
   DEPS mqa_graph_eval mqa_dataset_generator mqa_question_templates mqa_deploy_path)
+# `mqa train relations`: relation mode `learned`'s forest on the candidate pairs of datasets.
+mqa_cc_library(NAME mqa_relation_training SRCS relation_training.cc HDRS relation_training.h
+  DEPS mqa_relation_forest PRIVATE_DEPS mqa_graph_eval mqa_line_chart nlohmann_json::nlohmann_json)
+mqa_cc_test(NAME relation_training_test SRCS test/relation_training_test.cc
+  DEPS mqa_relation_training mqa_dataset_generator mqa_question_templates mqa_deploy_path)
 mqa_cc_library(NAME mqa_results_report SRCS results_report.cc HDRS results_report.h
   DEPS mqa_qa_eval PRIVATE_DEPS mqa::opencv nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME results_report_test SRCS test/results_report_test.cc DEPS mqa_results_report)

@@ -253,6 +253,33 @@ void AppendPairs(const std::string& episode, int step, const graph::FrameDetecti
   *out += o.str();
 }
 
+// The candidate pairs of one frame as training rows (collect_relation_samples).
+void AppendRelationSamples(const graph::FrameDetections& d, const graph::DepthMap& depth,
+                           const std::vector<TruthRelation>& truth,
+                           const graph::RelationOptions& options, graph::RelationScratch* scratch,
+                           graph::RelationSamples* out, int* truth_outside) {
+  std::set<std::pair<int, int>> stacked;  // (upper, lower), truth ids
+  for (const TruthRelation& r : truth) {
+    if (r.relation == graph::Relation::kAbove) stacked.insert({r.src, r.dst});
+    if (r.relation == graph::Relation::kBelow) stacked.insert({r.dst, r.src});
+  }
+  graph::CalcPairFeatures(d, depth, options, out->categories, scratch);
+  out->features.insert(out->features.end(), scratch->pair_features.begin(),
+                       scratch->pair_features.end());
+  std::set<std::pair<int, int>> candidates;
+  for (size_t r = 0; r < scratch->pair_first.size(); ++r) {
+    const int a = d.detections[static_cast<size_t>(scratch->pair_first[r])].id;
+    const int b = d.detections[static_cast<size_t>(scratch->pair_second[r])].id;
+    out->labels.push_back(stacked.count({a, b}) > 0 ? 1.0f : 0.0f);
+    candidates.insert({a, b});
+  }
+  std::set<int> detected;
+  for (const auto& det : d.detections) detected.insert(det.id);
+  for (const auto& [up, lo] : stacked) {
+    if (detected.count(up) && detected.count(lo) && !candidates.count({up, lo})) ++*truth_outside;
+  }
+}
+
 constexpr const char* kPairsHeader =
     "episode\tstep\ti\tj\tcat_i\tcat_j\ttruth\ti_occl_j\tj_occl_i\tcontacts\tpix_i\tpix_j"
     "\tstep_med\tstep_q25\tstep_q75\tpos\tneg\tcu\tcv\tarea_i\tarea_j\tvis_i\tvis_j\tmed_i"
@@ -502,6 +529,8 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
 
   std::optional<graph_store::GraphDb> db;
   if (!options.db_path.empty()) db.emplace(options.db_path);
+  report.relation_samples.categories = options.relation_categories;
+  graph::RelationScratch sample_scratch;
   int64_t writes = 0;
   std::vector<std::string> ids = manifest.episodes;
   if (options.limit > 0 && static_cast<int>(ids.size()) > options.limit) ids.resize(options.limit);
@@ -594,6 +623,10 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
       const FrameRelationScore s =
           ScoreFrameRelations(g, node_to_truth, relations, detected,
                               options.collect_errors ? &mistakes : nullptr, &touching);
+      if (options.collect_relation_samples) {
+        AppendRelationSamples(d, frame.depth, relations, options.graph.relations, &sample_scratch,
+                              &report.relation_samples, &report.relation_truth_outside);
+      }
       if (options.collect_pairs) {
         if (report.pairs_tsv.empty()) report.pairs_tsv = kPairsHeader;
         AppendPairs(id, step, d, frame.depth, relations, occluders, &report.pairs_tsv);

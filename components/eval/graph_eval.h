@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "components/common/scene_graph/relation_forest.h"
 #include "components/common/scene_graph/scene_graph.h"
 #include "components/graph_store/core/dynamic_graph.h"
 
@@ -61,6 +62,11 @@ struct GraphEvalOptions {
   // Only the episodes whose scene_index % 2 == this (0 or 1; -1: all). Two disjoint halves
   // of a split (one to tune on, one to report), never sharing a scene.
   int scene_parity = -1;
+  // Training pairs of relation mode `learned` (relation_training.h): every candidate ordered
+  // pair of every frame's detections (graph::CalcPairFeatures over these categories), labelled
+  // by the truth (1: the first lies over the second), into GraphEvalReport::relation_samples.
+  bool collect_relation_samples = false;
+  std::vector<std::string> relation_categories;
 };
 
 struct RelationCounts {
@@ -188,6 +194,10 @@ struct GraphEvalReport {
   std::vector<GraphEpisodeResult> episodes;
   std::vector<RelationError> errors;  // when options.collect_errors
   std::string pairs_tsv;              // when options.collect_pairs
+  // When options.collect_relation_samples: the pairs, and the truth's above/below pairs
+  // (both objects detected) that were no candidate pair (never stacked by mode `learned`).
+  graph::RelationSamples relation_samples;
+  int relation_truth_outside = 0;
 };
 
 using GraphProgress = std::function<void(int, int)>;

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "components/common/config/deploy_path.h"
 #include "components/common/dds/conversions.h"
 #include "components/common/dds/scene_graph_wire.h"
+#include "components/common/scene_graph/relation_forest.h"
 
 namespace mqa::graph_store {
 
@@ -41,7 +43,16 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
   o.frame_cache = static_cast<int>(s.GetInt("frame_cache", o.frame_cache, 1, 1000));
   o.episode_cache = static_cast<int>(s.GetInt("episode_cache", o.episode_cache, 1, 100));
   DynamicGraphOptions& g = o.graph;
-  g.relations.mode = graph::ParseRelationMode(s.GetChoice("relations", {"paper", "mask"}, "paper"));
+  const std::string relations = s.GetChoice("relations", {"paper", "mask", "learned"}, "paper");
+  // relations: learned reads its forest (a path relative to deploy/, or absolute).
+  const std::string model = s.GetString("relation_model", "models/relations.forest");
+  const std::string relation_model =
+      model.empty() || model.front() == '/' ? model : DeployPath(model);
+  try {
+    graph::UseRelationMode(relations, relation_model, &g.relations);
+  } catch (const std::exception& e) {
+    s.Fail("relation_model", e.what());
+  }
   g.alignment = ParseAlignmentMode(s.GetChoice("alignment", {"tracked", "paper"}, "tracked"));
   g.seen_threshold = s.GetDouble("seen_threshold", g.seen_threshold, 0.0, 1.0);
   g.push_length_px = s.GetDouble("push_length_px", g.push_length_px, 1.0, 224.0);

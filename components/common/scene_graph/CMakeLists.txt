@@ -12,3 +12,9 @@ mqa_cc_test(NAME relations_test SRCS test/relations_test.cc DEPS mqa_relations)
 mqa_cc_library(NAME mqa_graph_picture SRCS graph_picture.cc HDRS graph_picture.h
   DEPS mqa_scene_graph mqa::opencv)
 mqa_cc_test(NAME graph_picture_test SRCS test/graph_picture_test.cc DEPS mqa_graph_picture)
+# Relation mode `learned`'s pair scorer: a dlib random forest (Debian libdlib-dev).
+find_package(dlib REQUIRED)
+mqa_cc_library(NAME mqa_relation_forest SRCS relation_forest.cc HDRS relation_forest.h
+  DEPS mqa_relations PRIVATE_DEPS dlib::dlib)
+mqa_cc_test(NAME relation_forest_test SRCS test/relation_forest_test.cc
+  DEPS mqa_relation_forest mqa_random mqa_catalogue mqa_deploy_path)

@@ -45,6 +45,15 @@
 //      another with a third one between them in the image).
 // Pairs that are not stacked are nearby when l < 1. Apart from rule 5, mode
 // `mask` never relates masks that do not touch.
+// Mode `learned` (ours, trained on simulated frames): every candidate pair (the masks
+// touch, or the boxes overlap) is described in both orders by its pair features
+// (CalcPairFeatures: the contact and depth-step evidence of `mask`, the masks' depth
+// quantiles, box overlap, areas, visible fractions, where the pair lies in the image and
+// the two categories), and a PairScorer (relation_forest.h: a random forest trained by
+// `mqa train relations`) gives s(a, b), how likely a lies over b. The pair is stacked when
+// max(s(a, b), s(b, a)) >= the scorer's threshold, the higher order upper (a on ties).
+// Masks need not touch: the forest learns when overlapping boxes mean a stack. Others are
+// nearby when l < 1, as in `mask`.
 //
 // Measured against the truth's 3-D relations (`mqa eval graph`, README):
 // the truth calls A above B wherever A's solid lies over B's on >= 1 cm^2 of
@@ -55,6 +64,8 @@
 // and b below a), nearby once with src < dst; all carry the frame's step and
 // EdgeSource::kObservedNow. Sorted by (src, dst, relation).
 
+#include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -63,9 +74,31 @@
 
 namespace mqa::graph {
 
-enum class RelationMode { kPaper, kMask };
-std::string_view RelationModeName(RelationMode mode);   // "paper", "mask"
+enum class RelationMode { kPaper, kMask, kLearned };
+std::string_view RelationModeName(RelationMode mode);   // "paper", "mask", "learned"
 RelationMode ParseRelationMode(std::string_view name);  // throws std::invalid_argument
+
+// The pair features of mode `learned`, for an ordered pair (a, b) of detections, a the
+// candidate upper one: kPairGeometricFeatures numbers (PairFeatureNames) then a one-hot of
+// a's category and one of b's over the scorer's category list (all 0 for a category not in
+// it). Depths are metres (0 when the mask has no finite depth), areas pixels.
+inline constexpr int kPairFeatureVersion = 1;
+inline constexpr int kPairGeometricFeatures = 39;
+inline int PairFeatureCount(size_t categories) {
+  return kPairGeometricFeatures + 2 * static_cast<int>(categories);
+}
+// The names of the geometric features, in order (for reports and tables).
+const std::vector<std::string>& PairFeatureNames();
+
+// Mode `learned`: how likely the first detection of an ordered pair lies over the second,
+// from the pair's features (PairFeatureCount(categories().size()) values).
+class PairScorer {
+ public:
+  virtual ~PairScorer() = default;
+  virtual const std::vector<std::string>& categories() const = 0;  // of the one-hot features
+  virtual double threshold() const = 0;                            // s >= this: stacked
+  virtual double Score(const float* features) const = 0;           // in [0, 1]
+};
 
 struct RelationOptions {
   RelationMode mode = RelationMode::kPaper;
@@ -90,6 +123,8 @@ struct RelationOptions {
   // least this many pixels (rule 5; 0: off, the default: on the format-5 test splits it
   // trades precision for recall, README "The scene graph and its store").
   double through_stack_overlap_px = 0;
+  // learned: the pair scorer (required in that mode; relation_forest.h loads one).
+  std::shared_ptr<const PairScorer> scorer;
 };
 
 // Area of the intersection of two boxes (px^2; 0 when they do not overlap).
@@ -118,7 +153,23 @@ struct RelationScratch {
   std::vector<int> touching_px;           // per pair (a * n + b): a's pixels touching b
   std::vector<int> occluded_px;           // per detection: its occluded boundary
   std::vector<int> area_px;               // per detection: its pixels in the label image
+  // Mode `learned` only:
+  std::vector<int> boundary_px;            // per detection: pixels with another label near
+  std::vector<double> sum_u, sum_v;        // per detection: sums of its pixels' columns, rows
+  std::vector<std::vector<float>> depths;  // per detection: its finite depths
+  std::vector<double> touch_depth_sum;     // per pair (a * n + b): depths of a's pixels touching b
+  std::vector<int> touch_depth_n;          // ... how many of them had a finite depth
+  std::vector<int> pair_first, pair_second;  // candidate ordered pairs (detection indices)
+  std::vector<float> pair_features;          // their features, PairFeatureCount per row
 };
+
+// The candidate ordered pairs of a frame (masks touching within options.touch_radius_px, or
+// boxes overlapping; both orders, i < j then j < i next to it) and their features over
+// `categories`, into scratch->pair_first / pair_second / pair_features. The same code serves
+// training (`mqa train relations`) and mode `learned`. Throws like CalcFrameRelations.
+void CalcPairFeatures(const FrameDetections& frame, const DepthMap& depth,
+                      const RelationOptions& options, const std::vector<std::string>& categories,
+                      RelationScratch* scratch);
 
 // The relations of one frame. Throws std::invalid_argument when a mask or the
 // depth map does not match the frame's size (an empty mask, width 0, is allowed).

@@ -18,4 +18,5 @@ mqa_cc_test(NAME graph_db_test SRCS test/graph_db_test.cc DEPS mqa_graph_db)
 
 # Timing (Google Benchmark; not a test).
 mqa_cc_binary(NAME graph_store_bench SRCS bench/graph_bench.cc
-  DEPS mqa_dynamic_graph mqa_graph_db mqa_random benchmark::benchmark)
+  DEPS mqa_dynamic_graph mqa_graph_db mqa_random mqa_relation_forest mqa_deploy_path
+  benchmark::benchmark)

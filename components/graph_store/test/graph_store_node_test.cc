@@ -239,5 +239,24 @@ TEST(GraphStoreNodeTest, FrameInGraphOutLateJoinerAndRestart) {
   EXPECT_EQ(*stored, *g2);
 }
 
+// relations: learned reads its forest at load: a missing one is an error naming the key.
+TEST(GraphStoreNodeOptions, ALearnedRelationModelIsCheckedAtLoad) {
+  ComponentArgs args;
+  args.domain_id = kDomain;
+  ConfigReader ok = ConfigReader::Parse("graph_store:\n  relations: mask\n", "store.yaml");
+  EXPECT_EQ(GraphStoreNodeOptions::Load(ok, args).graph.relations.mode, graph::RelationMode::kMask);
+  ConfigReader bad = ConfigReader::Parse(
+      "graph_store:\n  relations: learned\n  relation_model: /nonexistent/relations.forest\n",
+      "store.yaml");
+  try {
+    GraphStoreNodeOptions::Load(bad, args);
+    ADD_FAILURE() << "a missing relation model must not load";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("graph_store.relation_model"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/relations.forest"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace mqa::graph_store

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <tuple>
 
@@ -485,6 +486,98 @@ TEST(RelationsTest, MaskModeScratchIsOnlyABuffer) {
   }
   EXPECT_GT(stacked, 20);  // the frames are not trivial
   EXPECT_GT(nearby, 20);
+}
+
+// ---- learned mode -------------------------------------------------------------------
+
+// A scorer with a rule of its own: stacked when the median step says the first is nearer by
+// more than 1 cm (feature 6) and the first's category is "pen" (the one-hot after the
+// geometric features); it counts the rows it saw.
+class StepScorer final : public PairScorer {
+ public:
+  const std::vector<std::string>& categories() const override { return categories_; }
+  double threshold() const override { return 0.5; }
+  double Score(const float* f) const override {
+    ++calls;
+    return f[6] > 0.01f && f[kPairGeometricFeatures + 1] == 1.0f ? 0.9 : 0.1;
+  }
+  mutable int calls = 0;
+
+ private:
+  std::vector<std::string> categories_ = {"box", "pen"};
+};
+
+TEST(RelationsTest, PairFeaturesOfBothOrdersMirrorEachOther) {
+  std::mt19937 rng(11);
+  RelationScratch s;
+  const std::vector<std::string> cats = {"box", "pen"};
+  int pairs = 0;
+  for (int frame = 0; frame < 10; ++frame) {
+    DepthMap depth;
+    const FrameDetections f = PaintedFrame(rng, 3 + frame, &depth);
+    CalcPairFeatures(f, depth, MaskMode(), cats, &s);
+    const int cols = PairFeatureCount(cats.size());
+    ASSERT_EQ(s.pair_features.size(), s.pair_first.size() * cols);
+    ASSERT_EQ(s.pair_first.size() % 2, 0u);
+    for (size_t r = 0; r < s.pair_first.size(); r += 2, ++pairs) {
+      const float* ab = &s.pair_features[r * cols];
+      const float* ba = &s.pair_features[(r + 1) * cols];
+      EXPECT_EQ(s.pair_first[r], s.pair_second[r + 1]);
+      EXPECT_EQ(s.pair_second[r], s.pair_first[r + 1]);
+      EXPECT_EQ(ab[0], ba[1]);   // touching pixels swap
+      EXPECT_EQ(ab[4], ba[4]);   // the same steps
+      EXPECT_EQ(ab[5], -ba[7]);  // quantiles mirror
+      EXPECT_EQ(ab[6], -ba[6]);
+      EXPECT_EQ(ab[8], ba[9]);
+      EXPECT_EQ(ab[10], ba[11]);  // areas swap
+      EXPECT_FLOAT_EQ(ab[20], -ba[20]);
+      EXPECT_EQ(ab[23], ba[23]);  // box IoU is symmetric
+      EXPECT_EQ(ab[36], ba[37]);  // depths along the contact swap
+      EXPECT_FLOAT_EQ(ab[38], -ba[38]);
+      // One-hot: a's category then b's, swapped in the other order; every detection of
+      // PaintedFrame is a "box".
+      EXPECT_EQ(ab[kPairGeometricFeatures], 1.0f);
+      EXPECT_EQ(ab[kPairGeometricFeatures + 3], 0.0f);
+    }
+  }
+  EXPECT_GT(pairs, 30);
+  EXPECT_EQ(PairFeatureNames().size(), static_cast<size_t>(kPairGeometricFeatures));
+}
+
+TEST(RelationsTest, LearnedModeStacksWhatTheScorerSays) {
+  // A pen on a book-sized box, and a box of the same size beside it with the same step.
+  Detection lower, pen, side;
+  lower.id = 4;
+  lower.category = "box";
+  pen.id = 9;
+  pen.category = "pen";
+  side.id = 12;
+  side.category = "box";
+  Fill(lower.mask, 10, 10, 40, 40);
+  Fill(lower.mask, 20, 20, 30, 30, 0);
+  Fill(pen.mask, 20, 20, 30, 30);
+  Fill(side.mask, 41, 10, 50, 40);
+  lower.bbox = BoxOf(lower.mask);
+  pen.bbox = BoxOf(pen.mask);
+  side.bbox = BoxOf(side.mask);
+  DepthMap d = FlatDepth(1.0f);
+  SetDepth(d, lower.mask, 0.95f);
+  SetDepth(d, pen.mask, 0.93f);
+  SetDepth(d, side.mask, 0.93f);
+  RelationOptions o;
+  o.mode = RelationMode::kLearned;
+  EXPECT_THROW(CalcFrameRelations(Frame({lower, pen, side}), d, o), std::invalid_argument);
+  auto scorer = std::make_shared<StepScorer>();
+  o.scorer = scorer;
+  const std::vector<Edge> edges = CalcFrameRelations(Frame({lower, pen, side}), d, o);
+  // The pen is above the lower box; the side box, a "box", is only nearby.
+  EXPECT_EQ(edges, (std::vector<Edge>{{4, 9, Relation::kBelow, 4, EdgeSource::kObservedNow},
+                                      {4, 12, Relation::kNearby, 4, EdgeSource::kObservedNow},
+                                      {9, 4, Relation::kAbove, 4, EdgeSource::kObservedNow},
+                                      {9, 12, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
+  EXPECT_EQ(scorer->calls, 4);  // two candidate pairs (pen-box, box-side), both orders
+  EXPECT_EQ(ParseRelationMode("learned"), RelationMode::kLearned);
+  EXPECT_EQ(RelationModeName(RelationMode::kLearned), "learned");
 }
 
 TEST(RelationsTest, SizeMismatchThrows) {

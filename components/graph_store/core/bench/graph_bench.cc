@@ -1,13 +1,15 @@
 // Timing of the graph store's core (Google Benchmark; not a test): one dynamic
 // graph update for 30 objects with masks and depth, per relation and alignment
-// mode, and one SQLite step write.
+// mode (learned: with the shipped forest), and one SQLite step write.
 //   ./build/bin/graph_store_bench [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "components/common/config/deploy_path.h"
 #include "components/common/random/random.h"
+#include "components/common/scene_graph/relation_forest.h"
 #include "components/common/scene_graph/relations.h"
 #include "components/graph_store/core/dynamic_graph.h"
 #include "components/graph_store/core/graph_db.h"
@@ -65,9 +67,23 @@ Scene MakeScene(int objects, uint64_t seed) {
   return s;
 }
 
+// Relation mode by the benchmark's argument: 0 paper, 1 mask, 2 learned (the shipped forest,
+// deploy/models/relations.forest). False (and the benchmark skipped) when the forest is
+// missing.
+bool SetRelations(benchmark::State& state, int64_t mode, graph::RelationOptions* o) {
+  static const char* kNames[] = {"paper", "mask", "learned"};
+  try {
+    graph::UseRelationMode(kNames[mode], DeployPath("models/relations.forest"), o);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return false;
+  }
+  return true;
+}
+
 void BM_Update(benchmark::State& state) {
   DynamicGraphOptions o;
-  o.relations.mode = state.range(0) ? graph::RelationMode::kMask : graph::RelationMode::kPaper;
+  if (!SetRelations(state, state.range(0), &o.relations)) return;
   o.alignment = state.range(1) ? AlignmentMode::kPaper : AlignmentMode::kTracked;
   Scene s = MakeScene(30, 7);
   DynamicGraph g(o);
@@ -80,12 +96,13 @@ void BM_Update(benchmark::State& state) {
   state.SetLabel(std::string(graph::RelationModeName(o.relations.mode)) + "/" +
                  std::string(AlignmentModeName(o.alignment)));
 }
-BENCHMARK(BM_Update)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Update)->Args({0, 0})->Args({1, 0})->Args({2, 0})->Args({0, 1})->Unit(
+    benchmark::kMicrosecond);
 
 // The frame's relations alone (the part of the update that reads every mask pixel).
 void BM_FrameRelations(benchmark::State& state) {
   graph::RelationOptions o;
-  o.mode = state.range(0) ? graph::RelationMode::kMask : graph::RelationMode::kPaper;
+  if (!SetRelations(state, state.range(0), &o)) return;
   const Scene s = MakeScene(30, 7);
   graph::RelationScratch scratch;  // as the dynamic graph keeps one
   for (auto _ : state) {
@@ -93,7 +110,7 @@ void BM_FrameRelations(benchmark::State& state) {
   }
   state.SetLabel(std::string(graph::RelationModeName(o.mode)));
 }
-BENCHMARK(BM_FrameRelations)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FrameRelations)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_StoreWrite(benchmark::State& state) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mqa_graph_bench";
