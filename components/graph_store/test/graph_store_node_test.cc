@@ -245,6 +245,12 @@ TEST(GraphStoreNodeOptions, ALearnedRelationModelIsCheckedAtLoad) {
   args.domain_id = kDomain;
   ConfigReader ok = ConfigReader::Parse("graph_store:\n  relations: mask\n", "store.yaml");
   EXPECT_EQ(GraphStoreNodeOptions::Load(ok, args).graph.relations.mode, graph::RelationMode::kMask);
+  // The shipped forest (deploy/models/relations.forest, the default relation_model) loads.
+  ConfigReader shipped = ConfigReader::Parse("graph_store:\n  relations: learned\n", "store.yaml");
+  const GraphStoreNodeOptions learned = GraphStoreNodeOptions::Load(shipped, args);
+  EXPECT_EQ(learned.graph.relations.mode, graph::RelationMode::kLearned);
+  ASSERT_NE(learned.graph.relations.scorer, nullptr);
+  EXPECT_FALSE(learned.graph.relations.scorer->categories().empty());
   ConfigReader bad = ConfigReader::Parse(
       "graph_store:\n  relations: learned\n  relation_model: /nonexistent/relations.forest\n",
       "store.yaml");
