@@ -12,6 +12,7 @@ graph_store:
   relations: mask             # mask: touching masks + depth step (ours) | learned: a forest over the pairs'
                               # evidence (ours, trained) | paper: the paper's box rule
   relation_model: models/relations.forest  # relations: learned: the forest (relative to deploy/, or absolute)
+  relation_threshold: -1      # relations: learned: stacked when the forest's score reaches this (< 0: the model's)
   alignment: tracked          # tracked: Hungarian over all nodes | paper: key-node shift
   seen_threshold: 0.5         # visible fraction that counts an object as seen
   push_length_px: 56

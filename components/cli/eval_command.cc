@@ -36,6 +36,8 @@ CLI::Option* AddLearnedStopOption(CLI::App* app, std::string& value) {
 // --relation-model of eval qa, graph and all.
 constexpr const char* kRelationModelHelp =
     "relations learned: the forest (default deploy/models/relations.forest)";
+constexpr const char* kRelationThresholdHelp =
+    "relations learned: stacked when the forest's score reaches this (default: the model's)";
 std::string RelationModel(const std::string& given) {
   return given.empty() ? DeployPath("models/relations.forest") : given;
 }
@@ -77,6 +79,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::IsMember({"paper", "tracked"}));
   std::string relation_model, graph_relation_model, all_relation_model;
   qa->add_option("--relation-model", relation_model, kRelationModelHelp);
+  qa->add_option("--relation-threshold", o.graph.relations.learned_threshold,
+                 kRelationThresholdHelp)
+      ->check(CLI::Range(0.0, 1.0));
   qa->add_option("--relations", relations, "relation rule of one frame")
       ->check(CLI::IsMember({"paper", "mask", "learned"}));
   bool keep_refuted = false;
@@ -123,6 +128,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   gr->add_option("--relations", graph_relations, "relation rule of one frame")
       ->check(CLI::IsMember({"paper", "mask", "learned"}));
   gr->add_option("--relation-model", graph_relation_model, kRelationModelHelp);
+  gr->add_option("--relation-threshold", go.graph.relations.learned_threshold,
+                 kRelationThresholdHelp)
+      ->check(CLI::Range(0.0, 1.0));
   gr->add_option("--mask-through-stack-px", go.graph.relations.through_stack_overlap_px,
                  "mask: box overlap (px) that relates A on C on B as A over B (0: off)")
       ->check(CLI::Range(0.0, 224.0 * 224.0))
@@ -167,6 +175,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(1, 64));
   all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask", "learned"}));
   all->add_option("--relation-model", all_relation_model, kRelationModelHelp);
+  all->add_option("--relation-threshold", ro.graph.relations.learned_threshold,
+                  kRelationThresholdHelp)
+      ->check(CLI::Range(0.0, 1.0));
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
   bool all_keep_refuted = false;
   all->add_flag("--keep-refuted", all_keep_refuted, kKeepRefutedHelp);

@@ -53,6 +53,8 @@ GraphStoreNodeOptions GraphStoreNodeOptions::Load(ConfigReader& config, const Co
   } catch (const std::exception& e) {
     s.Fail("relation_model", e.what());
   }
+  g.relations.learned_threshold =
+      s.GetDouble("relation_threshold", g.relations.learned_threshold, -1.0, 1.0);
   g.alignment = ParseAlignmentMode(s.GetChoice("alignment", {"tracked", "paper"}, "tracked"));
   g.seen_threshold = s.GetDouble("seen_threshold", g.seen_threshold, 0.0, 1.0);
   g.push_length_px = s.GetDouble("push_length_px", g.push_length_px, 1.0, 224.0);

@@ -545,6 +545,11 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
         throw std::invalid_argument("relations: mode learned needs a relation model (scorer)");
       }
       const PairScorer& scorer = *options.scorer;
+      if (options.learned_threshold > 1) {
+        throw std::invalid_argument("relations: learned_threshold must be <= 1");
+      }
+      const double threshold =
+          options.learned_threshold >= 0 ? options.learned_threshold : scorer.threshold();
       CalcPairFeatures(frame, depth, options, scorer.categories(), &contacts);
       const size_t cols = static_cast<size_t>(PairFeatureCount(scorer.categories().size()));
       for (size_t r = 0; r + 1 < contacts.pair_first.size(); r += 2) {
@@ -552,7 +557,7 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
         const size_t j = static_cast<size_t>(contacts.pair_second[r]);
         const double s_ij = scorer.Score(&contacts.pair_features[r * cols]);
         const double s_ji = scorer.Score(&contacts.pair_features[(r + 1) * cols]);
-        if (std::max(s_ij, s_ji) < scorer.threshold()) continue;
+        if (std::max(s_ij, s_ji) < threshold) continue;
         above[s_ij >= s_ji ? i * n + j : j * n + i] = 1;
       }
     } else {

@@ -125,6 +125,9 @@ struct RelationOptions {
   double through_stack_overlap_px = 0;
   // learned: the pair scorer (required in that mode; relation_forest.h loads one).
   std::shared_ptr<const PairScorer> scorer;
+  // learned: the threshold on s, in [0, 1]; < 0: the scorer's own (chosen on validation data
+  // when it was trained).
+  double learned_threshold = -1;
 };
 
 // Area of the intersection of two boxes (px^2; 0 when they do not overlap).

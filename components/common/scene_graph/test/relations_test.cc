@@ -576,6 +576,21 @@ TEST(RelationsTest, LearnedModeStacksWhatTheScorerSays) {
                                       {9, 4, Relation::kAbove, 4, EdgeSource::kObservedNow},
                                       {9, 12, Relation::kNearby, 4, EdgeSource::kObservedNow}}));
   EXPECT_EQ(scorer->calls, 4);  // two candidate pairs (pen-box, box-side), both orders
+  // The threshold may be overridden: above 0.9 nothing is stacked, below 0.1 every candidate.
+  o.learned_threshold = 0.95;
+  for (const Edge& e : CalcFrameRelations(Frame({lower, pen, side}), d, o)) {
+    EXPECT_EQ(e.relation, Relation::kNearby);
+  }
+  o.learned_threshold = 0.05;
+  // The box-side pair ties at 0.1: the first of the pair (the lower box) is above.
+  EXPECT_EQ(CalcFrameRelations(Frame({lower, pen, side}), d, o),
+            (std::vector<Edge>{{4, 9, Relation::kBelow, 4, EdgeSource::kObservedNow},
+                               {4, 12, Relation::kAbove, 4, EdgeSource::kObservedNow},
+                               {9, 4, Relation::kAbove, 4, EdgeSource::kObservedNow},
+                               {9, 12, Relation::kNearby, 4, EdgeSource::kObservedNow},
+                               {12, 4, Relation::kBelow, 4, EdgeSource::kObservedNow}}));
+  o.learned_threshold = 1.5;
+  EXPECT_THROW(CalcFrameRelations(Frame({lower, pen, side}), d, o), std::invalid_argument);
   EXPECT_EQ(ParseRelationMode("learned"), RelationMode::kLearned);
   EXPECT_EQ(RelationModeName(RelationMode::kLearned), "learned");
 }
