@@ -255,7 +255,7 @@ void AppendPairs(const std::string& episode, int step, const graph::FrameDetecti
 
 // The candidate pairs of one frame as training rows (collect_relation_samples).
 void AppendRelationSamples(const graph::FrameDetections& d, const graph::DepthMap& depth,
-                           const std::vector<TruthRelation>& truth,
+                           const std::vector<TruthRelation>& truth, const std::set<int>& detected,
                            const graph::RelationOptions& options, graph::RelationScratch* scratch,
                            graph::RelationSamples* out, int* truth_outside) {
   std::set<std::pair<int, int>> stacked;  // (upper, lower), truth ids
@@ -273,8 +273,6 @@ void AppendRelationSamples(const graph::FrameDetections& d, const graph::DepthMa
     out->labels.push_back(stacked.count({a, b}) > 0 ? 1.0f : 0.0f);
     candidates.insert({a, b});
   }
-  std::set<int> detected;
-  for (const auto& det : d.detections) detected.insert(det.id);
   for (const auto& [up, lo] : stacked) {
     if (detected.count(up) && detected.count(lo) && !candidates.count({up, lo})) ++*truth_outside;
   }
@@ -624,8 +622,9 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
           ScoreFrameRelations(g, node_to_truth, relations, detected,
                               options.collect_errors ? &mistakes : nullptr, &touching);
       if (options.collect_relation_samples) {
-        AppendRelationSamples(d, frame.depth, relations, options.graph.relations, &sample_scratch,
-                              &report.relation_samples, &report.relation_truth_outside);
+        AppendRelationSamples(d, frame.depth, relations, detected, options.graph.relations,
+                              &sample_scratch, &report.relation_samples,
+                              &report.relation_truth_outside);
       }
       if (options.collect_pairs) {
         if (report.pairs_tsv.empty()) report.pairs_tsv = kPairsHeader;
