@@ -140,18 +140,20 @@ TEST_F(SecurityTest, ASecuredPairTalksAndStrangersSeeNothing) {
   Publisher<mqa::msg::BenchSamplePubSubType> big(writer, kBigTopic, QosProfile::kLatestState);
   ASSERT_TRUE(questions.WaitForSubscribers(1, 60.0));
   ASSERT_TRUE(big.WaitForSubscribers(1, 60.0));
+  mqa::msg::BenchSample sample;
+  sample.seq(1);
+  sample.payload().assign(kRgbdBytes, 0x5a);
+  ASSERT_TRUE(big.Publish(sample));
+  // One question at a time, each waited for: the command profile keeps the last 10 samples,
+  // so a burst of 20 may overwrite some before a slow (secured) reader acknowledges them.
   constexpr int kQuestions = 20;
   for (int i = 0; i < kQuestions; ++i) {
     mqa::msg::Question q;
     q.question_id("q" + std::to_string(i));
     q.text("Is there a key in the bin?");
     ASSERT_TRUE(questions.Publish(q));
+    ASSERT_TRUE(reader_inbox.WaitFor(i + 1, 60.0)) << "question " << i;
   }
-  mqa::msg::BenchSample sample;
-  sample.seq(1);
-  sample.payload().assign(kRgbdBytes, 0x5a);
-  ASSERT_TRUE(big.Publish(sample));
-  ASSERT_TRUE(reader_inbox.WaitFor(kQuestions, 60.0));
   EXPECT_EQ(reader_inbox.big_bytes, kRgbdBytes);
 
   // Only the secured reader matched; the strangers saw no writer and got nothing.
