@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <string>
 
 #include "components/cli/cli11_parse.h"
 #include "components/common/catalogue/catalogue.h"
@@ -34,7 +36,9 @@ int RunTrainRelationsCommand(const std::vector<std::string>& args) {
       ->check(CLI::IsMember({"ground-truth", "learned"}))
       ->capture_default_str();
   app.add_option("--model", o.model, "learned perception: the weights");
-  app.add_option("--threads", o.threads, "learned perception: torch threads")
+  app.add_option("--threads", o.threads,
+                 "threads of learned perception (torch) and of growing the trees (dlib's pool; "
+                 "each tree has its own seed, so the forest does not change with it)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   app.add_option("--limit", o.limit, "at most this many episodes per dataset (0: all)")
@@ -43,6 +47,8 @@ int RunTrainRelationsCommand(const std::vector<std::string>& args) {
   app.add_option("--samples-tsv", o.samples_tsv,
                  "diagnostics: every training and validation pair as TSV (label, features)");
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
+  // dlib's global thread pool reads its size once, when the first tree is grown.
+  setenv("DLIB_NUM_THREADS", std::to_string(o.threads).c_str(), 1);
   try {
     const sim::Catalogue catalogue = sim::Catalogue::LoadFile(sim::DefaultCataloguePath());
     for (const auto& c : catalogue.categories()) {

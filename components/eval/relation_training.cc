@@ -71,24 +71,41 @@ void WriteSamplesTsv(const std::string& path, const graph::RelationSamples& trai
 
 }  // namespace
 
-ThresholdPoint ScorePairs(const graph::RelationSamples& samples, const graph::PairScorer& scorer,
-                          double threshold, int truth_outside) {
+namespace {
+
+// The scorer's score of every row (each pair's two orders are adjacent rows).
+std::vector<double> RowScores(const graph::RelationSamples& samples,
+                              const graph::PairScorer& scorer) {
   const size_t cols = static_cast<size_t>(samples.columns());
+  std::vector<double> scores(samples.rows());
+  for (size_t r = 0; r < samples.rows(); ++r) scores[r] = scorer.Score(&samples.features[r * cols]);
+  return scores;
+}
+
+ThresholdPoint ScoredPairsAt(const graph::RelationSamples& samples,
+                             const std::vector<double>& scores, double threshold,
+                             int truth_outside) {
   int tp = 0, predicted = 0, truth = truth_outside;
   for (size_t r = 0; r + 1 < samples.rows(); r += 2) {
     truth += (samples.labels[r] > 0) + (samples.labels[r + 1] > 0);
-    // As CalcFrameRelations decides: the higher order, when at or over the threshold.
-    const double s0 = scorer.Score(&samples.features[r * cols]);
-    const double s1 = scorer.Score(&samples.features[(r + 1) * cols]);
-    if (std::max(s0, s1) < threshold) continue;
+    // As CalcFrameRelations decides.
+    const int upper = graph::LearnedStack(scores[r], scores[r + 1], threshold);
+    if (upper < 0) continue;
     ++predicted;
-    tp += samples.labels[s0 >= s1 ? r : r + 1] > 0;
+    tp += samples.labels[r + static_cast<size_t>(upper)] > 0;
   }
   ThresholdPoint p;
   p.threshold = threshold;
   p.precision = predicted > 0 ? static_cast<double>(tp) / predicted : 0.0;
   p.recall = truth > 0 ? static_cast<double>(tp) / truth : 0.0;
   return p;
+}
+
+}  // namespace
+
+ThresholdPoint ScorePairs(const graph::RelationSamples& samples, const graph::PairScorer& scorer,
+                          double threshold, int truth_outside) {
+  return ScoredPairsAt(samples, RowScores(samples, scorer), threshold, truth_outside);
 }
 
 RelationTrainReport TrainRelations(const RelationTrainOptions& options,
@@ -138,8 +155,9 @@ RelationTrainReport TrainRelations(const RelationTrainOptions& options,
   // The threshold on validation: the best smaller of precision and recall.
   if (val.rows() > 0) {
     double best = -1;
+    const std::vector<double> scores = RowScores(val, forest);  // once, for every threshold
     for (int k = 0; k <= 30; ++k) {
-      const ThresholdPoint p = ScorePairs(val, forest, 0.2 + 0.02 * k, val_outside);
+      const ThresholdPoint p = ScoredPairsAt(val, scores, 0.2 + 0.02 * k, val_outside);
       report.curve.push_back(p);
       if (std::min(p.precision, p.recall) > best) {
         best = std::min(p.precision, p.recall);

@@ -23,7 +23,7 @@ struct RelationTrainOptions {
   // the recorded frames, matched to the truth's instances); each dataset once per backend.
   std::vector<std::string> perception = {"ground-truth"};
   std::string model;  // learned perception's weights
-  int threads = 1;    // learned perception's torch threads
+  int threads = 1;    // learned perception's torch threads (the CLI also sizes dlib's pool)
   int limit = 0;      // episodes per dataset (0: all)
   // The categories of the one-hot features (default: the catalogue's, set by the caller).
   std::vector<std::string> categories;

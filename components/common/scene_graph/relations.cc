@@ -557,8 +557,9 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
         const size_t j = static_cast<size_t>(contacts.pair_second[r]);
         const double s_ij = scorer.Score(&contacts.pair_features[r * cols]);
         const double s_ji = scorer.Score(&contacts.pair_features[(r + 1) * cols]);
-        if (std::max(s_ij, s_ji) < threshold) continue;
-        above[s_ij >= s_ji ? i * n + j : j * n + i] = 1;
+        const int upper = LearnedStack(s_ij, s_ji, threshold);
+        if (upper < 0) continue;
+        above[upper == 0 ? i * n + j : j * n + i] = 1;
       }
     } else {
       // Ours: stacked only across touching masks with a depth step, where the upper one

@@ -100,6 +100,14 @@ class PairScorer {
   virtual double Score(const float* features) const = 0;           // in [0, 1]
 };
 
+// Mode `learned`'s decision for one pair from its two orders' scores s(a, b) and s(b, a):
+// -1 not stacked (both below the threshold), 0 a over b (ties included), 1 b over a. The one
+// rule, used by CalcFrameRelations and by the training's threshold sweep.
+inline int LearnedStack(double s_ab, double s_ba, double threshold) {
+  if (s_ab < threshold && s_ba < threshold) return -1;
+  return s_ab >= s_ba ? 0 : 1;
+}
+
 struct RelationOptions {
   RelationMode mode = RelationMode::kPaper;
   double stacked_iou = 0.5;  // paper: IoU at or above this -> above/below

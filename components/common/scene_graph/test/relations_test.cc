@@ -595,6 +595,17 @@ TEST(RelationsTest, LearnedModeStacksWhatTheScorerSays) {
   EXPECT_EQ(RelationModeName(RelationMode::kLearned), "learned");
 }
 
+// The learned rule: stacked when either order reaches the threshold, the higher order upper,
+// the first on ties.
+TEST(RelationsTest, LearnedStackDecidesByTheHigherOrder) {
+  EXPECT_EQ(LearnedStack(0.2, 0.3, 0.4), -1);
+  EXPECT_EQ(LearnedStack(0.4, 0.1, 0.4), 0);
+  EXPECT_EQ(LearnedStack(0.1, 0.4, 0.4), 1);
+  EXPECT_EQ(LearnedStack(0.6, 0.6, 0.4), 0);
+  EXPECT_EQ(LearnedStack(0.5, 0.7, 0.4), 1);
+  EXPECT_EQ(LearnedStack(0.0, 0.0, 0.0), 0);
+}
+
 TEST(RelationsTest, SizeMismatchThrows) {
   Detection a = BoxDet(1, {0, 0, 5, 5});
   a.mask = Mask{3, 3, std::vector<uint8_t>(9, 1)};
