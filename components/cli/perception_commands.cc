@@ -92,7 +92,12 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(0, 10000000));
   app.add_flag("--no-resume", no_resume, "ignore an existing checkpoint");
   app.add_option("--init", o.init,
-                 "start from this model's weights (same categories, frame size and --channels)");
+                 "start from this model's weights (same categories, frame size and --channels; "
+                 "a version-3 model may start a version-4 one)");
+  app.add_option("--model-version", o.model_version,
+                 "4: centre and offsets at full resolution (default); 3: at 1/2, as the "
+                 "version-6 weights")
+      ->check(CLI::IsMember({3, 4}));
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.resume = !no_resume;
   try {

@@ -287,8 +287,11 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   }
   const std::vector<std::string>& names = detector.model_info().categories;
   std::vector<GroupingScore> scores;
+  // NMS radii of 4, 6 and 8 full-resolution pixels, in the model's head pixels.
+  const int stride = detector.model_info().stride;
   for (const float threshold : options.centre_thresholds) {
-    for (int radius : {2, 3, 4}) {
+    for (const int radius_px : {4, 6, 8}) {
+      const int radius = radius_px / stride;
       for (int min_area : {10, 25, 50, 80}) {
         for (const double min_score : options.min_scores) {
           perception::GroupingOptions g;

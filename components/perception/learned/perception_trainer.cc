@@ -32,9 +32,8 @@ namespace F = torch::nn::functional;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kStride = 2;
 constexpr int kMinInstancePx = 8;
-constexpr double kSigma = 2.0;  // head pixels
+constexpr double kSigmaPx = 4.0;  // of the centre Gaussian, full-resolution pixels
 constexpr double kSeenThreshold = 0.5;
 // Instances smaller than this (visible px, full resolution) weigh more in the centre and offset
 // losses with PerceptionTrainOptions::small_instance_weight > 1: sqrt(kSmallRefPx / area),
@@ -81,11 +80,12 @@ void Augment(const LabelledFrame& f, bool augment, Rng& rng, cv::Mat& rgb, cv::M
   cv::add(depth, noise, depth, valid);
 }
 
+// stride: of the instance maps (net::InstanceStride of the model version).
 void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_of, bool augment,
-                Rng rng, double small_weight, Sample& s) {
+                Rng rng, double small_weight, int stride, Sample& s) {
   cv::Mat rgb, depth, ids;
   Augment(f, augment, rng, rgb, depth, ids);
-  const int w = rgb.cols, h = rgb.rows, hw = w / kStride, hh = h / kStride;
+  const int w = rgb.cols, h = rgb.rows, hw = w / stride, hh = h / stride;
   const size_t n = static_cast<size_t>(w) * h, hn = static_cast<size_t>(hw) * hh;
   s.input.resize(kSegmenterInputChannels * n);
   FillSegmenterInput(rgb.ptr<uint8_t>(), depth.ptr<float>(), w, h, s.input.data());
@@ -133,7 +133,7 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
   for (int hv = 0; hv < hh; ++hv) {
     for (int hu = 0; hu < hw; ++hu) {
       const size_t j = static_cast<size_t>(hv) * hw + hu;
-      const int u = hu * kStride, v = hv * kStride;
+      const int u = hu * stride, v = hv * stride;
       const int obj = id[static_cast<size_t>(v) * w + u];
       const auto a = acc.find(obj);
       if (obj == 0 || a == acc.end()) continue;
@@ -141,22 +141,23 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
       s.visible_w[j] = 1.0f;
       if (a->second.area < kMinInstancePx) continue;
       const double cu = a->second.su / a->second.area, cv = a->second.sv / a->second.area;
-      const double pu = u + 0.5 * (kStride - 1), pv = v + 0.5 * (kStride - 1);
+      const double pu = u + 0.5 * (stride - 1), pv = v + 0.5 * (stride - 1);
       s.offset[j] = static_cast<float>((cu - pu) / net::kOffsetScale);
       s.offset[hn + j] = static_cast<float>((cv - pv) / net::kOffsetScale);
       s.offset_w[j] = instance_weight(a->second.area);  // 1 unless small_weight > 1
     }
   }
-  const int r = static_cast<int>(std::ceil(3 * kSigma));
+  const double sigma = kSigmaPx / stride;  // head pixels
+  const int r = static_cast<int>(std::ceil(3 * sigma));
   for (const auto& [obj, a] : acc) {
     if (a.area < kMinInstancePx) continue;
-    const double hcu = (a.su / a.area + 0.5) / kStride - 0.5;
-    const double hcv = (a.sv / a.area + 0.5) / kStride - 0.5;
+    const double hcu = (a.su / a.area + 0.5) / stride - 0.5;
+    const double hcv = (a.sv / a.area + 0.5) / stride - 0.5;
     const int u0 = static_cast<int>(std::lround(hcu)), v0 = static_cast<int>(std::lround(hcv));
     for (int hv = std::max(0, v0 - r); hv <= std::min(hh - 1, v0 + r); ++hv) {
       for (int hu = std::max(0, u0 - r); hu <= std::min(hw - 1, u0 + r); ++hu) {
         const double d2 = (hu - hcu) * (hu - hcu) + (hv - hcv) * (hv - hcv);
-        const float g = static_cast<float>(std::exp(-d2 / (2 * kSigma * kSigma)));
+        const float g = static_cast<float>(std::exp(-d2 / (2 * sigma * sigma)));
         float& c = s.centre[static_cast<size_t>(hv) * hw + hu];
         c = std::max(c, g);
         if (small_weight > 1) {
@@ -173,9 +174,9 @@ struct Batch {
   torch::Tensor centre_w;  // undefined: the plain mean squared error
 };
 
-Batch Stack(const std::vector<Sample>& samples, int w, int h) {
+Batch Stack(const std::vector<Sample>& samples, int w, int h, int stride) {
   const int64_t b = static_cast<int64_t>(samples.size());
-  const int64_t hw = w / kStride, hh = h / kStride;
+  const int64_t hw = w / stride, hh = h / stride;
   const size_t n = static_cast<size_t>(w) * h, hn = static_cast<size_t>(hw * hh);
   Batch out;
   out.x = torch::empty({b, kSegmenterInputChannels, h, w});
@@ -248,6 +249,7 @@ json Fingerprint(const PerceptionTrainOptions& o, const std::vector<std::string>
             {"val_frames", split.val.size()}};
   // Only when set, so checkpoints written before the option existed still resume.
   if (o.small_instance_weight > 1) f["small_instance_weight"] = o.small_instance_weight;
+  if (o.model_version != 3) f["model_version"] = o.model_version;
   return f;
 }
 
@@ -295,6 +297,10 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   if (!(o.small_instance_weight >= 1)) {
     throw std::invalid_argument("--small-instance-weight: must be >= 1");
   }
+  if (o.model_version != 3 && o.model_version != 4) {
+    throw std::invalid_argument("--model-version: must be 3 or 4, not " +
+                                std::to_string(o.model_version));
+  }
   if (frames.empty()) throw std::invalid_argument("--data: no labelled frames");
   const int w = frames.front().rgb.cols, h = frames.front().rgb.rows;
   if (w % 16 != 0 || h % 16 != 0) {
@@ -327,14 +333,21 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   info.categories = report.categories;
   info.width = w;
   info.height = h;
-  info.stride = kStride;
+  info.version = o.model_version;
+  info.stride = net::InstanceStride(o.model_version);
+  const int stride = info.stride;
+  info.grouping.nms_radius = 6 / stride;  // 6 full-resolution pixels, as version 3's default
   info.base_channels = o.base_channels;
-  net::SegmenterNet model(static_cast<int>(report.categories.size()), o.base_channels);
-  // Warm start: an earlier model of the same categories, size and width.
+  net::SegmenterNet model(static_cast<int>(report.categories.size()), o.base_channels,
+                          o.model_version);
+  // Warm start: an earlier model of the same categories, size and width, of this version or an
+  // older one (version 3 into 4: the full-resolution instance refinement keeps its fresh start,
+  // whose corrections are zero).
   if (!o.init.empty()) {
     SegmenterInfo from;
+    net::SegmenterNet init{nullptr};
     try {
-      model = LoadSegmenterModel(o.init, &from);
+      init = LoadSegmenterModel(o.init, &from);
     } catch (const std::exception& e) {
       throw std::invalid_argument(std::string("--init: ") + e.what());
     }
@@ -352,7 +365,32 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
                                   std::to_string(from.base_channels) + ", --channels is " +
                                   std::to_string(o.base_channels));
     }
-    log << "starting from the weights of " << o.init << "\n";
+    if (from.version > o.model_version) {
+      throw std::invalid_argument("--init: " + o.init + " is of model version " +
+                                  std::to_string(from.version) + ", --model-version is " +
+                                  std::to_string(o.model_version));
+    }
+    // Every parameter and buffer of the same name and shape.
+    int copied = 0, fresh = 0;
+    {
+      torch::NoGradGuard no_grad;
+      const auto params = init->named_parameters(), buffers = init->named_buffers();
+      for (auto& p : model->named_parameters()) {
+        const torch::Tensor* from_p = params.find(p.key());
+        if (from_p != nullptr && from_p->sizes() == p.value().sizes()) {
+          p.value().copy_(*from_p);
+          ++copied;
+        } else {
+          ++fresh;
+        }
+      }
+      for (auto& b : model->named_buffers()) {
+        const torch::Tensor* from_b = buffers.find(b.key());
+        if (from_b != nullptr && from_b->sizes() == b.value().sizes()) b.value().copy_(*from_b);
+      }
+    }
+    log << "starting from the weights of " << o.init << " (model version " << from.version
+        << "): " << copied << " tensors copied, " << fresh << " new\n";
   }
   for (const torch::Tensor& p : model->parameters()) report.parameters += p.numel();
   info.parameters = report.parameters;
@@ -420,9 +458,9 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
       samples.resize(hi - lo);
       for (size_t i = lo; i < hi; ++i) {
         MakeSample(frames[order[i]], class_of, o.augment, epoch_rng.Fork(static_cast<uint64_t>(i)),
-                   o.small_instance_weight, samples[i - lo]);
+                   o.small_instance_weight, stride, samples[i - lo]);
       }
-      const Batch batch = Stack(samples, w, h);
+      const Batch batch = Stack(samples, w, h, stride);
       optimizer.zero_grad();
       const LossParts l = Loss(model, batch);
       l.total.backward();
@@ -456,16 +494,16 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
         const size_t hi = std::min(split.val.size(), lo + o.batch);
         samples.resize(hi - lo);
         for (size_t i = lo; i < hi; ++i) {
-          MakeSample(frames[split.val[i]], class_of, false, Rng(0), o.small_instance_weight,
+          MakeSample(frames[split.val[i]], class_of, false, Rng(0), o.small_instance_weight, stride,
                      samples[i - lo]);
         }
-        val_loss += Loss(model, Stack(samples, w, h)).total.item<double>();
+        val_loss += Loss(model, Stack(samples, w, h, stride)).total.item<double>();
         ++val_batches;
       }
       for (int fi : split.val) {
         const LabelledFrame& f = frames[fi];
         RunSegmenterNet(model, info, f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), scratch, maps);
-        const std::vector<GroupedInstance> inst = GroupInstances(maps);
+        const std::vector<GroupedInstance> inst = GroupInstances(maps, info.grouping);
         std::vector<const graph::Mask*> masks;
         for (const GroupedInstance& g : inst) masks.push_back(&g.mask);
         std::vector<int> truth_ids;

@@ -7,7 +7,8 @@
 // augmentation (rotation by a multiple of 90 degrees, mirror, brightness/contrast,
 // depth noise) of the image, depth and id image together:
 //   semantic class per pixel (category index + 1, 0 = background);
-//   centre heatmap at 1/2 resolution: a Gaussian (sigma 2 head pixels) at the
+//   centre heatmap at the instance maps' resolution (full for model version 4, the
+//     default; 1/2 for version 3): a Gaussian (sigma 4 full-resolution pixels) at the
 //     centroid of each instance's visible pixels (instances of >= 8 px);
 //   offsets from each instance pixel to its centroid; visible fraction per pixel.
 // Loss = hardest-30 % pixel cross-entropy + 200 x centre MSE + offset L1 (on
@@ -26,9 +27,12 @@
 // order.
 //
 // Warm start (`init`): the weights (and batch-norm statistics) of an earlier model file replace
-// the seeded initialisation; its categories, frame size and width must be those of this run
-// (std::invalid_argument naming `--init` otherwise). The optimiser and the learning-rate schedule
-// start afresh. The file's path and byte size are part of the checkpoint's fingerprint.
+// the seeded initialisation, tensor by tensor of the same name and shape; its categories, frame
+// size and width must be those of this run, and its version not newer (std::invalid_argument
+// naming `--init` otherwise). A version-3 file starts a version-4 model: the new full-resolution
+// instance refinement keeps its seeded start (its corrections zero). The optimiser and the
+// learning-rate schedule start afresh. The file's path and byte size are part of the checkpoint's
+// fingerprint.
 
 #include <cstdint>
 #include <iosfwd>
@@ -52,6 +56,7 @@ struct PerceptionTrainOptions {
   bool resume = true;
   std::string init;  // a model file to start from ("" = the seeded initialisation)
   bool augment = true;
+  int model_version = 4;  // 3 or 4 (segmenter_io.h, segmenter_net.h)
   // Small instances weigh up to this much more in the centre and offset losses
   // (sqrt(1000 px / visible area), clamped to [1, this]); 1: every pixel alike, as before.
   double small_instance_weight = 1;

@@ -148,11 +148,16 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       }
     }
     if (info.categories.empty() || info.categories.size() > 250 || info.width <= 0 ||
-        info.height <= 0 || info.base_channels <= 0 || info.stride != 2) {
+        info.height <= 0 || info.base_channels <= 0) {
       throw std::runtime_error("invalid segmenter metadata");
     }
+    if (info.stride != net::InstanceStride(info.version)) {
+      throw std::runtime_error("stride " + std::to_string(info.stride) + " for model version " +
+                               std::to_string(info.version) + " (expected " +
+                               std::to_string(net::InstanceStride(info.version)) + ")");
+    }
     net::SegmenterNet model(static_cast<int>(info.categories.size()), info.base_channels,
-                            info.version >= 3);
+                            info.version);
     model->load(archive);
     info.parameters = 0;
     for (const torch::Tensor& p : model->parameters()) info.parameters += p.numel();

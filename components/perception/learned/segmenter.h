@@ -21,9 +21,9 @@ namespace mqa::perception {
 struct SegmenterInfo {
   std::vector<std::string> categories;  // semantic class k >= 1 is categories[k - 1]
   int width = 224, height = 224;        // the only input size
-  int stride = 2;                       // head resolution = input / stride
+  int stride = 2;                       // instance maps' resolution = input / stride
   int base_channels = 16;
-  int version = 3;  // of the model file (segmenter_io.h); training writes the newest
+  int version = 3;  // of the model file (segmenter_io.h; version 4 has stride 1)
   int64_t parameters = 0;
   // The grouping the model was tuned with (`mqa tune perception`; defaults otherwise).
   GroupingOptions grouping;

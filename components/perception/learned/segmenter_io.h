@@ -11,8 +11,9 @@
 namespace mqa::perception {
 
 // 2: the semantic head at full resolution (segmenter_net.h); 3: that head residual over
-// logits at 1/2 (written now). Versions 2 and 3 are read; version-1 files are refused.
-inline constexpr int kSegmenterModelVersion = 3;
+// logits at 1/2; 4: the instance maps at full resolution too (stride 1). Versions 2 to 4
+// are read; version-1 files are refused. Training writes version 4 unless told 3.
+inline constexpr int kSegmenterModelVersion = 4;
 inline constexpr int kOldestSegmenterModelVersion = 2;
 
 void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,

@@ -19,7 +19,8 @@ torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) {
   return torch::relu(bn->forward(conv->forward(x)));
 }
 
-SegmenterNetImpl::SegmenterNetImpl(int classes, int c, bool residual_semantic) {
+SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version) : version_(version) {
+  const bool residual_semantic = version >= 3;
   const int c0 = std::max(8, c / 2);  // width of the full-resolution stem
   stem = register_module("stem", ConvBnRelu(4, c0));
   e1a = register_module("e1a", ConvBnRelu(4, c, 2));
@@ -50,6 +51,19 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c, bool residual_semantic) {
       register_module("offset_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 2, 1)));
   visible_out =
       register_module("visible_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
+  if (version >= 4) {
+    refine_inst = register_module("refine_inst", ConvBnRelu(2 * c + c0, c0));
+    centre_fine =
+        register_module("centre_fine", torch::nn::Conv2d(torch::nn::Conv2dOptions(c0, 1, 1)));
+    offset_fine =
+        register_module("offset_fine", torch::nn::Conv2d(torch::nn::Conv2dOptions(c0, 2, 1)));
+    // The corrections start at zero: the maps are the 1/2 ones upsampled.
+    torch::NoGradGuard no_grad;
+    for (torch::nn::Conv2d* fine : {&centre_fine, &offset_fine}) {
+      (*fine)->weight.zero_();
+      (*fine)->bias.zero_();
+    }
+  }
 }
 
 namespace {
@@ -78,12 +92,21 @@ SegmenterOut SegmenterNetImpl::forward(const torch::Tensor& x) {
   const torch::Tensor hi = head_inst->forward(y);
   SegmenterOut out;
   // Semantic at full resolution: the 1/2 features upsampled, refined with the stem's edges.
-  out.semantic = sem_out->forward(refine->forward(torch::cat({UpTo(hs, x), stem->forward(x)}, 1)));
+  const torch::Tensor edges = stem->forward(x);
+  out.semantic = sem_out->forward(refine->forward(torch::cat({UpTo(hs, x), edges}, 1)));
   // Version 3: plus the wide features' own logits, upsampled (the refinement corrects them).
   if (sem_half) out.semantic = out.semantic + UpTo(sem_half->forward(hs), x);
-  out.centre = centre_out->forward(hi);
-  out.offset = offset_out->forward(hi);
-  out.visible = torch::sigmoid(visible_out->forward(hi));
+  if (version_ < 4) {
+    out.centre = centre_out->forward(hi);
+    out.offset = offset_out->forward(hi);
+    out.visible = torch::sigmoid(visible_out->forward(hi));
+    return out;
+  }
+  // Version 4: the instance maps at full resolution, the 1/2 ones upsampled plus corrections.
+  const torch::Tensor fine = refine_inst->forward(torch::cat({UpTo(hi, x), edges}, 1));
+  out.centre = UpTo(centre_out->forward(hi), x) + centre_fine->forward(fine);
+  out.offset = UpTo(offset_out->forward(hi), x) + offset_fine->forward(fine);
+  out.visible = torch::sigmoid(UpTo(visible_out->forward(hi), x));
   return out;
 }
 

@@ -12,6 +12,12 @@
 // Model version 3 makes that head residual: semantic logits from the wide 1/2 features
 // (upsampled) plus the full-resolution correction, so the categories come from the 1/2
 // features and the edges from the stem (version 2's narrow refinement named objects worse).
+// Model version 4 brings the instance maps to full resolution the same way: centre and
+// offsets are the 1/2 maps upsampled plus a correction from a full-resolution refinement of
+// the instance features with the stem's edges (the visible fraction is only upsampled). The
+// small objects' pixels were merged into the object they lie on because a 1/2 cell of a 3 px
+// pen mostly sees its neighbour and points at the neighbour's centre. The corrections start
+// at zero, so a version-3 model warm-starts a version-4 one with the same maps (upsampled).
 
 #include <torch/torch.h>
 
@@ -27,18 +33,22 @@ struct ConvBnReluImpl : torch::nn::Module {
 };
 TORCH_MODULE(ConvBnRelu);
 
+// The instance maps' resolution: input / stride (2 up to version 3, 1 from version 4).
+inline int InstanceStride(int version) { return version >= 4 ? 1 : 2; }
+
 struct SegmenterOut {
   torch::Tensor semantic;  // N x (classes + 1) x H x W, logits
-  torch::Tensor centre;    // N x 1 x H/2 x W/2
-  torch::Tensor offset;    // N x 2 x H/2 x W/2, (du, dv) / kOffsetScale
-  torch::Tensor visible;   // N x 1 x H/2 x W/2, in (0, 1)
+  torch::Tensor centre;    // N x 1 x H/s x W/s, s = InstanceStride(version)
+  torch::Tensor offset;    // N x 2 x H/s x W/s, (du, dv) / kOffsetScale
+  torch::Tensor visible;   // N x 1 x H/s x W/s, in (0, 1)
 };
 
 struct SegmenterNetImpl : torch::nn::Module {
-  // classes: object categories (background is extra); c: base width; residual_semantic:
-  // model version 3's semantic head (false: version 2).
-  SegmenterNetImpl(int classes, int c, bool residual_semantic = true);
+  // classes: object categories (background is extra); c: base width; version: of the model
+  // file (2, 3 or 4; segmenter_io.h).
+  SegmenterNetImpl(int classes, int c, int version);
   SegmenterOut forward(const torch::Tensor& x);
+  int version() const { return version_; }
 
   ConvBnRelu stem{nullptr};                             // 1/1
   ConvBnRelu e1a{nullptr}, e1b{nullptr};                // 1/2
@@ -50,6 +60,12 @@ struct SegmenterNetImpl : torch::nn::Module {
   torch::nn::Conv2d sem_out{nullptr}, centre_out{nullptr}, offset_out{nullptr},
       visible_out{nullptr};
   torch::nn::Conv2d sem_half{nullptr};  // version 3: logits at 1/2 from the wide features
+  // Version 4: the full-resolution instance refinement and its corrections (zero at start).
+  ConvBnRelu refine_inst{nullptr};
+  torch::nn::Conv2d centre_fine{nullptr}, offset_fine{nullptr};
+
+ private:
+  int version_ = 3;
 };
 TORCH_MODULE(SegmenterNet);
 

@@ -402,44 +402,132 @@ TEST(Segmenter, FlipAverageIsMirrorEquivariant) {
   EXPECT_GT(plain_u, 1e-2);
 }
 
-// Model files of version 2 (the narrow full-resolution semantic head) and 3 (that head
-// residual over logits at 1/2, what training writes now) are both read; others are refused.
-TEST(Segmenter, ReadsModelVersionsTwoAndThreeAndRefusesOthers) {
+// Model files of version 2 (the narrow full-resolution semantic head), 3 (that head residual
+// over logits at 1/2) and 4 (the instance maps at full resolution, what training writes now) are
+// read; others, or a stride that is not the version's, are refused.
+TEST(Segmenter, ReadsModelVersionsTwoToFourAndRefusesOthers) {
   SegmenterInfo info;
   info.categories = {"block", "puck"};
   info.width = info.height = 64;
   info.base_channels = 8;
   info.version = 2;
-  net::SegmenterNet v2(2, 8, /*residual_semantic=*/false);
+  net::SegmenterNet v2(2, 8, 2);
   SaveSegmenterModel(v2, info, TempPath("v2.pt"));
   info.version = 3;
-  net::SegmenterNet v3(2, 8, /*residual_semantic=*/true);
+  net::SegmenterNet v3(2, 8, 3);
   SaveSegmenterModel(v3, info, TempPath("v3.pt"));
+  info.version = 4;
+  info.stride = 1;
+  net::SegmenterNet v4(2, 8, 4);
+  SaveSegmenterModel(v4, info, TempPath("v4.pt"));
   const auto s2 = Segmenter::Load(TempPath("v2.pt"));
   const auto s3 = Segmenter::Load(TempPath("v3.pt"));
+  const auto s4 = Segmenter::Load(TempPath("v4.pt"));
   EXPECT_EQ(s2->info().version, 2);
   EXPECT_EQ(s3->info().version, 3);
+  EXPECT_EQ(s4->info().version, 4);
+  EXPECT_EQ(s4->info().stride, 1);
   EXPECT_EQ(s3->info().parameters - s2->info().parameters, 2 * 8 * 3 + 3);  // the 1 x 1 conv
+  // Version 4 adds the refinement (3 x 3 conv of 2c + c0 -> c0 channels, its batch norm) and
+  // the two 1 x 1 corrections; c = 8, c0 = 8.
+  EXPECT_EQ(s4->info().parameters - s3->info().parameters,
+            (24 * 8 * 9 + 2 * 8) + (8 * 1 + 1) + (8 * 2 + 2));
   const LabelledFrame f = SyntheticFrames(1, 4)[0];
-  SegmenterMaps m2, m3;
+  SegmenterMaps m2, m3, m4;
   s2->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), m2);
   s3->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), m3);
+  s4->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), m4);
   EXPECT_EQ(m2.semantic.size(), m3.semantic.size());
+  EXPECT_EQ(m3.centre.size(), 32u * 32u);
+  EXPECT_EQ(m4.stride, 1);
+  EXPECT_EQ(m4.centre.size(), 64u * 64u);
+  EXPECT_EQ(m4.offset_u.size(), 64u * 64u);
+  EXPECT_NO_THROW(GroupInstances(m4));
   // A trained model is the newest version.
   PerceptionTrainOptions o = TinyOptions(TempPath("newest.pt"));
   o.epochs = 1;
   std::ostringstream log;
   TrainPerception(SyntheticFrames(4, 5), o, log);
   EXPECT_EQ(Segmenter::Load(o.out)->info().version, kSegmenterModelVersion);
-  info.version = 4;
-  SaveSegmenterModel(v3, info, TempPath("v4.pt"));
-  try {
-    Segmenter::Load(TempPath("v4.pt"));
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("segmenter model version 4"), std::string::npos)
-        << e.what();
+  EXPECT_EQ(Segmenter::Load(o.out)->info().stride, 1);
+  const auto refused = [](const std::string& path, const std::string& what) {
+    try {
+      Segmenter::Load(path);
+      ADD_FAILURE() << path << " was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  info.version = 5;
+  SaveSegmenterModel(v4, info, TempPath("v5.pt"));
+  refused(TempPath("v5.pt"), "segmenter model version 5");
+  info.version = 3;  // stride 1 is version 4's
+  SaveSegmenterModel(v3, info, TempPath("v3_stride1.pt"));
+  refused(TempPath("v3_stride1.pt"), "stride 1 for model version 3");
+}
+
+// Version 4's full-resolution corrections start at zero: with version 3's weights copied in, its
+// centre and offset maps are version 3's upsampled, so a version-3 model warm-starts it without a
+// jump. Training from a version-3 file copies every tensor but the seven new ones.
+TEST(Segmenter, VersionFourStartsAsVersionThreeUpsampled) {
+  torch::manual_seed(5);
+  net::SegmenterNet v3(2, 8, 3), v4(2, 8, 4);
+  {
+    torch::NoGradGuard no_grad;
+    const auto from = v3->named_parameters();
+    for (auto& p : v4->named_parameters()) {
+      if (const torch::Tensor* q = from.find(p.key())) p.value().copy_(*q);
+    }
   }
+  v3->eval();
+  v4->eval();
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor x = torch::rand({1, 4, 64, 64});
+    const net::SegmenterOut a = v3->forward(x), b = v4->forward(x);
+    namespace F = torch::nn::functional;
+    const auto up = [](const torch::Tensor& t) {
+      return F::interpolate(t, F::InterpolateFuncOptions()
+                                   .size(std::vector<int64_t>{64, 64})
+                                   .mode(torch::kBilinear)
+                                   .align_corners(false));
+    };
+    ASSERT_EQ(b.centre.size(2), 64);
+    EXPECT_LT((b.centre - up(a.centre)).abs().max().item<double>(), 1e-5);
+    EXPECT_LT((b.offset - up(a.offset)).abs().max().item<double>(), 1e-5);
+    EXPECT_LT((b.semantic - a.semantic).abs().max().item<double>(), 1e-5);
+    EXPECT_GT(b.centre.abs().max().item<double>(), 0.0);
+  }
+
+  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 8);
+  PerceptionTrainOptions old = TinyOptions(TempPath("from_v3.pt"));
+  old.epochs = 1;
+  old.model_version = 3;
+  std::ostringstream log;
+  TrainPerception(frames, old, log);
+  EXPECT_EQ(Segmenter::Load(old.out)->info().version, 3);
+  PerceptionTrainOptions up4 = TinyOptions(TempPath("to_v4.pt"));
+  up4.epochs = 1;
+  up4.init = old.out;
+  TrainPerception(frames, up4, log);
+  EXPECT_NE(log.str().find("(model version 3): "), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find(" tensors copied, 7 new"), std::string::npos) << log.str();
+  EXPECT_EQ(Segmenter::Load(up4.out)->info().version, 4);
+  // Not the other way: a version-4 file cannot start a version-3 model.
+  PerceptionTrainOptions down = old;
+  down.out = TempPath("down.pt");
+  down.init = up4.out;
+  try {
+    TrainPerception(frames, down, log);
+    ADD_FAILURE() << "a newer model started an older one";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--init"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("model version 4"), std::string::npos) << e.what();
+  }
+  PerceptionTrainOptions bad = old;
+  bad.model_version = 5;
+  EXPECT_THROW(TrainPerception(frames, bad, log), std::invalid_argument);
 }
 
 TEST(LearnedDetector, RefusesFramesOfAnotherSize) {
