@@ -95,9 +95,10 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
                  "start from this model's weights (same categories, frame size and --channels; "
                  "a version-3 model may start a version-4 one)");
   app.add_option("--model-version", o.model_version,
-                 "4: centre and offsets at full resolution (default); 3: at 1/2, as the "
-                 "version-6 weights")
-      ->check(CLI::IsMember({3, 4}));
+                 "3: centre and offsets at 1/2, as the shipped weights; 4: at full resolution "
+                 "(a version-3 --init starts it)")
+      ->check(CLI::IsMember({3, 4}))
+      ->capture_default_str();
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.resume = !no_resume;
   try {

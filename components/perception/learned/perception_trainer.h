@@ -7,8 +7,8 @@
 // augmentation (rotation by a multiple of 90 degrees, mirror, brightness/contrast,
 // depth noise) of the image, depth and id image together:
 //   semantic class per pixel (category index + 1, 0 = background);
-//   centre heatmap at the instance maps' resolution (full for model version 4, the
-//     default; 1/2 for version 3): a Gaussian (sigma 4 full-resolution pixels) at the
+//   centre heatmap at the instance maps' resolution (1/2 for model version 3, the
+//     default; full for version 4): a Gaussian (sigma 4 full-resolution pixels) at the
 //     centroid of each instance's visible pixels (instances of >= 8 px);
 //   offsets from each instance pixel to its centroid; visible fraction per pixel.
 // Loss = hardest-30 % pixel cross-entropy + 200 x centre MSE + offset L1 (on
@@ -56,7 +56,9 @@ struct PerceptionTrainOptions {
   bool resume = true;
   std::string init;  // a model file to start from ("" = the seeded initialisation)
   bool augment = true;
-  int model_version = 4;  // 3 or 4 (segmenter_io.h, segmenter_net.h)
+  // 3 (the shipped weights' version) or 4 (instance maps at full resolution; tried, not shipped:
+  // deploy/models/perception.md); segmenter_io.h, segmenter_net.h.
+  int model_version = 3;
   // Small instances weigh up to this much more in the centre and offset losses
   // (sqrt(1000 px / visible area), clamped to [1, this]); 1: every pixel alike, as before.
   double small_instance_weight = 1;

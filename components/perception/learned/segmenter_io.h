@@ -12,7 +12,7 @@ namespace mqa::perception {
 
 // 2: the semantic head at full resolution (segmenter_net.h); 3: that head residual over
 // logits at 1/2; 4: the instance maps at full resolution too (stride 1). Versions 2 to 4
-// are read; version-1 files are refused. Training writes version 4 unless told 3.
+// are read; version-1 files are refused. Training writes version 3 unless told 4.
 inline constexpr int kSegmenterModelVersion = 4;
 inline constexpr int kOldestSegmenterModelVersion = 2;
 

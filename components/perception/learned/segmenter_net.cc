@@ -52,7 +52,9 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version) : version_(v
   visible_out =
       register_module("visible_out", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, 1, 1)));
   if (version >= 4) {
-    refine_inst = register_module("refine_inst", ConvBnRelu(2 * c + c0, c0));
+    inst_narrow =
+        register_module("inst_narrow", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, c0, 1)));
+    refine_inst = register_module("refine_inst", ConvBnRelu(2 * c0, c0));
     centre_fine =
         register_module("centre_fine", torch::nn::Conv2d(torch::nn::Conv2dOptions(c0, 1, 1)));
     offset_fine =
@@ -103,7 +105,8 @@ SegmenterOut SegmenterNetImpl::forward(const torch::Tensor& x) {
     return out;
   }
   // Version 4: the instance maps at full resolution, the 1/2 ones upsampled plus corrections.
-  const torch::Tensor fine = refine_inst->forward(torch::cat({UpTo(hi, x), edges}, 1));
+  const torch::Tensor fine =
+      refine_inst->forward(torch::cat({UpTo(inst_narrow->forward(hi), x), edges}, 1));
   out.centre = UpTo(centre_out->forward(hi), x) + centre_fine->forward(fine);
   out.offset = UpTo(offset_out->forward(hi), x) + offset_fine->forward(fine);
   out.visible = torch::sigmoid(UpTo(visible_out->forward(hi), x));

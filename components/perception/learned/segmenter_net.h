@@ -14,7 +14,8 @@
 // features and the edges from the stem (version 2's narrow refinement named objects worse).
 // Model version 4 brings the instance maps to full resolution the same way: centre and
 // offsets are the 1/2 maps upsampled plus a correction from a full-resolution refinement of
-// the instance features with the stem's edges (the visible fraction is only upsampled). The
+// the instance features (first narrowed to c0 channels at 1/2: full resolution is where the
+// time goes) with the stem's edges (the visible fraction is only upsampled). The
 // small objects' pixels were merged into the object they lie on because a 1/2 cell of a 3 px
 // pen mostly sees its neighbour and points at the neighbour's centre. The corrections start
 // at zero, so a version-3 model warm-starts a version-4 one with the same maps (upsampled).
@@ -61,6 +62,7 @@ struct SegmenterNetImpl : torch::nn::Module {
       visible_out{nullptr};
   torch::nn::Conv2d sem_half{nullptr};  // version 3: logits at 1/2 from the wide features
   // Version 4: the full-resolution instance refinement and its corrections (zero at start).
+  torch::nn::Conv2d inst_narrow{nullptr};  // 1 x 1, 2c -> c0, at 1/2
   ConvBnRelu refine_inst{nullptr};
   torch::nn::Conv2d centre_fine{nullptr}, offset_fine{nullptr};
 

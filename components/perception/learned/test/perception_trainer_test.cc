@@ -404,7 +404,8 @@ TEST(Segmenter, FlipAverageIsMirrorEquivariant) {
 
 // Model files of version 2 (the narrow full-resolution semantic head), 3 (that head residual
 // over logits at 1/2) and 4 (the instance maps at full resolution, what training writes now) are
-// read; others, or a stride that is not the version's, are refused.
+// read; others, or a stride that is not the version's, are refused. Training writes version 3
+// unless told 4.
 TEST(Segmenter, ReadsModelVersionsTwoToFourAndRefusesOthers) {
   SegmenterInfo info;
   info.categories = {"block", "puck"};
@@ -428,10 +429,10 @@ TEST(Segmenter, ReadsModelVersionsTwoToFourAndRefusesOthers) {
   EXPECT_EQ(s4->info().version, 4);
   EXPECT_EQ(s4->info().stride, 1);
   EXPECT_EQ(s3->info().parameters - s2->info().parameters, 2 * 8 * 3 + 3);  // the 1 x 1 conv
-  // Version 4 adds the refinement (3 x 3 conv of 2c + c0 -> c0 channels, its batch norm) and
-  // the two 1 x 1 corrections; c = 8, c0 = 8.
+  // Version 4 adds the narrowing (1 x 1, 2c -> c0), the refinement (3 x 3 conv of 2 c0 -> c0
+  // channels, its batch norm) and the two 1 x 1 corrections; c = 8, c0 = 8.
   EXPECT_EQ(s4->info().parameters - s3->info().parameters,
-            (24 * 8 * 9 + 2 * 8) + (8 * 1 + 1) + (8 * 2 + 2));
+            (16 * 8 + 8) + (16 * 8 * 9 + 2 * 8) + (8 * 1 + 1) + (8 * 2 + 2));
   const LabelledFrame f = SyntheticFrames(1, 4)[0];
   SegmenterMaps m2, m3, m4;
   s2->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), m2);
@@ -443,10 +444,15 @@ TEST(Segmenter, ReadsModelVersionsTwoToFourAndRefusesOthers) {
   EXPECT_EQ(m4.centre.size(), 64u * 64u);
   EXPECT_EQ(m4.offset_u.size(), 64u * 64u);
   EXPECT_NO_THROW(GroupInstances(m4));
-  // A trained model is the newest version.
-  PerceptionTrainOptions o = TinyOptions(TempPath("newest.pt"));
+  // Training writes version 3 unless told 4 (the newest).
+  PerceptionTrainOptions o = TinyOptions(TempPath("default_version.pt"));
   o.epochs = 1;
   std::ostringstream log;
+  TrainPerception(SyntheticFrames(4, 5), o, log);
+  EXPECT_EQ(Segmenter::Load(o.out)->info().version, 3);
+  EXPECT_EQ(Segmenter::Load(o.out)->info().stride, 2);
+  o.out = TempPath("newest.pt");
+  o.model_version = 4;
   TrainPerception(SyntheticFrames(4, 5), o, log);
   EXPECT_EQ(Segmenter::Load(o.out)->info().version, kSegmenterModelVersion);
   EXPECT_EQ(Segmenter::Load(o.out)->info().stride, 1);
@@ -469,7 +475,7 @@ TEST(Segmenter, ReadsModelVersionsTwoToFourAndRefusesOthers) {
 
 // Version 4's full-resolution corrections start at zero: with version 3's weights copied in, its
 // centre and offset maps are version 3's upsampled, so a version-3 model warm-starts it without a
-// jump. Training from a version-3 file copies every tensor but the seven new ones.
+// jump. Training from a version-3 file copies every tensor but the nine new ones.
 TEST(Segmenter, VersionFourStartsAsVersionThreeUpsampled) {
   torch::manual_seed(5);
   net::SegmenterNet v3(2, 8, 3), v4(2, 8, 4);
@@ -509,10 +515,11 @@ TEST(Segmenter, VersionFourStartsAsVersionThreeUpsampled) {
   EXPECT_EQ(Segmenter::Load(old.out)->info().version, 3);
   PerceptionTrainOptions up4 = TinyOptions(TempPath("to_v4.pt"));
   up4.epochs = 1;
+  up4.model_version = 4;
   up4.init = old.out;
   TrainPerception(frames, up4, log);
   EXPECT_NE(log.str().find("(model version 3): "), std::string::npos) << log.str();
-  EXPECT_NE(log.str().find(" tensors copied, 7 new"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find(" tensors copied, 9 new"), std::string::npos) << log.str();
   EXPECT_EQ(Segmenter::Load(up4.out)->info().version, 4);
   // Not the other way: a version-4 file cannot start a version-3 model.
   PerceptionTrainOptions down = old;
