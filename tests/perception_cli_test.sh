@@ -23,9 +23,11 @@ expect eval 0 "category accuracy" -- "$mqa" eval perception --data "$work/data" 
 check eval-json grep -q '"recall_seen"' "$work/eval.json"
 check eval-confusion test -s "$work/eval/confusion_easy.png"
 check eval-overlay compgen -G "$work/eval/overlay_easy_000_*.png"
-# Every seen object that is not matched is counted once among the misses (merged, loose, absent).
+# Every seen object that is not matched is counted once among the misses (merged, loose, absent);
+# those of them with a centre peak are no more than the misses, and the share of their pixels
+# labelled their own category is a share.
 "$mqa" eval perception --data "$work/data" --model "$work/tiny.pt" --quiet > "$work/eval.txt" 2>&1
-check eval-misses-add-up bash -c "awk '/^  category +objects/{t=1; next} t && NF==9 {n++; d = \$3 * (1 - \$4) - (\$7 + \$8 + \$9); if (d > 0.5 || d < -0.5) bad++} END {exit !(n > 0 && bad == 0)}' '$work/eval.txt'"
+check eval-misses-add-up bash -c "awk '/^  category +objects/{t=1; next} t && NF==11 {n++; m = \$7 + \$8 + \$9; d = \$3 * (1 - \$4) - m; if (d > 0.5 || d < -0.5 || \$10 > m || \$11 < 0 || \$11 > 1) bad++} END {exit !(n > 0 && bad == 0)}' '$work/eval.txt'"
 frame_dir=$(ls -d "$work"/data/episodes/*/ | head -1)
 expect perceive 0 "detections:" -- "$mqa" perceive --rgb "$frame_dir/rgb_0.png" \
   --depth "$frame_dir/depth_0.png" --model "$work/tiny.pt" --out "$work/perceive"

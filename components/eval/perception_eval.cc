@@ -15,6 +15,7 @@
 
 #include "components/common/torch/torch_threads.h"
 #include "components/perception/core/detection_picture.h"
+#include "components/perception/core/instance_grouping.h"
 #include "components/perception/core/instance_matching.h"
 #include "components/perception/learned/frame_dataset.h"
 #include "components/perception/learned/learned_detector.h"
@@ -108,6 +109,15 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
     for (const auto& ob : f.objects) truth_ids.push_back(ob.id);
     const perception::InstanceMatch m =
         perception::MatchInstances(masks, f.ids.ptr<uint16_t>(), f.ids.cols, f.ids.rows, truth_ids);
+    // The grouping's centre peaks, as full-resolution pixel indices (for the misses' diagnosis).
+    const perception::SegmenterMaps& maps = detector.last_maps();
+    std::vector<size_t> peak_pixels;
+    for (const perception::CentrePeak& p : perception::FindCentres(
+             maps.centre, maps.head_width(), maps.head_height(), detector.model_info().grouping)) {
+      const int u = std::min(maps.width - 1, p.u * maps.stride + maps.stride / 2);
+      const int v = std::min(maps.height - 1, p.v * maps.stride + maps.stride / 2);
+      peak_pixels.push_back(static_cast<size_t>(v) * maps.width + u);
+    }
     ++r.frames;
     r.detections += static_cast<int>(masks.size());
     for (size_t t = 0; t < truth_ids.size(); ++t) {
@@ -144,6 +154,16 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
           } else {
             ++(covering->category == ob.category ? c.missed_loose : c.missed_merged);
           }
+          bool centred = false;
+          for (const size_t i : peak_pixels) centred = centred || id[i] == ob.id;
+          c.missed_with_centre += centred;
+          const auto own = index_of.find(ob.category);
+          int own_px = 0;
+          for (size_t k = 0; k < maps.semantic.size(); ++k) {
+            own_px +=
+                id[k] == ob.id && own != index_of.end() && maps.semantic[k] == own->second + 1;
+          }
+          c.missed_own_semantic_sum += static_cast<double>(own_px) / m.truth_area[t];
         }
         continue;
       }
@@ -473,17 +493,20 @@ std::string FormatPerceptionReport(const PerceptionEvalReport& r) {
                 r.net_ms_median);
   s << buf;
   s << "  category      objects  seen  recall_seen  cat_acc  mIoU   missed: merged  loose  "
-       "absent\n";
+       "absent  centre  own_sem\n";
   for (const auto& [name, c] : r.per_category) {
-    std::snprintf(buf, sizeof(buf), "  %-12s %8d %5d  %11.3f  %7.3f  %.3f  %14d  %5d  %6d\n",
-                  name.c_str(), c.objects, c.seen, Ratio(c.seen_matched, c.seen),
-                  Ratio(c.correct, c.matched), Ratio(c.iou_sum, c.seen_matched), c.missed_merged,
-                  c.missed_loose, c.missed_absent);
+    const int missed = c.missed_merged + c.missed_loose + c.missed_absent;
+    std::snprintf(
+        buf, sizeof(buf), "  %-12s %8d %5d  %11.3f  %7.3f  %.3f  %14d  %5d  %6d  %6d  %7.3f\n",
+        name.c_str(), c.objects, c.seen, Ratio(c.seen_matched, c.seen), Ratio(c.correct, c.matched),
+        Ratio(c.iou_sum, c.seen_matched), c.missed_merged, c.missed_loose, c.missed_absent,
+        c.missed_with_centre, Ratio(c.missed_own_semantic_sum, missed));
     s << buf;
   }
   s << "  (missed: seen objects unmatched. One detection covers >= half of the object but "
        "spreads beyond it: merged = of another category, loose = of its own; absent = none "
-       "covers half)\n";
+       "covers half. centre: of the missed, those with a centre peak on their pixels; own_sem: "
+       "their pixels' mean share labelled their own category)\n";
   return s.str();
 }
 
@@ -492,14 +515,18 @@ std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& report
   for (const PerceptionEvalReport& r : reports) {
     json per = json::object();
     for (const auto& [name, c] : r.per_category) {
-      per[name] = {{"objects", c.objects},
-                   {"seen", c.seen},
-                   {"recall_seen", Ratio(c.seen_matched, c.seen)},
-                   {"category_accuracy", Ratio(c.correct, c.matched)},
-                   {"mask_miou", Ratio(c.iou_sum, c.seen_matched)},
-                   {"missed_seen_merged", c.missed_merged},
-                   {"missed_seen_loose", c.missed_loose},
-                   {"missed_seen_absent", c.missed_absent}};
+      per[name] = {
+          {"objects", c.objects},
+          {"seen", c.seen},
+          {"recall_seen", Ratio(c.seen_matched, c.seen)},
+          {"category_accuracy", Ratio(c.correct, c.matched)},
+          {"mask_miou", Ratio(c.iou_sum, c.seen_matched)},
+          {"missed_seen_merged", c.missed_merged},
+          {"missed_seen_loose", c.missed_loose},
+          {"missed_seen_absent", c.missed_absent},
+          {"missed_seen_with_centre", c.missed_with_centre},
+          {"missed_seen_own_semantic",
+           Ratio(c.missed_own_semantic_sum, c.missed_merged + c.missed_loose + c.missed_absent)}};
     }
     out.push_back({{"data", r.data_dir},
                    {"difficulty", r.difficulty},

@@ -43,6 +43,11 @@ struct CategoryFigures {
   // visible pixels but spreads beyond it, a detection of another category (merged into a
   // neighbour) or of its own (a loose mask); or none does (no detection, or fragments of it).
   int missed_merged = 0, missed_loose = 0, missed_absent = 0;
+  // Of those missed: how many have a centre peak (the model's grouping) on one of their visible
+  // pixels (the heatmap found them: their pixels voted elsewhere), and the summed share of their
+  // visible pixels whose semantic class is their own (whether the semantics knew them).
+  int missed_with_centre = 0;
+  double missed_own_semantic_sum = 0;
 };
 
 struct PerceptionEvalReport {
