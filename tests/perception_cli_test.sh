@@ -44,11 +44,11 @@ check tuned-written test -s "$work/tuned.pt"
 # A fixed centre threshold (what a QA validation chose): every row of the grid has it.
 "$mqa" tune perception --data "$work/data" --model "$work/tiny.pt" --out "$work/fixed.pt" \
   --centre-thresholds 0.25 > "$work/fixed.txt" 2>&1
-check tune-fixed-threshold bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==6 {n++; if (\$1 != \"0.25\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/fixed.txt'"
+check tune-fixed-threshold bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==7 {n++; if (\$1 != \"0.25\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/fixed.txt'"
 # A fixed minimum score (the grid's fourth column): every row has it.
 "$mqa" tune perception --data "$work/data" --model "$work/tiny.pt" --out "$work/scored.pt" \
   --centre-thresholds 0.25 --min-scores 0.3 > "$work/scored.txt" 2>&1
-check tune-fixed-min-score bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==6 {n++; if (\$4 != \"0.30\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/scored.txt'"
+check tune-fixed-min-score bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==7 {n++; if (\$4 != \"0.30\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/scored.txt'"
 expect tune-min-score-out-of-range 2 "--min-scores" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --min-scores 1.5
 expect tune-threshold-out-of-range 2 "--centre-thresholds" -- "$mqa" tune perception \

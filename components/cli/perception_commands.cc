@@ -419,18 +419,26 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
       ->delimiter(',')
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
+  app.add_option("--class-vote-slacks", o.class_vote_slacks,
+                 "class-aware vote slacks to try, px (comma-separated; 0: off): a pixel votes "
+                 "for the nearest centre of its own class when it is at most this much farther")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (out.empty()) out = model;
   try {
     std::vector<eval::GroupingScore> shape_trials;
     const std::vector<eval::GroupingScore> scores =
         eval::TuneGrouping(SplitDirs(data), model, o, &shape_trials);
-    std::printf("centre_threshold nms_radius min_area min_score  recall_seen precision_seen\n");
+    std::printf(
+        "centre_threshold nms_radius min_area min_score class_slack  recall_seen "
+        "precision_seen\n");
     for (size_t k = 0; k < std::min<size_t>(scores.size(), 10); ++k) {
       const eval::GroupingScore& g = scores[k];
-      std::printf("%16.2f %10d %8d %9.2f  %11.3f %14.3f\n", g.grouping.centre_threshold,
+      std::printf("%16.2f %10d %8d %9.2f %11.1f  %11.3f %14.3f\n", g.grouping.centre_threshold,
                   g.grouping.nms_radius, g.grouping.min_area_px, g.grouping.min_score,
-                  g.recall_seen, g.precision_seen);
+                  g.grouping.class_vote_slack_px, g.recall_seen, g.precision_seen);
     }
     // The model's category names, read once for both per-category lines.
     const perception::GroupingOptions& chosen = scores.front().grouping;

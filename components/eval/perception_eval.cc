@@ -292,6 +292,15 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
       throw std::invalid_argument("--min-scores: " + std::to_string(m) + " is outside [0, 1)");
     }
   }
+  if (options.class_vote_slacks.empty()) {
+    throw std::invalid_argument("--class-vote-slacks: no value");
+  }
+  for (const float m : options.class_vote_slacks) {
+    if (!(m >= 0 && m <= 100)) {
+      throw std::invalid_argument("--class-vote-slacks: " + std::to_string(m) +
+                                  " is outside [0, 100] px");
+    }
+  }
   SetTorchThreads(options.threads);
   perception::LearnedDetector detector(model);
   perception::FrameDatasetOptions fo;
@@ -314,12 +323,15 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
       const int radius = radius_px / stride;
       for (int min_area : {10, 25, 50, 80}) {
         for (const double min_score : options.min_scores) {
-          perception::GroupingOptions g;
-          g.centre_threshold = threshold;
-          g.nms_radius = radius;
-          g.min_area_px = min_area;
-          g.min_score = min_score;
-          scores.push_back(ScoreGrouping(g, frames, maps, names));
+          for (const float slack : options.class_vote_slacks) {
+            perception::GroupingOptions g;
+            g.centre_threshold = threshold;
+            g.nms_radius = radius;
+            g.min_area_px = min_area;
+            g.min_score = min_score;
+            g.class_vote_slack_px = slack;
+            scores.push_back(ScoreGrouping(g, frames, maps, names));
+          }
         }
       }
     }

@@ -93,6 +93,8 @@ struct TuneGroupingOptions {
   std::vector<float> centre_thresholds = {0.1f, 0.15f, 0.2f, 0.3f, 0.4f};
   // The minimum scores of the grid (instances scored below are dropped; each in [0, 1)).
   std::vector<double> min_scores = {0.0};
+  // The class-aware vote's slacks of the grid (GroupingOptions::class_vote_slack_px; 0 = off).
+  std::vector<float> class_vote_slacks = {0.0f};
 };
 // `shape_trials`, when given, receives the shape prior's candidates (weight 0 first).
 // Throws std::invalid_argument for no frames, a threshold outside (0, 1) or a minimum score

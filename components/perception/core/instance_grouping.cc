@@ -111,7 +111,37 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
     cv[k] = (static_cast<float>(peaks[k].v) + 0.5f) * s - 0.5f;
   }
 
-  // 2. Each foreground pixel votes for the centre nearest to where its offset points.
+  int max_class = 0;
+  for (uint8_t c : maps.semantic) max_class = std::max<int>(max_class, c);
+  const size_t classes = static_cast<size_t>(max_class) + 1;
+
+  // 2a. With the class-aware vote: each centre's class, the majority of the 5 x 5 pixels
+  // around its peak (0: background only).
+  const bool class_aware = options.class_vote_slack_px > 0;
+  std::vector<int> centre_class(peaks.size(), 0);
+  if (class_aware) {
+    std::vector<int> count(classes);
+    for (size_t k = 0; k < peaks.size(); ++k) {
+      std::fill(count.begin(), count.end(), 0);
+      const int pu = static_cast<int>(std::lround(cu[k])),
+                pv = static_cast<int>(std::lround(cv[k]));
+      for (int v = std::max(0, pv - 2); v <= std::min(h - 1, pv + 2); ++v) {
+        for (int u = std::max(0, pu - 2); u <= std::min(w - 1, pu + 2); ++u) {
+          ++count[maps.semantic[static_cast<size_t>(v) * w + u]];
+        }
+      }
+      int best = 0;
+      for (size_t c = 1; c < classes; ++c) {
+        if (count[c] > best) {
+          best = count[c];
+          centre_class[k] = static_cast<int>(c);
+        }
+      }
+    }
+  }
+
+  // 2b. Each foreground pixel votes for the centre nearest to where its offset points (or the
+  // nearest of its own class, within the slack).
   const float max_d2 = options.max_vote_distance_px * options.max_vote_distance_px;
   std::vector<int> owner(n, -1);
   for (int v = 0; v < h; ++v) {
@@ -121,8 +151,8 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
       const size_t j = static_cast<size_t>(v / s) * hw + u / s;
       const float pu = static_cast<float>(u) + maps.offset_u[j];
       const float pv = static_cast<float>(v) + maps.offset_v[j];
-      float best = max_d2;
-      int best_k = -1;
+      float best = max_d2, best_same = max_d2;
+      int best_k = -1, best_same_k = -1;
       for (size_t k = 0; k < peaks.size(); ++k) {
         const float du = pu - cu[k], dv = pv - cv[k];
         const float d2 = du * du + dv * dv;
@@ -130,15 +160,20 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
           best = d2;
           best_k = static_cast<int>(k);
         }
+        if (class_aware && centre_class[k] == maps.semantic[i] && d2 < best_same) {
+          best_same = d2;
+          best_same_k = static_cast<int>(k);
+        }
+      }
+      if (best_same_k >= 0 && best_same_k != best_k &&
+          std::sqrt(best_same) <= std::sqrt(best) + options.class_vote_slack_px) {
+        best_k = best_same_k;
       }
       owner[i] = best_k;
     }
   }
 
   // 3. Per centre: class votes, then the instance.
-  int max_class = 0;
-  for (uint8_t c : maps.semantic) max_class = std::max<int>(max_class, c);
-  const size_t classes = static_cast<size_t>(max_class) + 1;
   std::vector<int> votes(peaks.size() * classes, 0);
   std::vector<Moments> moments(peaks.size());
   std::vector<double> visible_sums(peaks.size(), 0.0);

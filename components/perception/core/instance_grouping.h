@@ -17,7 +17,12 @@
 //   1. centres = local maxima of `centre` over a (2 nms_radius + 1)^2 window that are
 //      >= centre_threshold, strongest first, at most max_instances;
 //   2. every foreground pixel votes for the centre nearest to (pixel + its offset);
-//      a pixel farther than max_vote_distance_px from every centre is dropped;
+//      a pixel farther than max_vote_distance_px from every centre is dropped. With
+//      class_vote_slack_px > 0 a pixel votes instead for the nearest centre of its own
+//      semantic class (a centre's class: the majority class of the 5 x 5 full-resolution
+//      pixels around its peak) when that one is at most the slack farther than the nearest:
+//      a pen lying on a book, whose centre the heatmap found but whose pixels point at the
+//      book's centre, keeps the pixels the semantics call pen;
 //   3. per centre: the mask of its pixels; category = the majority semantic class
 //      of the mask, or with a shape prior (shape_weight > 0) the class c maximising
 //        log((votes_c + 1) / (area + classes)) + shape_weight * (log N(log full area;
@@ -78,6 +83,8 @@ struct GroupingOptions {
   // The shape prior of step 3, per category index (empty, or shape_weight 0: the majority).
   std::vector<CategoryShape> category_shapes;
   double shape_weight = 0;
+  // Step 2's class-aware vote: 0 = off (every pixel to the nearest centre).
+  float class_vote_slack_px = 0;
   int MinAreaOf(int category_index) const {
     return category_index >= 0 && category_index < static_cast<int>(min_area_px_by_category.size())
                ? min_area_px_by_category[category_index]

@@ -31,6 +31,9 @@ std::string MetaJson(const SegmenterInfo& info) {
                    {"nms_radius", info.grouping.nms_radius},
                    {"min_area_px", info.grouping.min_area_px}};
   if (info.grouping.min_score > 0) j["grouping"]["min_score"] = info.grouping.min_score;
+  if (info.grouping.class_vote_slack_px > 0) {
+    j["grouping"]["class_vote_slack_px"] = info.grouping.class_vote_slack_px;
+  }
   if (!info.grouping.min_score_by_category.empty()) {
     json by = json::object();
     for (size_t k = 0; k < info.grouping.min_score_by_category.size() && k < info.categories.size();
@@ -111,6 +114,10 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       info.grouping.min_score = g.value("min_score", 0.0);
       if (!(info.grouping.min_score >= 0 && info.grouping.min_score <= 1)) {
         throw std::runtime_error("grouping.min_score: expected 0..1");
+      }
+      info.grouping.class_vote_slack_px = g.value("class_vote_slack_px", 0.0f);
+      if (!(info.grouping.class_vote_slack_px >= 0 && info.grouping.class_vote_slack_px <= 100)) {
+        throw std::runtime_error("grouping.class_vote_slack_px: expected 0..100");
       }
       if (g.contains("min_score_by_category")) {
         const json& by = g.at("min_score_by_category");

@@ -60,6 +60,47 @@ TEST(InstanceGrouping, SplitsTouchingObjectsByTheirCentres) {
   EXPECT_NEAR(out[0].score, 0.95 * 0.9, 1e-6);
 }
 
+// A pen on a book: the heatmap found both centres, but every pixel's offset points at the
+// book's. The plain vote gives the book all of it; the class-aware vote gives the pen the pixels
+// the semantics call pen, when the pen's centre is within the slack of the book's.
+TEST(InstanceGrouping, TheClassAwareVoteKeepsASmallObjectsPixels) {
+  SegmenterMaps m = TwoSquares(1, 2);
+  for (int hv = 0; hv < 8; ++hv) {
+    for (int hu = 0; hu < 16; ++hu) {
+      const int u = hu * 2, v = hv * 2;
+      if (v < 4 || v >= 12 || u < 4 || u >= 20) continue;
+      m.offset_u[hv * 16 + hu] = static_cast<float>(7.5 - u);
+      m.offset_v[hv * 16 + hu] = static_cast<float>(7.5 - v);
+    }
+  }
+  GroupingOptions o;
+  o.min_area_px = 10;
+  const std::vector<GroupedInstance> plain = GroupInstances(m, o);
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_EQ(plain[0].mask.Area(), 128);
+  EXPECT_EQ(plain[0].category_index, 0);  // a tie of 64 and 64: the first class
+
+  o.class_vote_slack_px = 10;  // the pen's centre is 8 px from the book's
+  const std::vector<GroupedInstance> aware = GroupInstances(m, o);
+  ASSERT_EQ(aware.size(), 2u);
+  EXPECT_EQ(aware[0].category_index, 0);
+  EXPECT_EQ(aware[0].mask.Area(), 64);
+  EXPECT_EQ(aware[1].category_index, 1);
+  EXPECT_EQ(aware[1].mask.Area(), 64);
+  EXPECT_EQ(aware[1].bbox, (graph::BoxPx{12, 4, 8, 8}));
+
+  // A slack smaller than how much farther the pen's centre is than the book's: the plain vote.
+  o.class_vote_slack_px = 1;
+  EXPECT_EQ(GroupInstances(m, o).size(), 1u);
+  // With the offsets of TwoSquares (each square's own centre) the class-aware vote changes
+  // nothing.
+  o.class_vote_slack_px = 10;
+  const std::vector<GroupedInstance> ideal = GroupInstances(TwoSquares(1, 2), o);
+  const std::vector<GroupedInstance> ideal_plain = GroupInstances(TwoSquares(1, 2));
+  ASSERT_EQ(ideal.size(), ideal_plain.size());
+  for (size_t k = 0; k < ideal.size(); ++k) EXPECT_EQ(ideal[k].mask.data, ideal_plain[k].mask.data);
+}
+
 TEST(InstanceGrouping, SameClassTouchingObjectsStaySeparate) {
   const std::vector<GroupedInstance> out = GroupInstances(TwoSquares(3, 3));
   ASSERT_EQ(out.size(), 2u);
