@@ -157,11 +157,11 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
           bool centred = false;
           for (const size_t i : peak_pixels) centred = centred || id[i] == ob.id;
           c.missed_with_centre += centred;
-          const auto own = index_of.find(ob.category);
+          // Every truth category has an index (unknown ones were appended above).
+          const int own_class = index_of.at(ob.category) + 1;
           int own_px = 0;
           for (size_t k = 0; k < maps.semantic.size(); ++k) {
-            own_px +=
-                id[k] == ob.id && own != index_of.end() && maps.semantic[k] == own->second + 1;
+            own_px += id[k] == ob.id && maps.semantic[k] == own_class;
           }
           c.missed_own_semantic_sum += static_cast<double>(own_px) / m.truth_area[t];
         }
@@ -507,12 +507,11 @@ std::string FormatPerceptionReport(const PerceptionEvalReport& r) {
   s << "  category      objects  seen  recall_seen  cat_acc  mIoU   missed: merged  loose  "
        "absent  centre  own_sem\n";
   for (const auto& [name, c] : r.per_category) {
-    const int missed = c.missed_merged + c.missed_loose + c.missed_absent;
     std::snprintf(
         buf, sizeof(buf), "  %-12s %8d %5d  %11.3f  %7.3f  %.3f  %14d  %5d  %6d  %6d  %7.3f\n",
         name.c_str(), c.objects, c.seen, Ratio(c.seen_matched, c.seen), Ratio(c.correct, c.matched),
         Ratio(c.iou_sum, c.seen_matched), c.missed_merged, c.missed_loose, c.missed_absent,
-        c.missed_with_centre, Ratio(c.missed_own_semantic_sum, missed));
+        c.missed_with_centre, Ratio(c.missed_own_semantic_sum, c.missed()));
     s << buf;
   }
   s << "  (missed: seen objects unmatched. One detection covers >= half of the object but "
@@ -527,18 +526,16 @@ std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& report
   for (const PerceptionEvalReport& r : reports) {
     json per = json::object();
     for (const auto& [name, c] : r.per_category) {
-      per[name] = {
-          {"objects", c.objects},
-          {"seen", c.seen},
-          {"recall_seen", Ratio(c.seen_matched, c.seen)},
-          {"category_accuracy", Ratio(c.correct, c.matched)},
-          {"mask_miou", Ratio(c.iou_sum, c.seen_matched)},
-          {"missed_seen_merged", c.missed_merged},
-          {"missed_seen_loose", c.missed_loose},
-          {"missed_seen_absent", c.missed_absent},
-          {"missed_seen_with_centre", c.missed_with_centre},
-          {"missed_seen_own_semantic",
-           Ratio(c.missed_own_semantic_sum, c.missed_merged + c.missed_loose + c.missed_absent)}};
+      per[name] = {{"objects", c.objects},
+                   {"seen", c.seen},
+                   {"recall_seen", Ratio(c.seen_matched, c.seen)},
+                   {"category_accuracy", Ratio(c.correct, c.matched)},
+                   {"mask_miou", Ratio(c.iou_sum, c.seen_matched)},
+                   {"missed_seen_merged", c.missed_merged},
+                   {"missed_seen_loose", c.missed_loose},
+                   {"missed_seen_absent", c.missed_absent},
+                   {"missed_seen_with_centre", c.missed_with_centre},
+                   {"missed_seen_own_semantic", Ratio(c.missed_own_semantic_sum, c.missed())}};
     }
     out.push_back({{"data", r.data_dir},
                    {"difficulty", r.difficulty},

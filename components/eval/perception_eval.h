@@ -48,6 +48,7 @@ struct CategoryFigures {
   // visible pixels whose semantic class is their own (whether the semantics knew them).
   int missed_with_centre = 0;
   double missed_own_semantic_sum = 0;
+  int missed() const { return missed_merged + missed_loose + missed_absent; }
 };
 
 struct PerceptionEvalReport {
