@@ -37,6 +37,13 @@ expect eval-launch-needs-over-dds 2 "--launch requires --over-dds" -- \
   "$mqa" eval qa --data "$toy/data" --launch deploy/launch/local.yaml
 expect eval-over-dds-excludes-planner 2 "--planner excludes --over-dds" -- \
   "$mqa" eval qa --data "$toy/data" --over-dds --planner graph
+# An interrupted split resumes: only the unfinished scene's episodes are written again.
+"$mqa" dataset generate --backend toy-test --split test --difficulty easy --scenes 3 \
+  --questions-per-scene 2 --seed 3 --out "$toy/resume" --no-progress >/dev/null 2>&1
+rm "$toy/resume/scenes/s000001.json"
+expect dataset-resume-counts 0 "6 episodes in $toy/resume (2 written now)" -- \
+  "$mqa" dataset generate --backend toy-test --split test --difficulty easy --scenes 3 \
+  --questions-per-scene 2 --seed 3 --out "$toy/resume" --no-progress
 expect bad-push-args 2 "GX: Value one not in range 0 to 27" -- "$mqa" push one 2 3
 # Issue 8: 4294967306 used to be accepted and wrapped to cell 10.
 expect push-out-of-range 2 "GX: Value 4294967306 not in range 0 to 27" -- "$mqa" push 4294967306 14 2

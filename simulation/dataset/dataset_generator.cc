@@ -244,14 +244,6 @@ void ProgressBar(int done, int total, double elapsed_s, int done_at_start) {
   std::fflush(stderr);
 }
 
-int CountEpisodes(const std::string& out_dir) {
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(out_dir + "/episodes")) {
-    if (e.path().filename().string().rfind(".tmp-", 0) != 0) ++n;
-  }
-  return n;
-}
-
 }  // namespace
 
 GenerateSummary Generate(const GenerateOptions& o, const questions::QuestionTemplates& templates) {
@@ -299,16 +291,23 @@ GenerateSummary Generate(const GenerateOptions& o, const questions::QuestionTemp
     if (e.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove_all(e.path());
   }
   const int total = c.scenes * c.questions_per_scene;  // upper bound until scenes say otherwise
-  const int at_start = CountEpisodes(o.out_dir);
-  int done = at_start;
   const std::vector<std::string> categories = templates.Categories();
   fs::create_directories(o.out_dir + "/plan");
+  // A scene is done when its record exists; the episodes of an unfinished scene are redone, so
+  // they do not count as done at the start.
   std::vector<int> todo;
   bool plan_missing = false;
+  int at_start = 0;
   for (int s = 0; s < c.scenes; ++s) {
-    if (!fs::exists(o.out_dir + "/scenes/" + SceneId(s) + ".json")) todo.push_back(s);
+    const std::string record = o.out_dir + "/scenes/" + SceneId(s) + ".json";
+    if (fs::exists(record)) {
+      at_start += static_cast<int>(ReadJsonFile(record).at("questions").size());
+    } else {
+      todo.push_back(s);
+    }
     plan_missing = plan_missing || !fs::exists(PlanPath(o.out_dir, s));
   }
+  int done = at_start;
   // Questions first, in scene order in one process (the balancer sees every earlier scene),
   // then the episodes, scenes dealt to the workers: the bytes do not depend on the workers.
   if (plan_missing) {
@@ -353,7 +352,7 @@ GenerateSummary Generate(const GenerateOptions& o, const questions::QuestionTemp
   WriteJsonFileAtomic(o.out_dir + "/manifest.json", ToJson(m));
   GenerateSummary sum;
   sum.episodes_total = static_cast<int>(ids.size());
-  sum.episodes_written = CountEpisodes(o.out_dir) - at_start;
+  sum.episodes_written = sum.episodes_total - at_start;
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (o.progress) std::fprintf(stderr, "\n");
   std::ofstream log(o.out_dir + "/log/generate.log", std::ios::app);
