@@ -84,6 +84,10 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
                  "small instances weigh up to this much more in the centre and offset losses "
                  "(sqrt(1000 px / area), clamped; 1: every pixel alike)")
       ->check(CLI::Range(1.0, 100.0));
+  app.add_option("--small-semantic-weight", o.small_semantic_weight,
+                 "small instances' pixels weigh up to this much more in the semantic "
+                 "cross-entropy (sqrt(1000 px / area), clamped; 1: every pixel alike)")
+      ->check(CLI::Range(1.0, 100.0));
   app.add_option("--channels", o.base_channels, "base width of the network")
       ->check(CLI::Range(2, 128));
   app.add_option("--val-fraction", o.val_fraction, "share of scenes for validation")

@@ -48,6 +48,7 @@ struct Sample {
   std::vector<float> offset;                        // 2 x h x w
   std::vector<float> offset_w, visible, visible_w;  // h x w
   std::vector<float> centre_w;                      // h x w; empty: every pixel weighs 1
+  std::vector<float> sem_w;                         // H x W; empty: every pixel weighs 1
 };
 
 // The frame, augmented (same geometric transform for image, depth and ids).
@@ -82,7 +83,7 @@ void Augment(const LabelledFrame& f, bool augment, Rng& rng, cv::Mat& rgb, cv::M
 
 // stride: of the instance maps (net::InstanceStride of the model version).
 void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_of, bool augment,
-                Rng rng, double small_weight, int stride, Sample& s) {
+                Rng rng, double small_weight, double semantic_weight, int stride, Sample& s) {
   cv::Mat rgb, depth, ids;
   Augment(f, augment, rng, rgb, depth, ids);
   const int w = rgb.cols, h = rgb.rows, hw = w / stride, hh = h / stride;
@@ -125,6 +126,18 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
   const auto instance_weight = [&](int area) {
     return static_cast<float>(std::clamp(std::sqrt(kSmallRefPx / area), 1.0, small_weight));
   };
+  // Semantic weights: a small instance's pixels weigh sqrt(kSmallRefPx / area), up to the option.
+  if (semantic_weight > 1) {
+    s.sem_w.assign(n, 1.0f);
+    for (size_t i = 0; i < n; ++i) {
+      if (s.sem[i] == 0) continue;
+      const int area = acc.at(id[i]).area;
+      s.sem_w[i] =
+          static_cast<float>(std::clamp(std::sqrt(kSmallRefPx / area), 1.0, semantic_weight));
+    }
+  } else {
+    s.sem_w.clear();
+  }
   if (small_weight > 1) {
     s.centre_w.assign(hn, 1.0f);
   } else {
@@ -172,6 +185,7 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
 struct Batch {
   torch::Tensor x, sem, centre, offset, offset_w, visible, visible_w;
   torch::Tensor centre_w;  // undefined: the plain mean squared error
+  torch::Tensor sem_w;     // undefined: every pixel's cross-entropy weighs 1
 };
 
 Batch Stack(const std::vector<Sample>& samples, int w, int h, int stride) {
@@ -187,6 +201,7 @@ Batch Stack(const std::vector<Sample>& samples, int w, int h, int stride) {
   out.visible = torch::empty({b, 1, hh, hw});
   out.visible_w = torch::empty({b, 1, hh, hw});
   if (!samples.empty() && !samples[0].centre_w.empty()) out.centre_w = torch::empty({b, 1, hh, hw});
+  if (!samples.empty() && !samples[0].sem_w.empty()) out.sem_w = torch::empty({b, h, w});
   for (int64_t k = 0; k < b; ++k) {
     const Sample& s = samples[k];
     std::copy(s.input.begin(), s.input.end(),
@@ -200,6 +215,9 @@ Batch Stack(const std::vector<Sample>& samples, int w, int h, int stride) {
     if (out.centre_w.defined()) {
       std::copy(s.centre_w.begin(), s.centre_w.end(), out.centre_w.data_ptr<float>() + k * hn);
     }
+    if (out.sem_w.defined()) {
+      std::copy(s.sem_w.begin(), s.sem_w.end(), out.sem_w.data_ptr<float>() + k * n);
+    }
   }
   return out;
 }
@@ -210,9 +228,11 @@ struct LossParts {
 
 LossParts Loss(net::SegmenterNet& model, const Batch& b) {
   const net::SegmenterOut out = model->forward(b.x);
-  const torch::Tensor ce =
-      F::cross_entropy(out.semantic, b.sem, F::CrossEntropyFuncOptions().reduction(torch::kNone))
-          .flatten();
+  torch::Tensor ce =
+      F::cross_entropy(out.semantic, b.sem, F::CrossEntropyFuncOptions().reduction(torch::kNone));
+  // Weighted before the hardest 30 % are chosen: a small object's pixels are chosen more often.
+  if (b.sem_w.defined()) ce = ce * b.sem_w;
+  ce = ce.flatten();
   const int64_t k =
       std::max<int64_t>(1, static_cast<int64_t>(0.3 * static_cast<double>(ce.numel())));
   LossParts l;
@@ -249,6 +269,7 @@ json Fingerprint(const PerceptionTrainOptions& o, const std::vector<std::string>
             {"val_frames", split.val.size()}};
   // Only when set, so checkpoints written before the option existed still resume.
   if (o.small_instance_weight > 1) f["small_instance_weight"] = o.small_instance_weight;
+  if (o.small_semantic_weight > 1) f["small_semantic_weight"] = o.small_semantic_weight;
   if (o.model_version != 3) f["model_version"] = o.model_version;
   return f;
 }
@@ -296,6 +317,9 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   if (o.base_channels < 2) throw std::invalid_argument("--channels: must be >= 2");
   if (!(o.small_instance_weight >= 1)) {
     throw std::invalid_argument("--small-instance-weight: must be >= 1");
+  }
+  if (!(o.small_semantic_weight >= 1)) {
+    throw std::invalid_argument("--small-semantic-weight: must be >= 1");
   }
   if (o.model_version != 3 && o.model_version != 4) {
     throw std::invalid_argument("--model-version: must be 3 or 4, not " +
@@ -458,7 +482,7 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
       samples.resize(hi - lo);
       for (size_t i = lo; i < hi; ++i) {
         MakeSample(frames[order[i]], class_of, o.augment, epoch_rng.Fork(static_cast<uint64_t>(i)),
-                   o.small_instance_weight, stride, samples[i - lo]);
+                   o.small_instance_weight, o.small_semantic_weight, stride, samples[i - lo]);
       }
       const Batch batch = Stack(samples, w, h, stride);
       optimizer.zero_grad();
@@ -494,8 +518,8 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
         const size_t hi = std::min(split.val.size(), lo + o.batch);
         samples.resize(hi - lo);
         for (size_t i = lo; i < hi; ++i) {
-          MakeSample(frames[split.val[i]], class_of, false, Rng(0), o.small_instance_weight, stride,
-                     samples[i - lo]);
+          MakeSample(frames[split.val[i]], class_of, false, Rng(0), o.small_instance_weight,
+                     o.small_semantic_weight, stride, samples[i - lo]);
         }
         val_loss += Loss(model, Stack(samples, w, h, stride)).total.item<double>();
         ++val_batches;

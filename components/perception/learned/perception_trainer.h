@@ -11,8 +11,8 @@
 //     default; full for version 4): a Gaussian (sigma 4 full-resolution pixels) at the
 //     centroid of each instance's visible pixels (instances of >= 8 px);
 //   offsets from each instance pixel to its centroid; visible fraction per pixel.
-// Loss = hardest-30 % pixel cross-entropy + 200 x centre MSE + offset L1 (on
-// instance pixels, in units of 8 px) + visible-fraction L1 (instance pixels).
+// Loss = hardest-30 % pixel cross-entropy (optionally weighted for small instances) + 200 x centre
+// MSE + offset L1 (on instance pixels, in units of 8 px) + visible-fraction L1 (instance pixels).
 // AdamW (lr 2e-3, weight decay 1e-4), polynomial decay (power 0.9) over
 // epochs x batches. The validation after each epoch reports its loss and the
 // instance recall / precision at mask IoU >= 0.5 (recall over objects with truth
@@ -62,6 +62,9 @@ struct PerceptionTrainOptions {
   // Small instances weigh up to this much more in the centre and offset losses
   // (sqrt(1000 px / visible area), clamped to [1, this]); 1: every pixel alike, as before.
   double small_instance_weight = 1;
+  // Small instances' pixels weigh up to this much more in the semantic cross-entropy (the same
+  // sqrt(1000 px / area) rule, applied before the hardest 30 % are chosen); 1: as before.
+  double small_semantic_weight = 1;
   int log_every_batches = 20;
 };
 

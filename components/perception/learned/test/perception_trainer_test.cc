@@ -189,6 +189,29 @@ TEST(PerceptionTrainer, TheSmallInstanceWeightChangesWhatIsLearned) {
   EXPECT_EQ(mp.semantic.size(), mw.semantic.size());
 }
 
+// Weighing small instances' pixels more in the semantic cross-entropy: the weights are >= 1, so
+// the first epoch's loss is higher than the plain one from the same start, and the semantics
+// learned differ.
+TEST(PerceptionTrainer, TheSmallSemanticWeightChangesWhatIsLearned) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 2);
+  const PerceptionTrainOptions plain = TinyOptions(TempPath("sem_plain.pt"));
+  PerceptionTrainOptions weighted = plain;
+  weighted.out = TempPath("sem_weighted.pt");
+  weighted.small_semantic_weight = 3;
+  std::ostringstream log;
+  const PerceptionTrainReport rp = TrainPerception(frames, plain, log);
+  const PerceptionTrainReport rw = TrainPerception(frames, weighted, log);
+  EXPECT_GT(rw.history.front().train_loss, rp.history.front().train_loss);
+  SegmenterMaps mp, mw;
+  const LabelledFrame& f = frames[0];
+  Segmenter::Load(plain.out + ".ckpt/model.pt")
+      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mp);
+  Segmenter::Load(weighted.out + ".ckpt/model.pt")
+      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mw);
+  ASSERT_EQ(mp.semantic_score.size(), mw.semantic_score.size());
+  EXPECT_NE(mp.semantic_score, mw.semantic_score);
+}
+
 TEST(PerceptionTrainer, AStoppedRunResumesFromItsCheckpoint) {
   const std::vector<LabelledFrame> frames = SyntheticFrames(8, 5);
   PerceptionTrainOptions o = TinyOptions(TempPath("resume.pt"));
@@ -261,6 +284,14 @@ TEST(PerceptionTrainer, BadInputGivesClearErrors) {
     ADD_FAILURE() << "a small-instance weight below 1 was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("--small-instance-weight"), std::string::npos);
+  }
+  o.small_instance_weight = 1;
+  o.small_semantic_weight = 0;
+  try {
+    TrainPerception(frames, o, log);
+    ADD_FAILURE() << "a small-semantic weight below 1 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--small-semantic-weight"), std::string::npos);
   }
   frames[1].rgb = cv::Mat(48, 48, CV_8UC3);
   EXPECT_THROW(TrainPerception(frames, TinyOptions(TempPath("bad.pt")), log),
