@@ -114,8 +114,7 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
     std::vector<size_t> peak_pixels;
     for (const perception::CentrePeak& p : perception::FindCentres(
              maps.centre, maps.head_width(), maps.head_height(), detector.model_info().grouping)) {
-      const int u = std::min(maps.width - 1, p.u * maps.stride + maps.stride / 2);
-      const int v = std::min(maps.height - 1, p.v * maps.stride + maps.stride / 2);
+      const auto [u, v] = perception::CalcFramePixel(p, maps.stride, maps.width, maps.height);
       peak_pixels.push_back(static_cast<size_t>(v) * maps.width + u);
     }
     ++r.frames;

@@ -50,6 +50,17 @@ double ShapeLogLikelihood(const CategoryShape& shape, double log_full_area, doub
          std::log(shape.log_elongation_sd);
 }
 
+float CalcFramePosition(int index, int stride) {
+  return (static_cast<float>(index) + 0.5f) * static_cast<float>(stride) - 0.5f;
+}
+
+std::pair<int, int> CalcFramePixel(const CentrePeak& peak, int stride, int width, int height) {
+  const auto at = [stride](int index, int size) {
+    return std::clamp(static_cast<int>(std::lround(CalcFramePosition(index, stride))), 0, size - 1);
+  };
+  return {at(peak.u, width), at(peak.v, height)};
+}
+
 std::vector<CentrePeak> FindCentres(const std::vector<float>& centre, int width, int height,
                                     const GroupingOptions& options) {
   std::vector<CentrePeak> peaks;
@@ -107,8 +118,8 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
   if (peaks.empty()) return {};
   std::vector<float> cu(peaks.size()), cv(peaks.size());
   for (size_t k = 0; k < peaks.size(); ++k) {
-    cu[k] = (static_cast<float>(peaks[k].u) + 0.5f) * s - 0.5f;
-    cv[k] = (static_cast<float>(peaks[k].v) + 0.5f) * s - 0.5f;
+    cu[k] = CalcFramePosition(peaks[k].u, s);
+    cv[k] = CalcFramePosition(peaks[k].v, s);
   }
 
   int max_class = 0;
@@ -123,8 +134,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
     std::vector<int> count(classes);
     for (size_t k = 0; k < peaks.size(); ++k) {
       std::fill(count.begin(), count.end(), 0);
-      const int pu = static_cast<int>(std::lround(cu[k])),
-                pv = static_cast<int>(std::lround(cv[k]));
+      const auto [pu, pv] = CalcFramePixel(peaks[k], s, w, h);
       for (int v = std::max(0, pv - 2); v <= std::min(h - 1, pv + 2); ++v) {
         for (int u = std::max(0, pu - 2); u <= std::min(w - 1, pu + 2); ++u) {
           ++count[maps.semantic[static_cast<size_t>(v) * w + u]];

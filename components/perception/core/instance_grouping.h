@@ -39,6 +39,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "components/common/scene_graph/detection.h"
@@ -122,5 +123,13 @@ struct CentrePeak {
 };
 std::vector<CentrePeak> FindCentres(const std::vector<float>& centre, int width, int height,
                                     const GroupingOptions& options);
+
+// Where head cell `index` (u or v) lies in the full-resolution frame: the centre of the cell,
+// (index + 0.5) * stride - 0.5 pixels.
+float CalcFramePosition(int index, int stride);
+
+// The full-resolution pixel of a peak (its frame position rounded, inside a frame of
+// `width` x `height`), as the class-aware vote reads it.
+std::pair<int, int> CalcFramePixel(const CentrePeak& peak, int stride, int width, int height);
 
 }  // namespace mqa::perception

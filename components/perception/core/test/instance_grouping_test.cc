@@ -190,6 +190,21 @@ TEST(InstanceGrouping, FindCentresKeepsOnePeakPerPlateau) {
   EXPECT_EQ(p[0].v, 2);
 }
 
+TEST(InstanceGrouping, APeakLiesAtTheCentreOfItsHeadCell) {
+  // Stride 1: the pixel itself; 2: between pixels 2u and 2u + 1; 4: between 4u + 1 and 4u + 2.
+  EXPECT_FLOAT_EQ(CalcFramePosition(5, 1), 5.0f);
+  EXPECT_FLOAT_EQ(CalcFramePosition(5, 2), 10.5f);
+  EXPECT_FLOAT_EQ(CalcFramePosition(5, 4), 21.5f);
+  CentrePeak p;
+  p.u = 5;
+  p.v = 0;
+  EXPECT_EQ(CalcFramePixel(p, 2, 224, 224), std::make_pair(11, 1));
+  EXPECT_EQ(CalcFramePixel(p, 4, 224, 224), std::make_pair(22, 2));
+  // Kept inside the frame.
+  p.u = 111;
+  EXPECT_EQ(CalcFramePixel(p, 2, 223, 224).first, 222);
+}
+
 TEST(InstanceGrouping, BadMapSizesNameTheMap) {
   SegmenterMaps m = TwoSquares(1, 2);
   m.offset_v.pop_back();
