@@ -167,49 +167,50 @@ TEST(PerceptionTrainer, SameSeedSameThreadsSameWeights) {
   EXPECT_NE(ma.centre, mc.centre);
 }
 
+// Trains the tiny options and a copy changed by `change` from the same seed on the same frames,
+// and runs both models on the first frame.
+struct PlainAndChanged {
+  PerceptionTrainReport plain_report, changed_report;
+  SegmenterMaps plain_maps, changed_maps;
+};
+template <typename Change>
+PlainAndChanged TrainPlainAndChanged(const std::string& name, Change change) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 2);
+  const PerceptionTrainOptions plain = TinyOptions(TempPath(name + "_plain.pt"));
+  PerceptionTrainOptions changed = plain;
+  changed.out = TempPath(name + "_changed.pt");
+  change(changed);
+  std::ostringstream log;
+  PlainAndChanged r;
+  r.plain_report = TrainPerception(frames, plain, log);
+  r.changed_report = TrainPerception(frames, changed, log);
+  const LabelledFrame& f = frames[0];
+  Segmenter::Load(plain.out + ".ckpt/model.pt")
+      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), r.plain_maps);
+  Segmenter::Load(changed.out + ".ckpt/model.pt")
+      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), r.changed_maps);
+  return r;
+}
+
 // Weighing small instances more changes the centre and offset losses, so the same seed learns
 // other weights; the option's default (1) is the plain loss (the test above).
 TEST(PerceptionTrainer, TheSmallInstanceWeightChangesWhatIsLearned) {
-  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 2);
-  const PerceptionTrainOptions plain = TinyOptions(TempPath("plain.pt"));
-  PerceptionTrainOptions weighted = plain;
-  weighted.out = TempPath("weighted.pt");
-  weighted.small_instance_weight = 3;
-  std::ostringstream log;
-  const PerceptionTrainReport rp = TrainPerception(frames, plain, log);
-  const PerceptionTrainReport rw = TrainPerception(frames, weighted, log);
-  EXPECT_NE(rp.history.front().train_loss, rw.history.front().train_loss);
-  SegmenterMaps mp, mw;
-  const LabelledFrame& f = frames[0];
-  Segmenter::Load(plain.out + ".ckpt/model.pt")
-      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mp);
-  Segmenter::Load(weighted.out + ".ckpt/model.pt")
-      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mw);
-  EXPECT_NE(mp.centre, mw.centre);
-  EXPECT_EQ(mp.semantic.size(), mw.semantic.size());
+  const PlainAndChanged r = TrainPlainAndChanged(
+      "instance", [](PerceptionTrainOptions& o) { o.small_instance_weight = 3; });
+  EXPECT_NE(r.plain_report.history.front().train_loss, r.changed_report.history.front().train_loss);
+  EXPECT_NE(r.plain_maps.centre, r.changed_maps.centre);
+  EXPECT_EQ(r.plain_maps.semantic.size(), r.changed_maps.semantic.size());
 }
 
 // Weighing small instances' pixels more in the semantic cross-entropy: the weights are >= 1, so
 // the first epoch's loss is higher than the plain one from the same start, and the semantics
 // learned differ.
 TEST(PerceptionTrainer, TheSmallSemanticWeightChangesWhatIsLearned) {
-  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 2);
-  const PerceptionTrainOptions plain = TinyOptions(TempPath("sem_plain.pt"));
-  PerceptionTrainOptions weighted = plain;
-  weighted.out = TempPath("sem_weighted.pt");
-  weighted.small_semantic_weight = 3;
-  std::ostringstream log;
-  const PerceptionTrainReport rp = TrainPerception(frames, plain, log);
-  const PerceptionTrainReport rw = TrainPerception(frames, weighted, log);
-  EXPECT_GT(rw.history.front().train_loss, rp.history.front().train_loss);
-  SegmenterMaps mp, mw;
-  const LabelledFrame& f = frames[0];
-  Segmenter::Load(plain.out + ".ckpt/model.pt")
-      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mp);
-  Segmenter::Load(weighted.out + ".ckpt/model.pt")
-      ->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), mw);
-  ASSERT_EQ(mp.semantic_score.size(), mw.semantic_score.size());
-  EXPECT_NE(mp.semantic_score, mw.semantic_score);
+  const PlainAndChanged r = TrainPlainAndChanged(
+      "semantic", [](PerceptionTrainOptions& o) { o.small_semantic_weight = 3; });
+  EXPECT_GT(r.changed_report.history.front().train_loss, r.plain_report.history.front().train_loss);
+  ASSERT_EQ(r.plain_maps.semantic_score.size(), r.changed_maps.semantic_score.size());
+  EXPECT_NE(r.plain_maps.semantic_score, r.changed_maps.semantic_score);
 }
 
 TEST(PerceptionTrainer, AStoppedRunResumesFromItsCheckpoint) {
