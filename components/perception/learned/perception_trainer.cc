@@ -36,9 +36,14 @@ constexpr int kMinInstancePx = 8;
 constexpr double kSigmaPx = 4.0;  // of the centre Gaussian, full-resolution pixels
 constexpr double kSeenThreshold = 0.5;
 // Instances smaller than this (visible px, full resolution) weigh more in the centre and offset
-// losses with PerceptionTrainOptions::small_instance_weight > 1: sqrt(kSmallRefPx / area),
-// clamped to [1, small_instance_weight]. A pen (~120 px) or a key against a book (~3000 px).
+// losses (small_instance_weight > 1) and the semantic loss (small_semantic_weight > 1):
+// SmallInstanceWeight below. A pen (~120 px) or a key against a book (~3000 px).
 constexpr double kSmallRefPx = 1000.0;
+
+// The weight of an instance of `area` px: sqrt(kSmallRefPx / area), clamped to [1, cap].
+float SmallInstanceWeight(int area, double cap) {
+  return static_cast<float>(std::clamp(std::sqrt(kSmallRefPx / area), 1.0, cap));
+}
 
 // One frame's network input and targets.
 struct Sample {
@@ -123,17 +128,12 @@ void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_
   s.offset_w.assign(hn, 0.0f);
   s.visible.assign(hn, 0.0f);
   s.visible_w.assign(hn, 0.0f);
-  const auto instance_weight = [&](int area) {
-    return static_cast<float>(std::clamp(std::sqrt(kSmallRefPx / area), 1.0, small_weight));
-  };
-  // Semantic weights: a small instance's pixels weigh sqrt(kSmallRefPx / area), up to the option.
+  const auto instance_weight = [&](int area) { return SmallInstanceWeight(area, small_weight); };
+  // Semantic weights: a small instance's pixels weigh more, up to the option.
   if (semantic_weight > 1) {
     s.sem_w.assign(n, 1.0f);
     for (size_t i = 0; i < n; ++i) {
-      if (s.sem[i] == 0) continue;
-      const int area = acc.at(id[i]).area;
-      s.sem_w[i] =
-          static_cast<float>(std::clamp(std::sqrt(kSmallRefPx / area), 1.0, semantic_weight));
+      if (s.sem[i] != 0) s.sem_w[i] = SmallInstanceWeight(acc.at(id[i]).area, semantic_weight);
     }
   } else {
     s.sem_w.clear();
