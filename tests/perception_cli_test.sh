@@ -25,9 +25,10 @@ check eval-confusion test -s "$work/eval/confusion_easy.png"
 check eval-overlay compgen -G "$work/eval/overlay_easy_000_*.png"
 # Every seen object that is not matched is counted once among the misses (merged, loose, absent);
 # those of them with a centre peak are no more than the misses, and the share of their pixels
-# labelled their own category is a share.
+# labelled their own category, and of the centred ones' pixels whose offsets point at their own
+# peak, are shares.
 "$mqa" eval perception --data "$work/data" --model "$work/tiny.pt" --quiet > "$work/eval.txt" 2>&1
-check eval-misses-add-up bash -c "awk '/^  category +objects/{t=1; next} t && NF==11 {n++; m = \$7 + \$8 + \$9; d = \$3 * (1 - \$4) - m; if (d > 0.5 || d < -0.5 || \$10 > m || \$11 < 0 || \$11 > 1) bad++} END {exit !(n > 0 && bad == 0)}' '$work/eval.txt'"
+check eval-misses-add-up bash -c "awk '/^  category +objects/{t=1; next} t && NF==12 {n++; m = \$7 + \$8 + \$9; d = \$3 * (1 - \$4) - m; if (d > 0.5 || d < -0.5 || \$10 > m || \$11 < 0 || \$11 > 1 || \$12 < 0 || \$12 > 1) bad++} END {exit !(n > 0 && bad == 0)}' '$work/eval.txt'"
 frame_dir=$(ls -d "$work"/data/episodes/*/ | head -1)
 expect perceive 0 "detections:" -- "$mqa" perceive --rgb "$frame_dir/rgb_0.png" \
   --depth "$frame_dir/depth_0.png" --model "$work/tiny.pt" --out "$work/perceive"
@@ -49,6 +50,12 @@ check tune-fixed-threshold bash -c "awk '/^centre_threshold/{t=1; next} /^minimu
 "$mqa" tune perception --data "$work/data" --model "$work/tiny.pt" --out "$work/scored.pt" \
   --centre-thresholds 0.25 --min-scores 0.3 > "$work/scored.txt" 2>&1
 check tune-fixed-min-score bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==7 {n++; if (\$4 != \"0.30\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/scored.txt'"
+# The semantic bias stage (levels per category): it runs, and a level out of range is refused.
+expect tune-semantic-bias 0 "best grouping written to $work/biased.pt" -- "$mqa" tune perception \
+  --data "$work/data" --model "$work/tiny.pt" --out "$work/biased.pt" --centre-thresholds 0.25 \
+  --semantic-biases 0,1,2
+expect tune-semantic-bias-out-of-range 2 "--semantic-biases" -- "$mqa" tune perception \
+  --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --semantic-biases 0,11
 expect tune-min-score-out-of-range 2 "--min-scores" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --min-scores 1.5
 expect tune-threshold-out-of-range 2 "--centre-thresholds" -- "$mqa" tune perception \

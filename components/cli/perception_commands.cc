@@ -429,6 +429,13 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
       ->delimiter(',')
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
+  app.add_option("--semantic-biases", o.semantic_biases,
+                 "semantic log bias levels to try per category (comma-separated; 0 alone: not "
+                 "tuned): a class whose pixels the network under-calls gets its probability "
+                 "times exp(bias) before the argmax")
+      ->delimiter(',')
+      ->check(CLI::Range(-10.0, 10.0))
+      ->capture_default_str();
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   if (out.empty()) out = model;
   try {
@@ -447,7 +454,8 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
     // The model's category names, read once for both per-category lines.
     const perception::GroupingOptions& chosen = scores.front().grouping;
     std::vector<std::string> names;
-    if (!chosen.min_area_px_by_category.empty() || !chosen.min_score_by_category.empty()) {
+    if (!chosen.min_area_px_by_category.empty() || !chosen.min_score_by_category.empty() ||
+        !chosen.semantic_log_bias.empty()) {
       names = perception::Segmenter::Load(model)->info().categories;
     }
     if (const auto& by = chosen.min_area_px_by_category; !by.empty()) {
@@ -455,6 +463,12 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
           "minimum area by category (the first row; tuned after its threshold and radius):");
       for (size_t k = 0; k < by.size() && k < names.size(); ++k)
         std::printf(" %s %d", names[k].c_str(), by[k]);
+      std::printf("\n");
+    }
+    if (const auto& by = chosen.semantic_log_bias; !by.empty()) {
+      std::printf("semantic log bias by category (tuned after the areas; areas tuned again):");
+      for (size_t k = 0; k < by.size() && k < names.size(); ++k)
+        if (by[k] != 0) std::printf(" %s %.2f", names[k].c_str(), by[k]);
       std::printf("\n");
     }
     if (const auto& by = chosen.min_score_by_category; !by.empty()) {

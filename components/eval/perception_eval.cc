@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -33,7 +34,8 @@ double Ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
 void WriteConfusion(const PerceptionEvalReport& r, const std::string& path) {
   const int n = static_cast<int>(r.categories.size());
-  const int cell = 28, left = 110, top = 110;
+  // A title strip, then the rotated column labels (100 px), then the cells.
+  const int cell = 28, left = 110, title = 20, top = title + 106;
   cv::Mat img(top + n * cell + 10, left + n * cell + 10, CV_8UC3, cv::Scalar(255, 255, 255));
   for (int t = 0; t < n; ++t) {
     int row = 0;
@@ -58,9 +60,9 @@ void WriteConfusion(const PerceptionEvalReport& r, const std::string& path) {
                 1, cv::LINE_AA);
     cv::Mat rotated;
     cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
-    rotated.copyTo(img(cv::Rect(left + p * cell, 5, cell, 100)));
+    rotated.copyTo(img(cv::Rect(left + p * cell, title + 2, cell, 100)));
   }
-  cv::putText(img, "truth (rows) x predicted (columns), matched pairs", {4, top - 4},
+  cv::putText(img, "truth (rows) x predicted (columns), matched pairs", {4, 14},
               cv::FONT_HERSHEY_SIMPLEX, 0.3, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
   if (!cv::imwrite(path, img)) throw std::runtime_error(path + ": cannot write");
 }
@@ -112,10 +114,13 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
     // The grouping's centre peaks, as full-resolution pixel indices (for the misses' diagnosis).
     const perception::SegmenterMaps& maps = detector.last_maps();
     std::vector<size_t> peak_pixels;
+    std::vector<std::pair<float, float>> peak_uv;  // frame positions, as the vote sees them
     for (const perception::CentrePeak& p : perception::FindCentres(
              maps.centre, maps.head_width(), maps.head_height(), detector.model_info().grouping)) {
       const auto [u, v] = perception::CalcFramePixel(p, maps.stride, maps.width, maps.height);
       peak_pixels.push_back(static_cast<size_t>(v) * maps.width + u);
+      peak_uv.emplace_back(perception::CalcFramePosition(p.u, maps.stride),
+                           perception::CalcFramePosition(p.v, maps.stride));
     }
     ++r.frames;
     r.detections += static_cast<int>(masks.size());
@@ -156,6 +161,31 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
           bool centred = false;
           for (const size_t i : peak_pixels) centred = centred || id[i] == ob.id;
           c.missed_with_centre += centred;
+          if (centred) {
+            // Where the plain vote (every pixel to the peak nearest to where its offset points)
+            // sends the object's pixels: to a peak of its own, or away.
+            int own_votes = 0;
+            for (int v = 0; v < maps.height; ++v) {
+              for (int u = 0; u < maps.width; ++u) {
+                const size_t i = static_cast<size_t>(v) * maps.width + u;
+                if (id[i] != ob.id) continue;
+                const size_t j =
+                    static_cast<size_t>(v / maps.stride) * maps.head_width() + u / maps.stride;
+                const float pu = u + maps.offset_u[j], pv = v + maps.offset_v[j];
+                size_t nearest = 0;
+                float nearest_d2 = std::numeric_limits<float>::max();
+                for (size_t k = 0; k < peak_uv.size(); ++k) {
+                  const float du = pu - peak_uv[k].first, dv = pv - peak_uv[k].second;
+                  if (du * du + dv * dv < nearest_d2) {
+                    nearest_d2 = du * du + dv * dv;
+                    nearest = k;
+                  }
+                }
+                own_votes += id[peak_pixels[nearest]] == ob.id;
+              }
+            }
+            c.missed_centred_own_offset_sum += static_cast<double>(own_votes) / m.truth_area[t];
+          }
           // Every truth category has an index (unknown ones were appended above).
           const int own_class = index_of.at(ob.category) + 1;
           int own_px = 0;
@@ -239,7 +269,7 @@ GroupingScore ScoreGrouping(const perception::GroupingOptions& g,
                             const std::vector<perception::SegmenterMaps>& maps,
                             const std::vector<std::string>& categories) {
   int seen = 0, seen_matched = 0, seen_right = 0, detections = 0, low_vis = 0, matched = 0,
-      right = 0;
+      right = 0, right_of_seen = 0;
   for (size_t k = 0; k < frames.size(); ++k) {
     const perception::LabelledFrame& f = frames[k];
     const std::vector<perception::GroupedInstance> inst = perception::GroupInstances(maps[k], g);
@@ -258,7 +288,9 @@ GroupingScore ScoreGrouping(const perception::GroupingOptions& g,
       if (t < 0) continue;
       low_vis += f.objects[t].visible_fraction < kSeen;
       ++matched;
-      right += inst[d].category_index == CategoryIndex(categories, f.objects[t].category);
+      const bool ok = inst[d].category_index == CategoryIndex(categories, f.objects[t].category);
+      right += ok;
+      right_of_seen += ok && f.objects[t].visible_fraction >= kSeen;
     }
   }
   GroupingScore out;
@@ -267,6 +299,7 @@ GroupingScore ScoreGrouping(const perception::GroupingOptions& g,
   out.precision_seen = Ratio(seen_matched, detections - low_vis);
   out.category_accuracy = Ratio(right, matched);
   out.right_seen = Ratio(seen_right, seen);
+  out.precision_right = Ratio(right_of_seen, detections - low_vis);
   return out;
 }
 
@@ -300,14 +333,27 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
                                   " is outside [0, 100] px");
     }
   }
+  if (options.semantic_biases.empty()) throw std::invalid_argument("--semantic-biases: no value");
+  for (const float b : options.semantic_biases) {
+    if (!(b >= -10 && b <= 10)) {
+      throw std::invalid_argument("--semantic-biases: " + std::to_string(b) +
+                                  " is outside [-10, 10]");
+    }
+  }
+  const bool tune_bias = options.semantic_biases.size() > 1 || options.semantic_biases[0] != 0;
   SetTorchThreads(options.threads);
+  // The grid starts from the network's plain argmax, whatever bias the model had.
   perception::LearnedDetector detector(model);
+  perception::GroupingOptions unbiased = detector.grouping();
+  unbiased.semantic_log_bias.clear();
+  detector.set_grouping(unbiased);
+  detector.set_keep_probabilities(tune_bias);
   perception::FrameDatasetOptions fo;
   fo.max_frames = options.limit;
   const std::vector<perception::LabelledFrame> frames =
       perception::LoadLabelledFrames(val_dirs, fo);
   if (frames.empty()) throw std::invalid_argument("--data: no frames to tune on");
-  // The network once per frame.
+  // The network once per frame (with the bias stage, every class's probability kept).
   std::vector<perception::SegmenterMaps> maps;
   for (const perception::LabelledFrame& f : frames) {
     detector.Detect(perception::ToRgbdFrame(f));
@@ -429,6 +475,48 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
                  &perception::GroupingOptions::min_score_by_category);
   }
 
+  // The semantic bias (instance_grouping.h, step 0) under the grouping chosen so far. A
+  // category's bias moves pixels between it and the others, so every trial regroups every
+  // frame; the score asks for the right category, which is what a bias changes.
+  if (tune_bias) {
+    const perception::GroupingOptions base = scores.front().grouping;
+    const auto trial = [&](const std::vector<float>& bias) {
+      for (perception::SegmenterMaps& m : maps) perception::ApplySemanticBias(bias, m);
+      perception::GroupingOptions g = base;
+      g.semantic_log_bias = bias;
+      return ScoreGrouping(g, frames, maps, names);
+    };
+    const auto right_score = [](const GroupingScore& g) {
+      return g.right_seen + g.precision_right;
+    };
+    std::vector<float> bias(categories, 0.0f);
+    GroupingScore best = trial(bias);
+    const double plain = right_score(best);
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int c = 0; c < categories; ++c) {
+        std::vector<float> t = bias;
+        for (const float level : options.semantic_biases) {
+          if (level == bias[c]) continue;
+          t[c] = level;
+          const GroupingScore g = trial(t);
+          if (right_score(g) > right_score(best) + 1e-12) {
+            best = g;
+            bias = t;
+          }
+        }
+      }
+    }
+    const bool kept = right_score(best) > plain + 1e-12;
+    if (!kept) bias.assign(categories, 0.0f);
+    for (perception::SegmenterMaps& m : maps) perception::ApplySemanticBias(bias, m);
+    if (kept) {
+      scores.insert(scores.begin(), best);
+      tune_minimum(std::vector<int>{5, 10, 25, 50, 80, 120},
+                   &perception::GroupingOptions::min_area_px,
+                   &perception::GroupingOptions::min_area_px_by_category);
+    }
+  }
+
   // The shape prior (instance_grouping.h, step 3), under the grouping chosen so far: each
   // category's log full area and log elongation fitted to the detections matched to an object
   // of that category (their mean and standard deviation, at least 0.05), then its weight chosen
@@ -504,19 +592,22 @@ std::string FormatPerceptionReport(const PerceptionEvalReport& r) {
                 r.net_ms_median);
   s << buf;
   s << "  category      objects  seen  recall_seen  cat_acc  mIoU   missed: merged  loose  "
-       "absent  centre  own_sem\n";
+       "absent  centre  own_sem  own_off\n";
   for (const auto& [name, c] : r.per_category) {
-    std::snprintf(
-        buf, sizeof(buf), "  %-12s %8d %5d  %11.3f  %7.3f  %.3f  %14d  %5d  %6d  %6d  %7.3f\n",
-        name.c_str(), c.objects, c.seen, Ratio(c.seen_matched, c.seen), Ratio(c.correct, c.matched),
-        Ratio(c.iou_sum, c.seen_matched), c.missed_merged, c.missed_loose, c.missed_absent,
-        c.missed_with_centre, Ratio(c.missed_own_semantic_sum, c.missed()));
+    std::snprintf(buf, sizeof(buf),
+                  "  %-12s %8d %5d  %11.3f  %7.3f  %.3f  %14d  %5d  %6d  %6d  %7.3f  %7.3f\n",
+                  name.c_str(), c.objects, c.seen, Ratio(c.seen_matched, c.seen),
+                  Ratio(c.correct, c.matched), Ratio(c.iou_sum, c.seen_matched), c.missed_merged,
+                  c.missed_loose, c.missed_absent, c.missed_with_centre,
+                  Ratio(c.missed_own_semantic_sum, c.missed()),
+                  Ratio(c.missed_centred_own_offset_sum, c.missed_with_centre));
     s << buf;
   }
   s << "  (missed: seen objects unmatched. One detection covers >= half of the object but "
        "spreads beyond it: merged = of another category, loose = of its own; absent = none "
        "covers half. centre: of the missed, those with a centre peak on their pixels; own_sem: "
-       "their pixels' mean share labelled their own category)\n";
+       "their pixels' mean share labelled their own category; own_off: of the centred, their "
+       "pixels' mean share whose offset points nearest to a peak on the object)\n";
   return s.str();
 }
 
@@ -534,7 +625,9 @@ std::string PerceptionReportJson(const std::vector<PerceptionEvalReport>& report
                    {"missed_seen_loose", c.missed_loose},
                    {"missed_seen_absent", c.missed_absent},
                    {"missed_seen_with_centre", c.missed_with_centre},
-                   {"missed_seen_own_semantic", Ratio(c.missed_own_semantic_sum, c.missed())}};
+                   {"missed_seen_own_semantic", Ratio(c.missed_own_semantic_sum, c.missed())},
+                   {"missed_seen_centred_own_offset",
+                    Ratio(c.missed_centred_own_offset_sum, c.missed_with_centre)}};
     }
     out.push_back({{"data", r.data_dir},
                    {"difficulty", r.difficulty},

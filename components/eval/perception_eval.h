@@ -48,6 +48,9 @@ struct CategoryFigures {
   // visible pixels whose semantic class is their own (whether the semantics knew them).
   int missed_with_centre = 0;
   double missed_own_semantic_sum = 0;
+  // Of those with a centre peak: the summed share of their visible pixels whose offset points
+  // nearest to a peak on the object itself (the plain vote would give them their own centre).
+  double missed_centred_own_offset_sum = 0;
   int missed() const { return missed_merged + missed_loose + missed_absent; }
 };
 
@@ -76,13 +79,20 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
 // NMS radius and minimum area is scored by recall_seen + precision_seen (as
 // above), then a minimum area per category, then the shape prior (its fit and
 // weight; kept when it raises the share of seen objects detected with the right
-// category). Returns the candidates, best first: the first is what the model keeps.
+// category). With semantic_biases beyond {0}, between the minimum areas and the shape prior:
+// each category's semantic log bias (instance_grouping.h, step 0) by coordinate ascent over
+// those levels, two passes, on right_seen + precision_right (the score with the right category
+// required), kept when it raises that; then the minimum areas again under it. Returns the
+// candidates, best first: the first is what the model keeps.
 struct GroupingScore {
   perception::GroupingOptions grouping;
   double recall_seen = 0, precision_seen = 0;
   // Category accuracy of the matched detections, and the share of seen objects detected with
   // the right category (the shape prior's weight is chosen by the latter).
   double category_accuracy = 0, right_seen = 0;
+  // The share of the detections (those of mostly hidden objects left out) that match a seen
+  // object of their category.
+  double precision_right = 0;
   double score() const { return recall_seen + precision_seen; }
 };
 struct TuneGroupingOptions {
@@ -96,10 +106,13 @@ struct TuneGroupingOptions {
   std::vector<double> min_scores = {0.0};
   // The class-aware vote's slacks of the grid (GroupingOptions::class_vote_slack_px; 0 = off).
   std::vector<float> class_vote_slacks = {0.0f};
+  // The semantic log bias levels tried per category (each in [-10, 10]); {0}: not tuned, the
+  // model's argmax as it is.
+  std::vector<float> semantic_biases = {0.0f};
 };
 // `shape_trials`, when given, receives the shape prior's candidates (weight 0 first).
-// Throws std::invalid_argument for no frames, a threshold outside (0, 1) or a minimum score
-// outside [0, 1).
+// Throws std::invalid_argument for no frames, a threshold outside (0, 1), a minimum score
+// outside [0, 1) or a semantic bias outside [-10, 10].
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
                                         const std::string& model,
                                         const TuneGroupingOptions& options,

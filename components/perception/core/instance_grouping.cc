@@ -61,6 +61,39 @@ std::pair<int, int> CalcFramePixel(const CentrePeak& peak, int stride, int width
   return {at(peak.u, width), at(peak.v, height)};
 }
 
+void ApplySemanticBias(const std::vector<float>& log_bias, SegmenterMaps& maps) {
+  const size_t n = static_cast<size_t>(maps.width) * maps.height;
+  if (n == 0 || maps.semantic_prob.size() % n != 0 || maps.semantic_prob.size() / n < 2) {
+    throw std::invalid_argument("segmenter maps: semantic_prob has " +
+                                std::to_string(maps.semantic_prob.size()) +
+                                " values, expected (classes + 1) planes of " + std::to_string(n));
+  }
+  const size_t classes = maps.semantic_prob.size() / n;  // background included
+  if (log_bias.size() > classes - 1 || classes > 256) {
+    throw std::invalid_argument("semantic bias: " + std::to_string(log_bias.size()) +
+                                " categories for maps of " + std::to_string(classes - 1));
+  }
+  maps.semantic.assign(n, 0);
+  maps.semantic_score.resize(n);
+  // The background's plane first (bias 0), then each class weighted by exp(bias): the
+  // running best weighted probability per pixel in semantic_score, then its unbiased one.
+  const float* p = maps.semantic_prob.data();
+  std::copy(p, p + n, maps.semantic_score.begin());
+  for (size_t c = 1; c < classes; ++c) {
+    const float b = c - 1 < log_bias.size() ? log_bias[c - 1] : 0.0f;
+    const float weight = std::exp(b);
+    const float* pc = p + c * n;
+    for (size_t i = 0; i < n; ++i) {
+      const float weighted = pc[i] * weight;
+      if (weighted > maps.semantic_score[i]) {
+        maps.semantic_score[i] = weighted;
+        maps.semantic[i] = static_cast<uint8_t>(c);
+      }
+    }
+  }
+  for (size_t i = 0; i < n; ++i) maps.semantic_score[i] = p[maps.semantic[i] * n + i];
+}
+
 std::vector<CentrePeak> FindCentres(const std::vector<float>& centre, int width, int height,
                                     const GroupingOptions& options) {
   std::vector<CentrePeak> peaks;

@@ -14,6 +14,12 @@
 // The head resolution divides the full one by `stride` (1, 2 or 4).
 //
 // Grouping:
+//   0. (ApplySemanticBias, when the options carry a semantic bias: the caller runs it before
+//      GroupInstances) semantic = argmax over the classes of log p_c + b_c, with b_c the
+//      per-category log bias and 0 for the background; semantic_score = the unbiased p of that
+//      class. A small category's pixels are under-called where a large object lies beneath
+//      (a key on a book is labelled book); a positive bias moves the borderline ones back
+//      (logit adjustment, tuned on validation frames by `mqa tune perception`);
 //   1. centres = local maxima of `centre` over a (2 nms_radius + 1)^2 window that are
 //      >= centre_threshold, strongest first, at most max_instances;
 //   2. every foreground pixel votes for the centre nearest to (pixel + its offset);
@@ -22,7 +28,7 @@
 //      semantic class (a centre's class: the majority class of the 5 x 5 full-resolution
 //      pixels around its peak) when that one is at most the slack farther than the nearest:
 //      a pen lying on a book, whose centre the heatmap found but whose pixels point at the
-//      book's centre, keeps the pixels the semantics call pen;
+//      book's centre, keeps the pixels the semantics call pen.;
 //   3. per centre: the mask of its pixels; category = the majority semantic class
 //      of the mask, or with a shape prior (shape_weight > 0) the class c maximising
 //        log((votes_c + 1) / (area + classes)) + shape_weight * (log N(log full area;
@@ -54,6 +60,9 @@ struct SegmenterMaps {
   std::vector<float> centre;
   std::vector<float> offset_u, offset_v;
   std::vector<float> visible;
+  // Optional (empty unless the segmenter was asked to keep them): the class probabilities,
+  // (classes + 1) planes of width x height, background first; ApplySemanticBias reads them.
+  std::vector<float> semantic_prob;
   int head_width() const { return width / stride; }
   int head_height() const { return height / stride; }
 };
@@ -86,6 +95,8 @@ struct GroupingOptions {
   double shape_weight = 0;
   // Step 2's class-aware vote: 0 = off (every pixel to the nearest centre).
   float class_vote_slack_px = 0;
+  // Step 0's log bias per category index (empty: the network's argmax as it is).
+  std::vector<float> semantic_log_bias;
   int MinAreaOf(int category_index) const {
     return category_index >= 0 && category_index < static_cast<int>(min_area_px_by_category.size())
                ? min_area_px_by_category[category_index]
@@ -111,6 +122,12 @@ struct GroupedInstance {
 
 // log N(x; mean, sd) of the shape features of step 3 under `shape` (up to a constant).
 double ShapeLogLikelihood(const CategoryShape& shape, double log_full_area, double log_elongation);
+
+// Step 0: semantic and semantic_score recomputed from semantic_prob under `log_bias` (per
+// category index; missing entries are 0, an empty bias gives the plain argmax). Throws
+// std::invalid_argument when semantic_prob is not (classes + 1) full-resolution planes or the
+// bias has more entries than the maps have categories.
+void ApplySemanticBias(const std::vector<float>& log_bias, SegmenterMaps& maps);
 
 // Throws std::invalid_argument naming the map whose size does not fit.
 std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,

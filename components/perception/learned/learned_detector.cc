@@ -10,7 +10,19 @@ namespace mqa::perception {
 LearnedDetector::LearnedDetector(const std::string& model_path, sim::CameraModel camera)
     : segmenter_(Segmenter::Load(model_path)),
       grouping_(segmenter_->info().grouping),
-      camera_(std::move(camera)) {}
+      camera_(std::move(camera)) {
+  set_grouping(grouping_);
+}
+
+void LearnedDetector::set_grouping(const GroupingOptions& grouping) {
+  grouping_ = grouping;
+  segmenter_->set_keep_probabilities(keep_probabilities_ || !grouping_.semantic_log_bias.empty());
+}
+
+void LearnedDetector::set_keep_probabilities(bool on) {
+  keep_probabilities_ = on;
+  set_grouping(grouping_);
+}
 
 ImageSize LearnedDetector::input_size() const {
   return {segmenter_->info().width, segmenter_->info().height};
@@ -18,6 +30,7 @@ ImageSize LearnedDetector::input_size() const {
 
 graph::FrameDetections LearnedDetector::DoDetect(const RgbdFrame& frame, const SimTruth*) {
   segmenter_->Run(frame.rgb.data(), frame.depth.data.data(), maps_);
+  if (!grouping_.semantic_log_bias.empty()) ApplySemanticBias(grouping_.semantic_log_bias, maps_);
   std::vector<GroupedInstance> instances = GroupInstances(maps_, grouping_);
   const SegmenterInfo& info = segmenter_->info();
   graph::FrameDetections out;

@@ -25,10 +25,13 @@ class LearnedDetector final : public Detector {
   explicit LearnedDetector(const std::string& model_path,
                            sim::CameraModel camera = sim::CameraModel::DefaultTopDown());
   // Another grouping than the model's (for tuning it).
-  void set_grouping(const GroupingOptions& grouping) { grouping_ = grouping; }
+  void set_grouping(const GroupingOptions& grouping);
   const GroupingOptions& grouping() const { return grouping_; }
   // Test-time augmentation (Segmenter::set_flip_average); off by default.
   void set_flip_average(bool on) { segmenter_->set_flip_average(on); }
+  // Every class's probability in last_maps().semantic_prob (for tuning the semantic bias); on
+  // by itself while the grouping has a semantic bias.
+  void set_keep_probabilities(bool on);
 
   std::string_view backend() const override { return kLearnedBackendName; }
   ImageSize input_size() const override;
@@ -44,7 +47,8 @@ class LearnedDetector final : public Detector {
   GroupingOptions grouping_;
   sim::CameraModel camera_;
   SegmenterMaps maps_;
-  std::vector<float> depths_;  // scratch for the median depth
+  bool keep_probabilities_ = false;  // asked for by set_keep_probabilities
+  std::vector<float> depths_;        // scratch for the median depth
 };
 
 }  // namespace mqa::perception

@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -48,6 +50,17 @@ std::string MetaJson(const SegmenterInfo& info) {
          k < info.grouping.min_area_px_by_category.size() && k < info.categories.size(); ++k)
       by[info.categories[k]] = info.grouping.min_area_px_by_category[k];
     j["grouping"]["min_area_px_by_category"] = by;
+  }
+  // Step 0's semantic log bias, by category name (only the nonzero entries).
+  if (!info.grouping.semantic_log_bias.empty()) {
+    json by = json::object();
+    for (size_t k = 0; k < info.grouping.semantic_log_bias.size() && k < info.categories.size();
+         ++k) {
+      if (info.grouping.semantic_log_bias[k] != 0) {
+        by[info.categories[k]] = info.grouping.semantic_log_bias[k];
+      }
+    }
+    if (!by.empty()) j["grouping"]["semantic_log_bias"] = by;
   }
   // The shape prior: by category name, [log area mean, sd, log elongation mean, sd].
   if (info.grouping.shape_weight > 0 && !info.grouping.category_shapes.empty()) {
@@ -128,6 +141,21 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
           }
           info.grouping.min_score_by_category.push_back(m);
         }
+      }
+      if (g.contains("semantic_log_bias")) {
+        const json& by = g.at("semantic_log_bias");
+        const auto categories = j.at("categories").get<std::vector<std::string>>();
+        for (const auto& [name, value] : by.items()) {
+          if (std::find(categories.begin(), categories.end(), name) == categories.end()) {
+            throw std::runtime_error("grouping.semantic_log_bias." + name +
+                                     ": not a category of the model");
+          }
+          if (!value.is_number() || !(std::fabs(value.get<double>()) <= 10)) {
+            throw std::runtime_error("grouping.semantic_log_bias." + name + ": expected -10..10");
+          }
+        }
+        for (const std::string& c : categories)
+          info.grouping.semantic_log_bias.push_back(by.value(c, 0.0f));
       }
       if (g.contains("min_area_px_by_category")) {
         const json& by = g.at("min_area_px_by_category");
@@ -218,12 +246,13 @@ std::unique_ptr<Segmenter> Segmenter::Load(const std::string& path) {
 const SegmenterInfo& Segmenter::info() const { return impl_->info; }
 
 void Segmenter::Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps) {
-  RunSegmenterNet(impl_->model, impl_->info, rgb, depth, impl_->input, maps, flip_average_);
+  RunSegmenterNet(impl_->model, impl_->info, rgb, depth, impl_->input, maps,
+                  {.flip_average = flip_average_, .keep_probabilities = keep_probabilities_});
 }
 
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
                      const float* depth, std::vector<float>& input, SegmenterMaps& maps,
-                     bool flip_average) {
+                     const SegmenterRunOptions& options) {
   const int w = info.width, h = info.height, s = info.stride;
   const size_t n = static_cast<size_t>(w) * h;
   input.resize(kSegmenterInputChannels * n);
@@ -237,7 +266,7 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
     x = x.contiguous(at::MemoryFormat::ChannelsLast);
   }
   torch::Tensor semantic_prob, centre_map, offset_map, visible_map;
-  if (!flip_average) {
+  if (!options.flip_average) {
     const net::SegmenterOut out = model->forward(x);
     semantic_prob = torch::softmax(out.semantic, 1);
     centre_map = out.centre;
@@ -273,6 +302,14 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
   maps.visible.resize(hn);
   std::memcpy(maps.semantic.data(), cls8.data_ptr<uint8_t>(), n);
   std::memcpy(maps.semantic_score.data(), probc.data_ptr<float>(), n * sizeof(float));
+  if (options.keep_probabilities) {
+    const torch::Tensor all = semantic_prob.contiguous();  // 1 x (classes + 1) x H x W
+    maps.semantic_prob.resize(static_cast<size_t>(all.numel()));
+    std::memcpy(maps.semantic_prob.data(), all.data_ptr<float>(),
+                maps.semantic_prob.size() * sizeof(float));
+  } else {
+    maps.semantic_prob.clear();
+  }
   const torch::Tensor centre = centre_map.contiguous();
   const torch::Tensor offset = (offset_map * net::kOffsetScale).contiguous();
   const torch::Tensor visible = visible_map.contiguous();

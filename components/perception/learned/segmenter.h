@@ -50,12 +50,16 @@ class Segmenter {
   // RunSegmenterNet); off by default.
   void set_flip_average(bool on) { flip_average_ = on; }
   bool flip_average() const { return flip_average_; }
+  // Every class's probability in SegmenterMaps::semantic_prob (for ApplySemanticBias; a
+  // 3.4 MB copy a frame at 16 categories); off by default.
+  void set_keep_probabilities(bool on) { keep_probabilities_ = on; }
 
  private:
   struct Impl;
   explicit Segmenter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
   bool flip_average_ = false;
+  bool keep_probabilities_ = false;
 };
 
 }  // namespace mqa::perception

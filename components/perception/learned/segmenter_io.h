@@ -27,8 +27,14 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
 // the frame and its mirror image (left-right) go through in one batch of two, and the maps are the
 // mean of the two (the mirror's mapped back: semantic probabilities, centres, visible fractions,
 // and offsets with their u component negated): test-time augmentation, at twice the network's time.
+// With `keep_probabilities` maps.semantic_prob receives every class's probability (for
+// ApplySemanticBias); otherwise it is left empty.
+struct SegmenterRunOptions {
+  bool flip_average = false;
+  bool keep_probabilities = false;
+};
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
                      const float* depth, std::vector<float>& input, SegmenterMaps& maps,
-                     bool flip_average = false);
+                     const SegmenterRunOptions& options = {});
 
 }  // namespace mqa::perception

@@ -255,5 +255,59 @@ TEST(InstanceGrouping, TheShapePriorOverrulesAThinMajority) {
   EXPECT_NEAR(ShapeLogLikelihood(s, 1.5, 2.0), -0.5 - std::log(0.5) - std::log(0.25), 1e-12);
 }
 
+// Step 0: a key on a book whose pixels the network gives the book at 0.6 against the key's
+// 0.35. With no bias the argmax calls them book, one instance; a key bias of log 2 turns them
+// to key (0.35 x 2 > 0.6) and the key, whose centre the heatmap found, comes out whole. The
+// score stays the unbiased probability, and the book's own pixels (key 0.05) stay book.
+TEST(InstanceGrouping, ASemanticBiasGivesAnUnderCalledClassItsPixels) {
+  SegmenterMaps m = TwoSquares(1, 1);  // classes: 0 background, 1 book, 2 key
+  const size_t n = 32 * 16;
+  m.semantic_prob.assign(3 * n, 0.0f);
+  for (size_t i = 0; i < n; ++i) {
+    const int u = static_cast<int>(i % 32);
+    if (m.semantic[i] == 0) {
+      m.semantic_prob[i] = 1.0f;
+      continue;
+    }
+    const bool key = u >= 12;  // square B is the key
+    m.semantic_prob[n + i] = key ? 0.6f : 0.9f;
+    m.semantic_prob[2 * n + i] = key ? 0.35f : 0.05f;
+    m.semantic_prob[i] = 1.0f - m.semantic_prob[n + i] - m.semantic_prob[2 * n + i];
+  }
+  GroupingOptions o;
+  ApplySemanticBias({}, m);  // the plain argmax: book everywhere
+  std::vector<GroupedInstance> out = GroupInstances(m, o);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].category_index, 0);
+  EXPECT_EQ(out[1].category_index, 0);  // the key's centre, called book
+
+  o.semantic_log_bias = {0.0f, static_cast<float>(std::log(2.0))};
+  ApplySemanticBias(o.semantic_log_bias, m);
+  EXPECT_EQ(m.semantic[6 * 32 + 14], 2);
+  EXPECT_FLOAT_EQ(m.semantic_score[6 * 32 + 14], 0.35f);  // unbiased
+  EXPECT_EQ(m.semantic[6 * 32 + 6], 1);                   // the book's own pixels
+  EXPECT_EQ(m.semantic[0], 0);                            // and the background
+  out = GroupInstances(m, o);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].category_index, 1);
+  EXPECT_EQ(out[1].mask.Area(), 64);
+  EXPECT_NEAR(out[1].score, 0.9 * 0.35, 1e-6);
+
+  // The plain argmax again from the same probabilities: nothing was lost.
+  ApplySemanticBias({}, m);
+  EXPECT_EQ(m.semantic[6 * 32 + 14], 1);
+  EXPECT_FLOAT_EQ(m.semantic_score[6 * 32 + 14], 0.6f);
+}
+
+TEST(InstanceGrouping, ASemanticBiasNeedsTheProbabilities) {
+  SegmenterMaps m = TwoSquares(1, 2);
+  EXPECT_THROW(ApplySemanticBias({0.5f}, m), std::invalid_argument);  // none kept
+  m.semantic_prob.assign(3 * 32 * 16 + 1, 0.0f);
+  EXPECT_THROW(ApplySemanticBias({0.5f}, m), std::invalid_argument);  // not whole planes
+  m.semantic_prob.assign(3 * 32 * 16, 0.0f);
+  EXPECT_THROW(ApplySemanticBias({0.5f, 0.5f, 0.5f}, m), std::invalid_argument);  // 2 classes
+  EXPECT_NO_THROW(ApplySemanticBias({0.5f, 0.5f}, m));
+}
+
 }  // namespace
 }  // namespace mqa::perception

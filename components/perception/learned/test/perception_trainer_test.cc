@@ -584,5 +584,50 @@ TEST(LearnedDetector, RefusesFramesOfAnotherSize) {
   EXPECT_THROW(detector.Detect(frame), std::invalid_argument);
 }
 
+// Step 0's semantic bias (instance_grouping.h): the kept probabilities give back the network's
+// own argmax with no bias; a bias written into the model travels with it, the detector applies
+// it (keeping the probabilities by itself), and a bias out of range is refused by name.
+TEST(LearnedDetector, TheSemanticBiasTravelsWithTheModelAndIsApplied) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 10);
+  const std::string model = TrainOneEpoch(frames, "bias.pt");
+  const RgbdFrame frame = ToRgbdFrame(frames[0]);
+  std::unique_ptr<Segmenter> seg = Segmenter::Load(model);
+  SegmenterMaps maps;
+  seg->Run(frame.rgb.data(), frame.depth.data.data(), maps);
+  EXPECT_TRUE(maps.semantic_prob.empty());
+  seg->set_keep_probabilities(true);
+  seg->Run(frame.rgb.data(), frame.depth.data.data(), maps);
+  const size_t n = maps.semantic.size();
+  ASSERT_EQ(maps.semantic_prob.size(), 3 * n);  // background and the two categories
+  SegmenterMaps plain = maps;
+  ApplySemanticBias({}, plain);
+  EXPECT_EQ(plain.semantic, maps.semantic);
+  for (size_t i = 0; i < n; i += 97)
+    EXPECT_FLOAT_EQ(plain.semantic_score[i], maps.semantic_score[i]);
+
+  GroupingOptions g = seg->info().grouping;
+  g.semantic_log_bias = {0.0f, 10.0f};
+  WriteSegmenterGrouping(model, g, TempPath("bias_tuned.pt"));
+  EXPECT_EQ(Segmenter::Load(TempPath("bias_tuned.pt"))->info().grouping.semantic_log_bias,
+            g.semantic_log_bias);
+  LearnedDetector unbiased(model), biased(TempPath("bias_tuned.pt"));
+  unbiased.Detect(frame);
+  biased.Detect(frame);
+  const auto second = [](const SegmenterMaps& m) {
+    return std::count(m.semantic.begin(), m.semantic.end(), uint8_t{2});
+  };
+  EXPECT_GT(second(biased.last_maps()), second(unbiased.last_maps()));
+
+  g.semantic_log_bias = {0.0f, 20.0f};
+  WriteSegmenterGrouping(model, g, TempPath("bias_bad.pt"));
+  try {
+    Segmenter::Load(TempPath("bias_bad.pt"));
+    ADD_FAILURE() << "a bias of 20 was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("grouping.semantic_log_bias."), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mqa::perception
