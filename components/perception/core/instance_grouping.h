@@ -28,7 +28,7 @@
 //      semantic class (a centre's class: the majority class of the 5 x 5 full-resolution
 //      pixels around its peak) when that one is at most the slack farther than the nearest:
 //      a pen lying on a book, whose centre the heatmap found but whose pixels point at the
-//      book's centre, keeps the pixels the semantics call pen.;
+//      book's centre, keeps the pixels the semantics call pen;
 //   3. per centre: the mask of its pixels; category = the majority semantic class
 //      of the mask, or with a shape prior (shape_weight > 0) the class c maximising
 //        log((votes_c + 1) / (area + classes)) + shape_weight * (log N(log full area;

@@ -11,17 +11,21 @@ LearnedDetector::LearnedDetector(const std::string& model_path, sim::CameraModel
     : segmenter_(Segmenter::Load(model_path)),
       grouping_(segmenter_->info().grouping),
       camera_(std::move(camera)) {
-  set_grouping(grouping_);
+  UpdateKeepProbabilities();
 }
 
 void LearnedDetector::set_grouping(const GroupingOptions& grouping) {
   grouping_ = grouping;
-  segmenter_->set_keep_probabilities(keep_probabilities_ || !grouping_.semantic_log_bias.empty());
+  UpdateKeepProbabilities();
 }
 
 void LearnedDetector::set_keep_probabilities(bool on) {
   keep_probabilities_ = on;
-  set_grouping(grouping_);
+  UpdateKeepProbabilities();
+}
+
+void LearnedDetector::UpdateKeepProbabilities() {
+  segmenter_->set_keep_probabilities(keep_probabilities_ || !grouping_.semantic_log_bias.empty());
 }
 
 ImageSize LearnedDetector::input_size() const {

@@ -43,6 +43,9 @@ class LearnedDetector final : public Detector {
   graph::FrameDetections DoDetect(const RgbdFrame& frame, const SimTruth* truth) override;
 
  private:
+  // The segmenter keeps the class probabilities when asked, or when the grouping has a bias.
+  void UpdateKeepProbabilities();
+
   std::unique_ptr<Segmenter> segmenter_;
   GroupingOptions grouping_;
   sim::CameraModel camera_;

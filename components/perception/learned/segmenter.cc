@@ -144,7 +144,7 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       }
       if (g.contains("semantic_log_bias")) {
         const json& by = g.at("semantic_log_bias");
-        const auto categories = j.at("categories").get<std::vector<std::string>>();
+        const std::vector<std::string>& categories = info.categories;
         for (const auto& [name, value] : by.items()) {
           if (std::find(categories.begin(), categories.end(), name) == categories.end()) {
             throw std::runtime_error("grouping.semantic_log_bias." + name +
