@@ -11,7 +11,7 @@
 
 namespace mqa::dds {
 
-// kResult: the outcome of a command (ActionResult) is kept by the writer, so a caller whose
+// kResult: the outcome of a command (ActionResult, Answer) is kept by the writer, so a caller whose
 // reader matches only after the outcome was written (discovery is not symmetric, and slow
 // on a lossy link or with many callers starting at once) still gets it.
 enum class QosProfile { kSensorData, kCommand, kLatestState, kResult };
@@ -50,8 +50,8 @@ inline constexpr std::string_view kExplorationStatus = "rt/mqa/exploration/statu
 inline constexpr std::array<TopicInfo, 20> kTopics{{
     {topics::kQuestion, "mqa::msg::dds_::Question_", QosProfile::kCommand,
      "questions in natural language"},
-    {topics::kAnswer, "mqa::msg::dds_::Answer_", QosProfile::kCommand,
-     "answers (or errors) by question id"},
+    {topics::kAnswer, "mqa::msg::dds_::Answer_", QosProfile::kResult,
+     "answers (or errors) by question id (kept: an asker whose reader matched late gets it)"},
     {topics::kColorImage, "sensor_msgs::msg::dds_::Image_", QosProfile::kSensorData,
      "224x224 rgb8, settled scenes only"},
     {topics::kDepthImage, "sensor_msgs::msg::dds_::Image_", QosProfile::kSensorData,

@@ -14,6 +14,7 @@
 #include "components/common/dds/publisher.h"
 #include "components/common/dds/subscriber.h"
 #include "mqa/msg/ActionResultPubSubTypes.h"
+#include "mqa/msg/AnswerPubSubTypes.h"
 #include "mqa/msg/QuestionPubSubTypes.h"
 #include "mqa/msg/SceneGraphPubSubTypes.h"
 
@@ -117,6 +118,26 @@ TEST(PubSubTest, AResultWrittenBeforeItsReaderMatchedStillArrives) {
   const auto items = inbox.items();
   for (uint64_t i = 0; i < 3; ++i) EXPECT_EQ(items[i].action_id(), i + 1);
   EXPECT_FALSE(items[1].accepted());
+}
+
+// The same holds for answers: an error answer to a malformed question is written at once, and
+// across a discovery server the QA service can match the asker's question writer before its
+// answer reader (CI saw `mqa ask` time out so). The asker picks its own by question id.
+TEST(PubSubTest, AnAnswerWrittenBeforeItsAskerMatchedStillArrives) {
+  Participant qa(Options("qa"));
+  Publisher<mqa::msg::AnswerPubSubType> pub(qa, topics::kAnswer);
+  for (const char* id : {"q-1", "q-2"}) {
+    mqa::msg::Answer a;
+    a.question_id(id);
+    ASSERT_TRUE(pub.Publish(a));
+  }
+  Participant asker(Options("asker"));
+  Inbox<mqa::msg::Answer> inbox;
+  Subscriber<mqa::msg::AnswerPubSubType> sub(
+      asker, topics::kAnswer,
+      [&](const mqa::msg::Answer& a, const ReceiveInfo&) { inbox.Push(a); });
+  ASSERT_TRUE(inbox.WaitFor(2, 10.0));
+  EXPECT_EQ(inbox.items()[1].question_id(), "q-2");
 }
 
 TEST(PubSubTest, ThrowingHandlerIsContained) {
