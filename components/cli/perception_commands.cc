@@ -103,6 +103,9 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
                  "(a version-3 --init starts it)")
       ->check(CLI::IsMember({3, 4}))
       ->capture_default_str();
+  app.add_flag("--relief", o.relief,
+               "a fifth input channel, the local relief (height minus its 9 x 9 mean; a "
+               "4-channel --init starts it with the relief's weights at zero)");
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   o.resume = !no_resume;
   try {

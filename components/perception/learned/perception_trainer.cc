@@ -88,13 +88,14 @@ void Augment(const LabelledFrame& f, bool augment, Rng& rng, cv::Mat& rgb, cv::M
 
 // stride: of the instance maps (net::InstanceStride of the model version).
 void MakeSample(const LabelledFrame& f, const std::map<std::string, int>& class_of, bool augment,
-                Rng rng, double small_weight, double semantic_weight, int stride, Sample& s) {
+                Rng rng, double small_weight, double semantic_weight, int stride, int channels,
+                Sample& s) {
   cv::Mat rgb, depth, ids;
   Augment(f, augment, rng, rgb, depth, ids);
   const int w = rgb.cols, h = rgb.rows, hw = w / stride, hh = h / stride;
   const size_t n = static_cast<size_t>(w) * h, hn = static_cast<size_t>(hw) * hh;
-  s.input.resize(kSegmenterInputChannels * n);
-  FillSegmenterInput(rgb.ptr<uint8_t>(), depth.ptr<float>(), w, h, s.input.data());
+  s.input.resize(channels * n);
+  FillSegmenterInput(rgb.ptr<uint8_t>(), depth.ptr<float>(), w, h, channels, s.input.data());
 
   // Per id: class, visible fraction, centroid of its visible pixels.
   std::map<int, std::pair<int, double>> label;  // id -> (class, visible fraction)
@@ -192,8 +193,10 @@ Batch Stack(const std::vector<Sample>& samples, int w, int h, int stride) {
   const int64_t b = static_cast<int64_t>(samples.size());
   const int64_t hw = w / stride, hh = h / stride;
   const size_t n = static_cast<size_t>(w) * h, hn = static_cast<size_t>(hw * hh);
+  const int64_t channels =
+      samples.empty() ? kSegmenterInputChannels : static_cast<int64_t>(samples[0].input.size() / n);
   Batch out;
-  out.x = torch::empty({b, kSegmenterInputChannels, h, w});
+  out.x = torch::empty({b, channels, h, w});
   out.sem = torch::empty({b, h, w}, torch::kInt64);
   out.centre = torch::empty({b, 1, hh, hw});
   out.offset = torch::empty({b, 2, hh, hw});
@@ -204,8 +207,7 @@ Batch Stack(const std::vector<Sample>& samples, int w, int h, int stride) {
   if (!samples.empty() && !samples[0].sem_w.empty()) out.sem_w = torch::empty({b, h, w});
   for (int64_t k = 0; k < b; ++k) {
     const Sample& s = samples[k];
-    std::copy(s.input.begin(), s.input.end(),
-              out.x.data_ptr<float>() + k * kSegmenterInputChannels * n);
+    std::copy(s.input.begin(), s.input.end(), out.x.data_ptr<float>() + k * channels * n);
     std::copy(s.sem.begin(), s.sem.end(), out.sem.data_ptr<int64_t>() + k * n);
     std::copy(s.centre.begin(), s.centre.end(), out.centre.data_ptr<float>() + k * hn);
     std::copy(s.offset.begin(), s.offset.end(), out.offset.data_ptr<float>() + k * 2 * hn);
@@ -271,6 +273,7 @@ json Fingerprint(const PerceptionTrainOptions& o, const std::vector<std::string>
   if (o.small_instance_weight > 1) f["small_instance_weight"] = o.small_instance_weight;
   if (o.small_semantic_weight > 1) f["small_semantic_weight"] = o.small_semantic_weight;
   if (o.model_version != 3) f["model_version"] = o.model_version;
+  if (o.relief) f["relief"] = true;
   return f;
 }
 
@@ -362,8 +365,9 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   const int stride = info.stride;
   info.grouping.nms_radius = 6 / stride;  // 6 full-resolution pixels, as version 3's default
   info.base_channels = o.base_channels;
+  info.input_channels = o.relief ? kSegmenterReliefInputChannels : kSegmenterInputChannels;
   net::SegmenterNet model(static_cast<int>(report.categories.size()), o.base_channels,
-                          o.model_version);
+                          o.model_version, info.input_channels);
   // Warm start: an earlier model of the same categories, size and width, of this version or an
   // older one (version 3 into 4: the full-resolution instance refinement keeps its fresh start,
   // whose corrections are zero).
@@ -394,16 +398,32 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
                                   std::to_string(from.version) + ", --model-version is " +
                                   std::to_string(o.model_version));
     }
-    // Every parameter and buffer of the same name and shape.
-    int copied = 0, fresh = 0;
+    if (from.input_channels > info.input_channels) {
+      throw std::invalid_argument("--init: " + o.init + " reads " +
+                                  std::to_string(from.input_channels) +
+                                  " input channels (pass --relief)");
+    }
+    // Every parameter and buffer of the same name and shape. A 4-channel file starts a
+    // 5-channel model (--relief): the convolutions over the input (stem, e1a) keep their
+    // weights for the first four channels and read the relief with weight zero, so the
+    // warm-started model's maps are the file's until training moves them.
+    int copied = 0, widened = 0, fresh = 0;
     {
       torch::NoGradGuard no_grad;
       const auto params = init->named_parameters(), buffers = init->named_buffers();
       for (auto& p : model->named_parameters()) {
         const torch::Tensor* from_p = params.find(p.key());
-        if (from_p != nullptr && from_p->sizes() == p.value().sizes()) {
-          p.value().copy_(*from_p);
+        torch::Tensor& to = p.value();
+        if (from_p != nullptr && from_p->sizes() == to.sizes()) {
+          to.copy_(*from_p);
           ++copied;
+        } else if (from_p != nullptr && from_p->dim() == 4 && to.dim() == 4 &&
+                   from_p->size(0) == to.size(0) && from_p->size(1) == from.input_channels &&
+                   to.size(1) == info.input_channels && from_p->size(2) == to.size(2) &&
+                   from_p->size(3) == to.size(3)) {
+          to.zero_();
+          to.narrow(1, 0, from.input_channels).copy_(*from_p);
+          ++widened;
         } else {
           ++fresh;
         }
@@ -414,7 +434,9 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
       }
     }
     log << "starting from the weights of " << o.init << " (model version " << from.version
-        << "): " << copied << " tensors copied, " << fresh << " new\n";
+        << "): " << copied << " tensors copied, "
+        << (widened > 0 ? std::to_string(widened) + " widened to the relief, " : std::string())
+        << fresh << " new\n";
   }
   for (const torch::Tensor& p : model->parameters()) report.parameters += p.numel();
   info.parameters = report.parameters;
@@ -482,7 +504,8 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
       samples.resize(hi - lo);
       for (size_t i = lo; i < hi; ++i) {
         MakeSample(frames[order[i]], class_of, o.augment, epoch_rng.Fork(static_cast<uint64_t>(i)),
-                   o.small_instance_weight, o.small_semantic_weight, stride, samples[i - lo]);
+                   o.small_instance_weight, o.small_semantic_weight, stride, info.input_channels,
+                   samples[i - lo]);
       }
       const Batch batch = Stack(samples, w, h, stride);
       optimizer.zero_grad();
@@ -519,7 +542,7 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
         samples.resize(hi - lo);
         for (size_t i = lo; i < hi; ++i) {
           MakeSample(frames[split.val[i]], class_of, false, Rng(0), o.small_instance_weight,
-                     o.small_semantic_weight, stride, samples[i - lo]);
+                     o.small_semantic_weight, stride, info.input_channels, samples[i - lo]);
         }
         val_loss += Loss(model, Stack(samples, w, h, stride)).total.item<double>();
         ++val_batches;

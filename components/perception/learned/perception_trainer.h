@@ -30,9 +30,10 @@
 // the seeded initialisation, tensor by tensor of the same name and shape; its categories, frame
 // size and width must be those of this run, and its version not newer (std::invalid_argument
 // naming `--init` otherwise). A version-3 file starts a version-4 model: the new full-resolution
-// instance refinement keeps its seeded start (its corrections zero). The optimiser and the
-// learning-rate schedule start afresh. The file's path and byte size are part of the checkpoint's
-// fingerprint.
+// instance refinement keeps its seeded start (its corrections zero); a 4-channel file starts a
+// 5-channel (`relief`) model, its input convolutions widened with zero weights for the relief. The
+// optimiser and the learning-rate schedule start afresh. The file's path and byte size are part
+// of the checkpoint's fingerprint.
 
 #include <cstdint>
 #include <iosfwd>
@@ -65,6 +66,10 @@ struct PerceptionTrainOptions {
   // Small instances' pixels weigh up to this much more in the semantic cross-entropy (the same
   // sqrt(1000 px / area) rule, applied before the hardest 30 % are chosen); 1: as before.
   double small_semantic_weight = 1;
+  // A fifth input channel, the local relief (segmenter_input.h): a 3 mm key on a book stands
+  // out of it where the height channel barely shows it. With `init` a 4-channel file starts the
+  // model, the relief's input weights at zero.
+  bool relief = false;
   int log_every_batches = 20;
 };
 

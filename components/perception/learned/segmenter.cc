@@ -19,6 +19,10 @@ namespace {
 
 using nlohmann::json;
 
+// The metadata's name of each input encoding (segmenter_input.h).
+constexpr const char* kInputRgbHeight = "rgb-height-v1";
+constexpr const char* kInputRgbHeightRelief = "rgb-height-relief-v1";
+
 std::string MetaJson(const SegmenterInfo& info) {
   json j;
   j["format"] = "mqa-segmenter";
@@ -28,7 +32,8 @@ std::string MetaJson(const SegmenterInfo& info) {
   j["height"] = info.height;
   j["stride"] = info.stride;
   j["base_channels"] = info.base_channels;
-  j["input"] = "rgb-height-v1";
+  j["input"] = info.input_channels == kSegmenterReliefInputChannels ? kInputRgbHeightRelief
+                                                                    : kInputRgbHeight;
   j["grouping"] = {{"centre_threshold", info.grouping.centre_threshold},
                    {"nms_radius", info.grouping.nms_radius},
                    {"min_area_px", info.grouping.min_area_px}};
@@ -119,6 +124,15 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     info.height = j.at("height").get<int>();
     info.stride = j.at("stride").get<int>();
     info.base_channels = j.at("base_channels").get<int>();
+    const std::string input = j.value("input", std::string(kInputRgbHeight));
+    if (input == kInputRgbHeight) {
+      info.input_channels = kSegmenterInputChannels;
+    } else if (input == kInputRgbHeightRelief) {
+      info.input_channels = kSegmenterReliefInputChannels;
+    } else {
+      throw std::runtime_error("input: unknown encoding '" + input + "' (this build reads " +
+                               kInputRgbHeight + " and " + kInputRgbHeightRelief + ")");
+    }
     if (j.contains("grouping")) {
       const json& g = j.at("grouping");
       info.grouping.centre_threshold = g.at("centre_threshold").get<float>();
@@ -192,7 +206,7 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
                                std::to_string(net::InstanceStride(info.version)) + ")");
     }
     net::SegmenterNet model(static_cast<int>(info.categories.size()), info.base_channels,
-                            info.version);
+                            info.version, info.input_channels);
     model->load(archive);
     info.parameters = 0;
     for (const torch::Tensor& p : model->parameters()) info.parameters += p.numel();
@@ -255,12 +269,12 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
                      const SegmenterRunOptions& options) {
   const int w = info.width, h = info.height, s = info.stride;
   const size_t n = static_cast<size_t>(w) * h;
-  input.resize(kSegmenterInputChannels * n);
-  FillSegmenterInput(rgb, depth, w, h, input.data());
+  const int channels = info.input_channels;
+  input.resize(channels * n);
+  FillSegmenterInput(rgb, depth, w, h, channels, input.data());
 
   c10::InferenceMode guard;
-  torch::Tensor x =
-      torch::from_blob(input.data(), {1, kSegmenterInputChannels, h, w}, torch::kFloat32);
+  torch::Tensor x = torch::from_blob(input.data(), {1, channels, h, w}, torch::kFloat32);
   // The input takes the weights' layout (channels-last in a loaded Segmenter).
   if (model->stem->conv->weight.is_contiguous(at::MemoryFormat::ChannelsLast)) {
     x = x.contiguous(at::MemoryFormat::ChannelsLast);

@@ -24,6 +24,9 @@ struct SegmenterInfo {
   int stride = 2;                       // instance maps' resolution = input / stride
   int base_channels = 16;
   int version = 3;  // of the model file (segmenter_io.h; version 4 has stride 1)
+  // 4: RGB and height; 5: plus the local relief (segmenter_input.h). In the file as
+  // "input": "rgb-height-v1" or "rgb-height-relief-v1".
+  int input_channels = 4;
   int64_t parameters = 0;
   // The grouping the model was tuned with (`mqa tune perception`; defaults otherwise).
   GroupingOptions grouping;

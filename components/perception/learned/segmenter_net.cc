@@ -19,11 +19,12 @@ torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) {
   return torch::relu(bn->forward(conv->forward(x)));
 }
 
-SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version) : version_(version) {
+SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version, int in_channels)
+    : version_(version) {
   const bool residual_semantic = version >= 3;
   const int c0 = std::max(8, c / 2);  // width of the full-resolution stem
-  stem = register_module("stem", ConvBnRelu(4, c0));
-  e1a = register_module("e1a", ConvBnRelu(4, c, 2));
+  stem = register_module("stem", ConvBnRelu(in_channels, c0));
+  e1a = register_module("e1a", ConvBnRelu(in_channels, c, 2));
   e1b = register_module("e1b", ConvBnRelu(c, c));
   e2a = register_module("e2a", ConvBnRelu(c, 2 * c, 2));
   e2b = register_module("e2b", ConvBnRelu(2 * c, 2 * c));

@@ -46,8 +46,9 @@ struct SegmenterOut {
 
 struct SegmenterNetImpl : torch::nn::Module {
   // classes: object categories (background is extra); c: base width; version: of the model
-  // file (2, 3 or 4; segmenter_io.h).
-  SegmenterNetImpl(int classes, int c, int version);
+  // file (2, 3 or 4; segmenter_io.h); in_channels: of the input encoding (4, or 5 with the
+  // local relief; segmenter_input.h), read by the stem and e1a.
+  SegmenterNetImpl(int classes, int c, int version, int in_channels = 4);
   SegmenterOut forward(const torch::Tensor& x);
   int version() const { return version_; }
 

@@ -569,6 +569,52 @@ TEST(Segmenter, VersionFourStartsAsVersionThreeUpsampled) {
   EXPECT_THROW(TrainPerception(frames, bad, log), std::invalid_argument);
 }
 
+// --relief: a 4-channel file starts a 5-channel model. Its input convolutions keep the file's
+// weights for the first four channels and read the relief with weight zero (one epoch at a
+// negligible learning rate leaves both so); the file says which input it reads, and a
+// 5-channel file cannot start a 4-channel model.
+TEST(Segmenter, AReliefModelStartsFromAFourChannelOne) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 9);
+  std::ostringstream log;
+  PerceptionTrainOptions four = TinyOptions(TempPath("four.pt"));
+  four.epochs = 1;
+  TrainPerception(frames, four, log);
+  PerceptionTrainOptions five = TinyOptions(TempPath("five.pt"));
+  five.epochs = 1;
+  five.lr = 1e-7;
+  five.relief = true;
+  five.init = four.out;
+  TrainPerception(frames, five, log);
+  EXPECT_NE(log.str().find("2 widened to the relief, 0 new"), std::string::npos) << log.str();
+
+  SegmenterInfo a, b;
+  net::SegmenterNet from = LoadSegmenterModel(four.out, &a);
+  net::SegmenterNet to = LoadSegmenterModel(five.out, &b);
+  EXPECT_EQ(a.input_channels, 4);
+  EXPECT_EQ(b.input_channels, 5);
+  for (const auto& [w4, w5] : {std::pair{from->stem->conv->weight, to->stem->conv->weight},
+                               std::pair{from->e1a->conv->weight, to->e1a->conv->weight}}) {
+    ASSERT_EQ(w5.size(1), 5);
+    EXPECT_LT((w5.narrow(1, 0, 4) - w4).abs().max().item<double>(), 1e-5);
+    EXPECT_LT(w5.narrow(1, 4, 1).abs().max().item<double>(), 1e-5);
+    EXPECT_GT(w4.abs().max().item<double>(), 1e-3);
+  }
+  // The relief model runs as any other.
+  SegmenterMaps maps;
+  Segmenter::Load(five.out)->Run(frames[0].rgb.ptr<uint8_t>(), frames[0].depth.ptr<float>(), maps);
+  EXPECT_EQ(maps.semantic.size(), 64u * 64u);
+
+  PerceptionTrainOptions back = TinyOptions(TempPath("back.pt"));
+  back.init = five.out;
+  try {
+    TrainPerception(frames, back, log);
+    ADD_FAILURE() << "a 5-channel model started a 4-channel one";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--init"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--relief"), std::string::npos) << e.what();
+  }
+}
+
 TEST(LearnedDetector, RefusesFramesOfAnotherSize) {
   const std::vector<LabelledFrame> frames = SyntheticFrames(4, 7);
   PerceptionTrainOptions o = TinyOptions(TempPath("size.pt"));

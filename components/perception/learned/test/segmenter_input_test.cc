@@ -16,13 +16,44 @@ TEST(SegmenterInput, NormalisesColourAndGivesHeightAboveTheFloor) {
   depth[1] = NAN;    // no return
   depth[2] = 0.0f;   // no return
   std::vector<float> out(4 * w * h);
-  FillSegmenterInput(rgb.data(), depth.data(), w, h, out.data());
+  FillSegmenterInput(rgb.data(), depth.data(), w, h, kSegmenterInputChannels, out.data());
   EXPECT_FLOAT_EQ(out[0], 2.0f);  // (1 - 0.5) / 0.25
   const float* height = out.data() + 3 * w * h;
   EXPECT_NEAR(height[0], 1.0f, 1e-5);
   EXPECT_EQ(height[1], 0.0f);
   EXPECT_EQ(height[2], 0.0f);
   EXPECT_NEAR(height[50], 0.0f, 1e-6);
+}
+
+// A 3 mm key on a 3 cm book: in the height channel the key is 0.06 above the book; in the
+// relief channel it stands out (about 1.5 at its middle) while the book's interior, far from
+// its edges and the key, is flat (0) and the floor beside the book dips below 0.
+TEST(SegmenterInput, TheReliefChannelRaisesAThinObjectOnALargerOne) {
+  const int w = 60, h = 40;
+  std::vector<uint8_t> rgb(w * h * 3, 128);
+  std::vector<float> depth(w * h, 0.80f);
+  const auto at = [&](int u, int v) { return static_cast<size_t>(v) * w + u; };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 20; u < w; ++u) depth[at(u, v)] = 0.77f;  // the book, 3 cm
+  }
+  for (int v = 18; v < 22; ++v) {
+    for (int u = 40; u < 44; ++u) depth[at(u, v)] = 0.767f;  // the key, 3 mm on it
+  }
+  std::vector<float> four(4 * w * h), five(5 * w * h, -99.0f);
+  FillSegmenterInput(rgb.data(), depth.data(), w, h, kSegmenterInputChannels, four.data());
+  FillSegmenterInput(rgb.data(), depth.data(), w, h, kSegmenterReliefInputChannels, five.data());
+  const size_t n = static_cast<size_t>(w) * h;
+  // The first four channels do not depend on the fifth.
+  for (size_t i = 0; i < 4 * n; ++i) ASSERT_EQ(four[i], five[i]) << i;
+  const float* height = five.data() + 3 * n;
+  const float* relief = five.data() + 4 * n;
+  EXPECT_NEAR(height[at(41, 19)] - height[at(30, 5)], 0.06f, 1e-4);
+  // Mean over the 9 x 9 window at the key's middle: 16 of 81 pixels are the key.
+  EXPECT_NEAR(relief[at(41, 19)], 0.003 * (1 - 16.0 / 81) / kReliefScaleM, 1e-3);
+  EXPECT_NEAR(relief[at(30, 5)], 0.0f, 1e-4);  // the book's interior
+  EXPECT_NEAR(relief[at(5, 5)], 0.0f, 1e-4);   // the floor, far from the book
+  EXPECT_LT(relief[at(18, 5)], -1.0f);         // the floor beside the book's edge
+  EXPECT_EQ(relief[at(21, 5)], kReliefClamp);  // the book's edge, clamped
 }
 
 }  // namespace
