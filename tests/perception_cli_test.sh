@@ -20,6 +20,16 @@ expect train-resumes 0 "resuming from" -- "$mqa" train perception --data "$work/
   --out "$work/tiny.pt" --epochs 2 --channels 4 --batch 2 --val-fraction 0.34
 expect eval 0 "category accuracy" -- "$mqa" eval perception --data "$work/data" \
   --model "$work/tiny.pt" --json "$work/eval.json" --out "$work/eval" --overlays 2 --quiet
+# The relief channel: a 4-channel model starts a 5-channel one, which evaluates as any other; the
+# other way round is refused, naming --init, as bad usage.
+expect train-relief 0 "2 widened to the relief" -- "$mqa" train perception --data "$work/data" \
+  --seed 1 --out "$work/relief.pt" --epochs 1 --channels 4 --batch 2 --val-fraction 0.34 \
+  --init "$work/tiny.pt" --relief
+expect eval-relief 0 "category accuracy" -- "$mqa" eval perception --data "$work/data" \
+  --model "$work/relief.pt" --quiet
+expect train-relief-into-four 2 "--init" -- "$mqa" train perception --data "$work/data" \
+  --seed 1 --out "$work/x.pt" --epochs 1 --channels 4 --batch 2 --val-fraction 0.34 \
+  --init "$work/relief.pt"
 check eval-json grep -q '"recall_seen"' "$work/eval.json"
 check eval-confusion test -s "$work/eval/confusion_easy.png"
 check eval-overlay compgen -G "$work/eval/overlay_easy_000_*.png"

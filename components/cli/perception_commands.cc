@@ -131,6 +131,9 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
                 o.out.c_str(), r.best_epoch + 1, best.val_recall, best.val_precision,
                 o.out.c_str());
     return 0;
+  } catch (const std::invalid_argument& e) {  // an option that does not fit: bad usage
+    std::cerr << "mqa train perception: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "mqa train perception: " << e.what() << "\n";
     return 1;
