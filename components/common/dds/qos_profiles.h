@@ -2,13 +2,13 @@
 // Named QoS profiles, defined once (here) and overridable by an XML profile file.
 //
 //   kSensorData   best effort, keep last 5, volatile     (images, joint states, health)
-//   kCommand      reliable, keep last 10, volatile       (questions, actions, explorations)
+//   kCommand      reliable, keep last 10, volatile       (questions, actions, exploration requests)
 //   kLatestState  reliable, keep last 1, transient local (scene graph, camera info, status)
-//   kResult       reliable, keep last 32, transient local (action results and answers: a
-//                 caller whose reader matched after its result was written still gets it by
-//                 action or question id; discovery is not symmetric, so the answer writer
-//                 of a fast reply, such as an error answer, may match the asker's reader
-//                 only after the answer was written)
+//   kResult       reliable, keep last 32, transient local (action results, answers and
+//                 exploration statuses: a caller whose reader matched after its result was
+//                 written still gets it by action or question id; discovery is not
+//                 symmetric, so the writer of a fast reply, such as an error answer, may
+//                 match the caller's reader only after the reply was written)
 //
 // Reliable writers send heartbeats every kHeartbeatPeriodS, so a lost fragment
 // is repaired within ~0.1 s on a lossy link.

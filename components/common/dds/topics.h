@@ -11,9 +11,9 @@
 
 namespace mqa::dds {
 
-// kResult: the outcome of a command (ActionResult, Answer) is kept by the writer, so a caller whose
-// reader matches only after the outcome was written (discovery is not symmetric, and slow
-// on a lossy link or with many callers starting at once) still gets it.
+// kResult: the outcome of a command (ActionResult, Answer, ExplorationStatus) is kept by the
+// writer, so a caller whose reader matches only after the outcome was written (discovery is
+// not symmetric, and slow on a lossy link or with many callers starting at once) still gets it.
 enum class QosProfile { kSensorData, kCommand, kLatestState, kResult };
 
 struct TopicInfo {
@@ -86,8 +86,8 @@ inline constexpr std::array<TopicInfo, 20> kTopics{{
      "latest settled RGB-D frame with its episode and step"},
     {topics::kExplorationRequest, "mqa::msg::dds_::ExplorationRequest_", QosProfile::kCommand,
      "QA service -> planner: explore for one question"},
-    {topics::kExplorationStatus, "mqa::msg::dds_::ExplorationStatus_", QosProfile::kCommand,
-     "planner -> QA service: exploring / done / failed"},
+    {topics::kExplorationStatus, "mqa::msg::dds_::ExplorationStatus_", QosProfile::kResult,
+     "planner -> QA service: exploring / done / failed (kept, as answers)"},
 }};
 
 // nullptr when `name` is not an mqa topic. Accepts the name with or without `rt/`

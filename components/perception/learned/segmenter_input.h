@@ -8,7 +8,10 @@
 //   4    (models with 5 input channels) the local relief: the height minus its mean over the
 //        (2 kReliefRadiusPx + 1)^2 window around the pixel, / kReliefScaleM, clamped to
 //        [-kReliefClamp, kReliefClamp]. A 3 mm key on a book is 0.06 in channel 3, lost
-//        beside the 3 cm step of the book's own edge; here it stands about 1 above the book.
+//        beside the 3 cm step of the book's own edge; here a 4 x 4 px key is about 1.2 and a
+//        long 4 px shank about 0.8 (a high-pass: flat inside anything wider than the window).
+//        A pixel with no return counts as floor (height 0), so holes beside an object show
+//        as relief: simulated depth has none; a real sensor's would want filling first.
 
 #include <cstdint>
 

@@ -2,7 +2,8 @@
 // INTERNAL to components/perception/learned: the segmenter network in libtorch.
 // Include it only from this folder's .cc files (torch/torch.h is expensive).
 //
-// A small encoder-decoder over the 4-channel RGB-D input (segmenter_input.h):
+// A small encoder-decoder over the 4-channel (or, with the relief, 5-channel) RGB-D input
+// (segmenter_input.h):
 // encoder to 1/16 (the last stage dilated), a U-Net decoder back to 1/2, and four
 // heads: semantic logits (classes + background) at full resolution, and at 1/2 an
 // instance-centre heatmap, centre offsets (in full-resolution pixels / kOffsetScale)

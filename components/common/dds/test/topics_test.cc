@@ -24,6 +24,7 @@ TEST(TopicsTest, FindAcceptsRosSpellings) {
   EXPECT_EQ(FindTopic("/camera/color/image_raw")->qos, QosProfile::kSensorData);
   EXPECT_EQ(FindTopic("rt/mqa/scene_graph")->qos, QosProfile::kLatestState);
   EXPECT_EQ(FindTopic("rt/mqa/answer")->qos, QosProfile::kResult);
+  EXPECT_EQ(FindTopic("rt/mqa/exploration/status")->qos, QosProfile::kResult);
   // Results are kept for callers that match late (issue 14).
   EXPECT_EQ(FindTopic("rt/mqa/action_result")->qos, QosProfile::kResult);
   EXPECT_EQ(FindTopic("/no/such/topic"), nullptr);

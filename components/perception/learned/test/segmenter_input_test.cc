@@ -26,7 +26,7 @@ TEST(SegmenterInput, NormalisesColourAndGivesHeightAboveTheFloor) {
 }
 
 // A 3 mm key on a 3 cm book: in the height channel the key is 0.06 above the book; in the
-// relief channel it stands out (about 1.5 at its middle) while the book's interior, far from
+// relief channel it stands out (about 1.2 at its middle) while the book's interior, far from
 // its edges and the key, is flat (0) and the floor beside the book dips below 0.
 TEST(SegmenterInput, TheReliefChannelRaisesAThinObjectOnALargerOne) {
   const int w = 60, h = 40;
