@@ -208,6 +208,14 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     net::SegmenterNet model(static_cast<int>(info.categories.size()), info.base_channels,
                             info.version, info.input_channels);
     model->load(archive);
+    // load() takes the tensors' shapes from the file: weights over another number of input
+    // channels than the metadata's "input" would fail only at the first frame.
+    if (model->stem->conv->weight.size(1) != info.input_channels ||
+        model->e1a->conv->weight.size(1) != info.input_channels) {
+      throw std::runtime_error("input: the metadata says " + std::to_string(info.input_channels) +
+                               " input channels, the weights read " +
+                               std::to_string(model->stem->conv->weight.size(1)));
+    }
     info.parameters = 0;
     for (const torch::Tensor& p : model->parameters()) info.parameters += p.numel();
     if (info_out != nullptr) *info_out = info;

@@ -604,6 +604,19 @@ TEST(Segmenter, AReliefModelStartsFromAFourChannelOne) {
   Segmenter::Load(five.out)->Run(frames[0].rgb.ptr<uint8_t>(), frames[0].depth.ptr<float>(), maps);
   EXPECT_EQ(maps.semantic.size(), 64u * 64u);
 
+  // A file whose weights and metadata disagree on the input is refused at load, naming it.
+  SegmenterInfo wrong = b;
+  wrong.input_channels = 4;
+  SaveSegmenterModel(to, wrong, TempPath("mismatch.pt"));
+  try {
+    Segmenter::Load(TempPath("mismatch.pt"));
+    ADD_FAILURE() << "weights over 5 channels were read as 4";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("input: the metadata says 4"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("mismatch.pt"), std::string::npos) << e.what();
+  }
+
   PerceptionTrainOptions back = TinyOptions(TempPath("back.pt"));
   back.init = five.out;
   try {
