@@ -41,32 +41,19 @@ std::string MetaJson(const SegmenterInfo& info) {
   if (info.grouping.class_vote_slack_px > 0) {
     j["grouping"]["class_vote_slack_px"] = info.grouping.class_vote_slack_px;
   }
-  if (!info.grouping.min_score_by_category.empty()) {
+  // Per-category values by category name, so that the file says which is which (the bias:
+  // only its nonzero entries; none at all: no key).
+  const auto by_category = [&](const char* key, const auto& values, bool skip_zero) {
     json by = json::object();
-    for (size_t k = 0; k < info.grouping.min_score_by_category.size() && k < info.categories.size();
-         ++k)
-      by[info.categories[k]] = info.grouping.min_score_by_category[k];
-    j["grouping"]["min_score_by_category"] = by;
-  }
-  // By category name, so that the file says which is which.
-  if (!info.grouping.min_area_px_by_category.empty()) {
-    json by = json::object();
-    for (size_t k = 0;
-         k < info.grouping.min_area_px_by_category.size() && k < info.categories.size(); ++k)
-      by[info.categories[k]] = info.grouping.min_area_px_by_category[k];
-    j["grouping"]["min_area_px_by_category"] = by;
-  }
-  // Step 0's semantic log bias, by category name (only the nonzero entries).
-  if (!info.grouping.semantic_log_bias.empty()) {
-    json by = json::object();
-    for (size_t k = 0; k < info.grouping.semantic_log_bias.size() && k < info.categories.size();
-         ++k) {
-      if (info.grouping.semantic_log_bias[k] != 0) {
-        by[info.categories[k]] = info.grouping.semantic_log_bias[k];
-      }
+    for (size_t k = 0; k < values.size() && k < info.categories.size(); ++k) {
+      if (!skip_zero || values[k] != 0) by[info.categories[k]] = values[k];
     }
-    if (!by.empty()) j["grouping"]["semantic_log_bias"] = by;
-  }
+    if (!by.empty()) j["grouping"][key] = by;
+  };
+  by_category("min_score_by_category", info.grouping.min_score_by_category, false);
+  by_category("min_area_px_by_category", info.grouping.min_area_px_by_category, false);
+  // Step 0's semantic log bias.
+  by_category("semantic_log_bias", info.grouping.semantic_log_bias, true);
   // The shape prior: by category name, [log area mean, sd, log elongation mean, sd].
   if (info.grouping.shape_weight > 0 && !info.grouping.category_shapes.empty()) {
     json by = json::object();
@@ -148,7 +135,7 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       }
       if (g.contains("min_score_by_category")) {
         const json& by = g.at("min_score_by_category");
-        for (const std::string& c : j.at("categories").get<std::vector<std::string>>()) {
+        for (const std::string& c : info.categories) {
           const double m = by.contains(c) ? by.at(c).get<double>() : info.grouping.min_score;
           if (!(m >= 0 && m <= 1)) {
             throw std::runtime_error("grouping.min_score_by_category." + c + ": expected 0..1");
@@ -173,14 +160,14 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       }
       if (g.contains("min_area_px_by_category")) {
         const json& by = g.at("min_area_px_by_category");
-        for (const std::string& c : j.at("categories").get<std::vector<std::string>>())
+        for (const std::string& c : info.categories)
           info.grouping.min_area_px_by_category.push_back(
               by.contains(c) ? by.at(c).get<int>() : info.grouping.min_area_px);
       }
       if (g.contains("category_shapes")) {
         info.grouping.shape_weight = g.at("shape_weight").get<double>();
         const json& by = g.at("category_shapes");
-        for (const std::string& c : j.at("categories").get<std::vector<std::string>>()) {
+        for (const std::string& c : info.categories) {
           CategoryShape shape;  // a category the tuning never matched: a flat prior
           shape.log_area_sd = shape.log_elongation_sd = 1e3;
           if (by.contains(c)) {
