@@ -13,8 +13,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr size_t kMaxEpisodes = 8;  // episodes whose latest graph is kept
-
 Clock::duration Seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
@@ -96,12 +94,9 @@ QaNode::QaNode(QaNodeOptions options)
         health().CountIn();
         {
           std::lock_guard<std::mutex> lock(mutex_);
-          graphs_[g.episode_id()] = g;
+          // Bounded: the episode updated least recently is forgotten first.
+          graphs_.Put(g.episode_id(), g);
           latest_episode_ = g.episode_id();
-          // Bounded: keep the latest graph of a few episodes only.
-          for (auto it = graphs_.begin(); graphs_.size() > kMaxEpisodes && it != graphs_.end();) {
-            it = it->first == latest_episode_ ? std::next(it) : graphs_.erase(it);
-          }
         }
         cv_.notify_all();
       });
@@ -114,9 +109,8 @@ QaNode::QaNode(QaNodeOptions options)
         }
         {
           std::lock_guard<std::mutex> lock(mutex_);
-          // Bounded: statuses of questions nobody here asked are forgotten.
-          if (finished_.size() >= 256) finished_.erase(finished_.begin());
-          finished_[s.question_id()] = s;
+          // Bounded: statuses of questions nobody here asked are forgotten, oldest first.
+          finished_.Put(s.question_id(), s);
         }
         cv_.notify_all();
       });
@@ -231,7 +225,7 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
       if (stopping_) return ErrorAnswer(q, "the QA service is stopping");
       episode = latest_episode_;
     }
-    finished_.erase(q.question_id());
+    finished_.Erase(q.question_id());
   }
 
   // 2. Ask the planner to explore.
@@ -258,9 +252,8 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
     const Clock::time_point deadline = Clock::now() + Seconds(options_.exploration_timeout_s);
     for (;;) {
       if (stopping_) return ErrorAnswer(q, "the QA service is stopping");
-      if (const auto it = finished_.find(q.question_id()); it != finished_.end()) {
-        status = it->second;
-        finished_.erase(it);
+      if (auto finished = finished_.Take(q.question_id())) {
+        status = std::move(*finished);
         break;
       }
       const Clock::time_point now = Clock::now();
@@ -289,23 +282,24 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
     std::unique_lock<std::mutex> lock(mutex_);
     auto ready = [&] {
       const std::string& key = episode.empty() ? latest_episode_ : episode;
-      const auto it = graphs_.find(key);
-      return it != graphs_.end() && it->second.step() >= status.step();
+      const mqa::msg::SceneGraph* graph = graphs_.Find(key);
+      return graph != nullptr && graph->step() >= status.step();
     };
     if (!cv_.wait_for(lock, Seconds(options_.graph_timeout_s),
                       [&] { return stopping_ || ready(); }) ||
         stopping_) {
       if (stopping_) return ErrorAnswer(q, "the QA service is stopping");
-      const auto it = graphs_.find(episode.empty() ? latest_episode_ : episode);
+      const mqa::msg::SceneGraph* latest =
+          graphs_.Find(episode.empty() ? latest_episode_ : episode);
       return ErrorAnswer(
           q, "no scene graph of episode '" + episode +
                  "' at step >= " + std::to_string(status.step()) + " within " +
                  FormatSeconds(options_.graph_timeout_s) + " s (" +
-                 (it == graphs_.end() ? std::string("none received; is graph_store running?")
-                                      : "latest at step " + std::to_string(it->second.step())) +
+                 (latest == nullptr ? std::string("none received; is graph_store running?")
+                                    : "latest at step " + std::to_string(latest->step())) +
                  ")");
     }
-    wire = graphs_.at(episode.empty() ? latest_episode_ : episode);
+    wire = *graphs_.Find(episode.empty() ? latest_episode_ : episode);
   }
 
   // 5. Answer from the graph.

@@ -38,6 +38,7 @@
 #include "components/common/node/work_queue.h"
 #include "components/qa/core/answerer.h"
 #include "components/qa/core/question_parser.h"
+#include "components/qa/core/recent_map.h"
 #include "mqa/msg/AnswerPubSubTypes.h"
 #include "mqa/msg/ComponentHealthPubSubTypes.h"
 #include "mqa/msg/ExplorationPubSubTypes.h"
@@ -64,6 +65,9 @@ struct QaNodeOptions {
 
 class QaNode : public Node {
  public:
+  static constexpr std::size_t kMaxEpisodes = 8;    // episodes whose latest graph is kept
+  static constexpr std::size_t kMaxFinished = 256;  // exploration statuses kept for questions
+
   explicit QaNode(QaNodeOptions options);
   ~QaNode() override;
 
@@ -90,9 +94,11 @@ class QaNode : public Node {
   std::condition_variable cv_;
   std::deque<Job> queue_;
   bool stopping_ = false;
-  std::map<std::string, mqa::msg::ExplorationStatus> finished_;  // DONE/FAILED by question id
-  std::map<std::string, mqa::msg::SceneGraph> graphs_;           // latest per episode
-  std::string latest_episode_;                                   // of the latest graph
+  // DONE/FAILED by question id, the oldest arrival forgotten first when full.
+  RecentMap<mqa::msg::ExplorationStatus> finished_{kMaxFinished};
+  // The latest graph of the kMaxEpisodes episodes updated most recently (the latest included).
+  RecentMap<mqa::msg::SceneGraph> graphs_{kMaxEpisodes};
+  std::string latest_episode_;  // of the latest graph
   std::map<std::string, std::chrono::steady_clock::time_point> last_health_;
 
   WorkQueue front_;
