@@ -479,7 +479,7 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
     return elapsed_before + std::chrono::duration<double>(Clock::now() - t0).count();
   };
   std::vector<Sample> samples;
-  std::vector<float> scratch;
+  SegmenterInputBuffer scratch;
   SegmenterMaps maps;
   for (int epoch = start_epoch; epoch < o.epochs; ++epoch) {
     // The epoch's order and augmentation depend only on (seed, epoch).

@@ -230,7 +230,7 @@ void WriteSegmenterGrouping(const std::string& model_path, const GroupingOptions
 struct Segmenter::Impl {
   net::SegmenterNet model{nullptr};
   SegmenterInfo info;
-  std::vector<float> input;  // reused between frames
+  SegmenterInputBuffer input;  // reused between frames
 };
 
 Segmenter::Segmenter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -260,16 +260,16 @@ void Segmenter::Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps)
 }
 
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
-                     const float* depth, std::vector<float>& input, SegmenterMaps& maps,
+                     const float* depth, SegmenterInputBuffer& input, SegmenterMaps& maps,
                      const SegmenterRunOptions& options) {
   const int w = info.width, h = info.height, s = info.stride;
   const size_t n = static_cast<size_t>(w) * h;
   const int channels = info.input_channels;
-  input.resize(channels * n);
-  FillSegmenterInput(rgb, depth, w, h, channels, input.data());
+  input.values.resize(channels * n);
+  FillSegmenterInput(rgb, depth, w, h, channels, input.values.data(), input.scratch);
 
   c10::InferenceMode guard;
-  torch::Tensor x = torch::from_blob(input.data(), {1, channels, h, w}, torch::kFloat32);
+  torch::Tensor x = torch::from_blob(input.values.data(), {1, channels, h, w}, torch::kFloat32);
   // The input takes the weights' layout (channels-last in a loaded Segmenter).
   if (model->stem->conv->weight.is_contiguous(at::MemoryFormat::ChannelsLast)) {
     x = x.contiguous(at::MemoryFormat::ChannelsLast);

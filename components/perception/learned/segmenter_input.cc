@@ -10,6 +10,12 @@ namespace mqa::perception {
 
 void FillSegmenterInput(const uint8_t* rgb, const float* depth, int w, int h, int channels,
                         float* out) {
+  SegmenterInputScratch scratch;
+  FillSegmenterInput(rgb, depth, w, h, channels, out, scratch);
+}
+
+void FillSegmenterInput(const uint8_t* rgb, const float* depth, int w, int h, int channels,
+                        float* out, SegmenterInputScratch& scratch) {
   MQA_DEMAND(channels == kSegmenterInputChannels || channels == kSegmenterReliefInputChannels);
   const size_t n = static_cast<size_t>(w) * h;
   for (size_t i = 0; i < n; ++i) {
@@ -18,8 +24,8 @@ void FillSegmenterInput(const uint8_t* rgb, const float* depth, int w, int h, in
     }
   }
   // The floor: the 90th percentile of the valid depths (objects are nearer).
-  std::vector<float> valid;
-  valid.reserve(n);
+  std::vector<float>& valid = scratch.depths;
+  valid.clear();
   for (size_t i = 0; i < n; ++i) {
     if (std::isfinite(depth[i]) && depth[i] > 0) valid.push_back(depth[i]);
   }
@@ -39,7 +45,8 @@ void FillSegmenterInput(const uint8_t* rgb, const float* depth, int w, int h, in
   // The local relief: the height (in metres, as channel 3 before its scale) minus its mean
   // over the window, clipped at the image border, from a summed-area table.
   const int stride = w + 1;
-  std::vector<double> sat(static_cast<size_t>(stride) * (h + 1), 0.0);
+  std::vector<double>& sat = scratch.sums;
+  sat.assign(static_cast<size_t>(stride) * (h + 1), 0.0);
   for (int v = 0; v < h; ++v) {
     double row = 0;
     for (int u = 0; u < w; ++u) {

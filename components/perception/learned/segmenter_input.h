@@ -14,6 +14,7 @@
 //        as relief: simulated depth has none; a real sensor's would want filling first.
 
 #include <cstdint>
+#include <vector>
 
 namespace mqa::perception {
 
@@ -23,8 +24,18 @@ inline constexpr int kReliefRadiusPx = 4;
 inline constexpr float kReliefScaleM = 0.002f;
 inline constexpr float kReliefClamp = 4.0f;
 
+// Working space of FillSegmenterInput, kept by a caller that encodes frame after frame: once
+// it has grown to the frame size, encoding allocates nothing.
+struct SegmenterInputScratch {
+  std::vector<float> depths;  // the valid depths (for the floor's percentile)
+  std::vector<double> sums;   // the relief's summed-area table, (w + 1) x (h + 1)
+};
+
 // rgb: w * h * 3 bytes (rgb8), depth: w * h metres; out: channels * w * h floats.
 // `channels` is kSegmenterInputChannels or kSegmenterReliefInputChannels (DEMANDed).
+void FillSegmenterInput(const uint8_t* rgb, const float* depth, int w, int h, int channels,
+                        float* out, SegmenterInputScratch& scratch);
+// The same with a scratch of its own (one-off encodings: training's samples, tests).
 void FillSegmenterInput(const uint8_t* rgb, const float* depth, int w, int h, int channels,
                         float* out);
 

@@ -29,12 +29,18 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
 // and offsets with their u component negated): test-time augmentation, at twice the network's time.
 // With `keep_probabilities` maps.semantic_prob receives every class's probability (for
 // ApplySemanticBias); otherwise it is left empty.
+// The encoded frame and its working space, reused between frames (no allocation once grown).
+struct SegmenterInputBuffer {
+  std::vector<float> values;  // channels x H x W (segmenter_input.h)
+  SegmenterInputScratch scratch;
+};
+
 struct SegmenterRunOptions {
   bool flip_average = false;
   bool keep_probabilities = false;
 };
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
-                     const float* depth, std::vector<float>& input, SegmenterMaps& maps,
+                     const float* depth, SegmenterInputBuffer& input, SegmenterMaps& maps,
                      const SegmenterRunOptions& options = {});
 
 }  // namespace mqa::perception

@@ -368,7 +368,7 @@ TEST(Segmenter, ChannelsLastInferenceGivesTheMapsOfTheDefaultLayout) {
   net::SegmenterNet plain = LoadSegmenterModel(path, &info);
   plain->eval();
   ASSERT_FALSE(plain->stem->conv->weight.is_contiguous(at::MemoryFormat::ChannelsLast));
-  std::vector<float> scratch;
+  SegmenterInputBuffer scratch;
   for (const LabelledFrame& f : frames) {
     SegmenterMaps a, b;
     seg->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), a);

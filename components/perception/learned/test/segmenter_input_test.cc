@@ -56,5 +56,28 @@ TEST(SegmenterInput, TheReliefChannelRaisesAThinObjectOnALargerOne) {
   EXPECT_EQ(relief[at(21, 5)], kReliefClamp);  // the book's edge, clamped
 }
 
+// A kept scratch serves frames of any size and content: each encoding is the one a fresh
+// scratch gives (nothing of the previous frame leaks into the floor or the relief).
+TEST(SegmenterInput, AReusedScratchEncodesEachFrameAsAFreshOne) {
+  SegmenterInputScratch scratch;
+  const int sizes[][2] = {{30, 20}, {12, 9}, {30, 20}};
+  for (int k = 0; k < 3; ++k) {
+    const int w = sizes[k][0], h = sizes[k][1];
+    const size_t n = static_cast<size_t>(w) * h;
+    std::vector<uint8_t> rgb(3 * n);
+    std::vector<float> depth(n);
+    for (size_t i = 0; i < n; ++i) {
+      rgb[3 * i] = static_cast<uint8_t>((i * 37 + k) % 256);
+      depth[i] = 0.8f - 0.01f * static_cast<float>((i * 13 + 5 * k) % 7);
+    }
+    depth[k] = NAN;
+    std::vector<float> fresh(5 * n), reused(5 * n);
+    FillSegmenterInput(rgb.data(), depth.data(), w, h, kSegmenterReliefInputChannels, fresh.data());
+    FillSegmenterInput(rgb.data(), depth.data(), w, h, kSegmenterReliefInputChannels, reused.data(),
+                       scratch);
+    ASSERT_EQ(fresh, reused) << "frame " << k;
+  }
+}
+
 }  // namespace
 }  // namespace mqa::perception
