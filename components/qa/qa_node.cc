@@ -5,6 +5,7 @@
 #include "components/common/catalogue/catalogue.h"
 #include "components/common/config/deploy_path.h"
 #include "components/common/dds/scene_graph_wire.h"
+#include "components/common/demand.h"
 #include "components/common/log/log.h"
 
 namespace mqa::qa {
@@ -299,7 +300,10 @@ mqa::msg::Answer QaNode::Process(const Job& job) {
                                     : "latest at step " + std::to_string(latest->step())) +
                  ")");
     }
-    wire = *graphs_.Find(episode.empty() ? latest_episode_ : episode);
+    const mqa::msg::SceneGraph* ready_graph =
+        graphs_.Find(episode.empty() ? latest_episode_ : episode);
+    MQA_DEMAND(ready_graph != nullptr);  // ready() saw it under this lock
+    wire = *ready_graph;
   }
 
   // 5. Answer from the graph.

@@ -7,7 +7,7 @@ mqa_cc_library(NAME mqa_frame_dataset SRCS frame_dataset.cc HDRS frame_dataset.h
 mqa_cc_library(NAME mqa_segmenter_input SRCS segmenter_input.cc HDRS segmenter_input.h)
 mqa_cc_library(NAME mqa_segmenter SRCS segmenter.cc segmenter_net.cc
   HDRS segmenter.h segmenter_io.h segmenter_net.h
-  DEPS mqa_instance_grouping PRIVATE_DEPS mqa::torch mqa_segmenter_input nlohmann_json::nlohmann_json)
+  DEPS mqa_instance_grouping mqa_segmenter_input PRIVATE_DEPS mqa::torch nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_learned_detector SRCS learned_detector.cc HDRS learned_detector.h
   DEPS mqa_detector mqa_segmenter mqa_camera_model PRIVATE_DEPS mqa_ground_truth_detector)
 mqa_cc_library(NAME mqa_perception_trainer SRCS perception_trainer.cc HDRS perception_trainer.h

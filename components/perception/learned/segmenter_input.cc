@@ -26,6 +26,7 @@ void FillSegmenterInput(const uint8_t* rgb, const float* depth, int w, int h, in
   // The floor: the 90th percentile of the valid depths (objects are nearer).
   std::vector<float>& valid = scratch.depths;
   valid.clear();
+  valid.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     if (std::isfinite(depth[i]) && depth[i] > 0) valid.push_back(depth[i]);
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "components/perception/learned/segmenter.h"
+#include "components/perception/learned/segmenter_input.h"
 #include "components/perception/learned/segmenter_net.h"
 
 namespace mqa::perception {
@@ -21,20 +22,20 @@ void SaveSegmenterModel(net::SegmenterNet& model, const SegmenterInfo& info,
 // Throws std::runtime_error naming the file.
 net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* info);
 
-// One frame through `model` (in eval mode, no gradient) into `maps`; `input` is
-// scratch space reused between calls, and the frame takes the layout of the model's
-// weights (channels-last in a loaded Segmenter, torch's default in training). With `flip_average`
-// the frame and its mirror image (left-right) go through in one batch of two, and the maps are the
-// mean of the two (the mirror's mapped back: semantic probabilities, centres, visible fractions,
-// and offsets with their u component negated): test-time augmentation, at twice the network's time.
-// With `keep_probabilities` maps.semantic_prob receives every class's probability (for
-// ApplySemanticBias); otherwise it is left empty.
 // The encoded frame and its working space, reused between frames (no allocation once grown).
 struct SegmenterInputBuffer {
   std::vector<float> values;  // channels x H x W (segmenter_input.h)
   SegmenterInputScratch scratch;
 };
 
+// One frame through `model` (in eval mode, no gradient) into `maps`; `input` is
+// reused between calls (the encoded frame and its working space), and the frame takes the layout of
+// the model's weights (channels-last in a loaded Segmenter, torch's default in training). With
+// `flip_average` the frame and its mirror image (left-right) go through in one batch of two, and
+// the maps are the mean of the two (the mirror's mapped back: semantic probabilities, centres,
+// visible fractions, and offsets with their u component negated): test-time augmentation, at twice
+// the network's time. With `keep_probabilities` maps.semantic_prob receives every class's
+// probability (for ApplySemanticBias); otherwise it is left empty.
 struct SegmenterRunOptions {
   bool flip_average = false;
   bool keep_probabilities = false;

@@ -35,9 +35,16 @@ class RecentMap {
       entries_.erase(oldest->second);
       order_.erase(oldest);
     }
+    // The entry first, then its place in the order (undone if that fails): the two maps never
+    // disagree, not even on an allocation failure.
     const std::uint64_t seq = next_seq_++;
-    order_.emplace(seq, key);
-    entries_.emplace(key, std::make_pair(seq, std::move(value)));
+    const auto entry = entries_.emplace(key, std::make_pair(seq, std::move(value))).first;
+    try {
+      order_.emplace(seq, key);
+    } catch (...) {
+      entries_.erase(entry);
+      throw;
+    }
   }
 
   // Removes and returns the value under key; nullopt when there is none.

@@ -44,7 +44,10 @@ TEST(RecentMapTest, PutOfAKnownKeyReplacesAndRenewsIt) {
   RecentMap<int> map(2);
   map.Put("a", 1);
   map.Put("b", 2);
-  map.Put("a", 3);  // renewed: "b" is now the oldest
+  map.Put("a", 3);  // replaced in place: nothing else is forgotten, and "b" is now the oldest
+  EXPECT_TRUE(map.Contains("b"));
+  EXPECT_EQ(map.size(), 2u);
+  EXPECT_EQ(*map.Find("a"), 3);
   map.Put("c", 4);
   EXPECT_FALSE(map.Contains("b"));
   EXPECT_EQ(map.Take("a"), 3);
@@ -63,6 +66,31 @@ TEST(RecentMapTest, TakenEntriesLeaveRoomAndNeverComeBack) {
   EXPECT_TRUE(map.Contains("k99"));
   EXPECT_TRUE(map.Contains("k97"));
   EXPECT_FALSE(map.Contains("k95"));
+}
+
+TEST(RecentMapTest, EraseAndTakeFromTheMiddleKeepTheOrderOfTheRest) {
+  RecentMap<int> map(3);
+  map.Erase("absent");  // nothing to forget
+  map.Put("a", 1);
+  map.Put("b", 2);
+  map.Put("c", 3);
+  map.Erase("b");
+  map.Put("d", 4);  // room: nothing forgotten
+  EXPECT_TRUE(map.Contains("a"));
+  map.Put("e", 5);  // full: "a" is the oldest left
+  EXPECT_EQ(map.Find("a"), nullptr);
+  EXPECT_TRUE(map.Contains("c"));
+  EXPECT_TRUE(map.Contains("d"));
+  EXPECT_TRUE(map.Contains("e"));
+}
+
+TEST(RecentMapTest, ACapacityOfOneKeepsTheLatest) {
+  RecentMap<int> map(1);
+  map.Put("a", 1);
+  map.Put("b", 2);
+  EXPECT_FALSE(map.Contains("a"));
+  EXPECT_EQ(map.Take("b"), 2);
+  EXPECT_TRUE(map.empty());
 }
 
 }  // namespace
