@@ -1,5 +1,5 @@
 # QA core (pure C++, no DDS): the question vocabulary, the parser, the answerer, and the
-# node's bounded store of finished explorations.
+# node's maps bounded by arrival (finished explorations, latest graphs).
 mqa_cc_library(NAME mqa_question_vocabulary SRCS question_vocabulary.cc HDRS question_vocabulary.h
   PRIVATE_DEPS mqa_config mqa_catalogue)
 mqa_cc_library(NAME mqa_question_parser SRCS question_parser.cc HDRS question_parser.h
