@@ -274,6 +274,7 @@ json Fingerprint(const PerceptionTrainOptions& o, const std::vector<std::string>
   if (o.small_semantic_weight > 1) f["small_semantic_weight"] = o.small_semantic_weight;
   if (o.model_version != 3) f["model_version"] = o.model_version;
   if (o.relief) f["relief"] = true;
+  if (o.deep_channels > 0) f["deep_channels"] = o.deep_channels;
   return f;
 }
 
@@ -318,6 +319,9 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   if (o.batch < 1) throw std::invalid_argument("--batch: must be >= 1");
   if (o.threads < 1) throw std::invalid_argument("--threads: must be >= 1");
   if (o.base_channels < 2) throw std::invalid_argument("--channels: must be >= 2");
+  if (o.deep_channels < 0 || o.deep_channels > 1024) {
+    throw std::invalid_argument("--deep-channels: must be in [0, 1024]");
+  }
   if (!(o.small_instance_weight >= 1)) {
     throw std::invalid_argument("--small-instance-weight: must be >= 1");
   }
@@ -365,9 +369,10 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   const int stride = info.stride;
   info.grouping.nms_radius = 6 / stride;  // 6 full-resolution pixels, as version 3's default
   info.base_channels = o.base_channels;
+  info.deep_channels = o.deep_channels;
   info.input_channels = o.relief ? kSegmenterReliefInputChannels : kSegmenterInputChannels;
   net::SegmenterNet model(static_cast<int>(report.categories.size()), o.base_channels,
-                          o.model_version, info.input_channels);
+                          o.model_version, info.input_channels, o.deep_channels);
   // Warm start: an earlier model of the same categories, size and width, of this version or an
   // older one (version 3 into 4: the full-resolution instance refinement keeps its fresh start,
   // whose corrections are zero).
@@ -392,6 +397,11 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
       throw std::invalid_argument("--init: " + o.init + " has base width " +
                                   std::to_string(from.base_channels) + ", --channels is " +
                                   std::to_string(o.base_channels));
+    }
+    if (from.deep_channels != o.deep_channels) {
+      throw std::invalid_argument("--init: " + o.init + " has deep width " +
+                                  std::to_string(from.deep_channels) + ", --deep-channels is " +
+                                  std::to_string(o.deep_channels));
     }
     if (from.version > o.model_version) {
       throw std::invalid_argument("--init: " + o.init + " is of model version " +

@@ -54,6 +54,8 @@ struct PerceptionTrainOptions {
   double lr = 2e-3;
   double val_fraction = 0.08;
   int base_channels = 16;
+  // The encoder's 1/8 stage width (its 1/16 stage twice it); 0: 4 x base_channels (segmenter.h).
+  int deep_channels = 0;
   bool resume = true;
   std::string init;  // a model file to start from ("" = the seeded initialisation)
   bool augment = true;

@@ -32,6 +32,7 @@ std::string MetaJson(const SegmenterInfo& info) {
   j["height"] = info.height;
   j["stride"] = info.stride;
   j["base_channels"] = info.base_channels;
+  if (info.deep_channels > 0) j["deep_channels"] = info.deep_channels;
   j["input"] = info.input_channels == kSegmenterReliefInputChannels ? kInputRgbHeightRelief
                                                                     : kInputRgbHeight;
   j["grouping"] = {{"centre_threshold", info.grouping.centre_threshold},
@@ -111,6 +112,7 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     info.height = j.at("height").get<int>();
     info.stride = j.at("stride").get<int>();
     info.base_channels = j.at("base_channels").get<int>();
+    info.deep_channels = j.value("deep_channels", 0);
     const std::string input = j.value("input", std::string(kInputRgbHeight));
     if (input == kInputRgbHeight) {
       info.input_channels = kSegmenterInputChannels;
@@ -184,7 +186,8 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       }
     }
     if (info.categories.empty() || info.categories.size() > 250 || info.width <= 0 ||
-        info.height <= 0 || info.base_channels <= 0) {
+        info.height <= 0 || info.base_channels <= 0 || info.deep_channels < 0 ||
+        info.deep_channels > 1024) {
       throw std::runtime_error("invalid segmenter metadata");
     }
     if (info.stride != net::InstanceStride(info.version)) {
@@ -193,7 +196,7 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
                                std::to_string(net::InstanceStride(info.version)) + ")");
     }
     net::SegmenterNet model(static_cast<int>(info.categories.size()), info.base_channels,
-                            info.version, info.input_channels);
+                            info.version, info.input_channels, info.deep_channels);
     model->load(archive);
     // load() takes the tensors' shapes from the file: weights over another number of input
     // channels than the metadata's "input" would fail only at the first frame.

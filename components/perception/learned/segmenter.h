@@ -6,8 +6,8 @@
 //
 // Model file: a torch serialize archive holding the network's parameters and
 // buffers and a "meta" string (JSON: format "mqa-segmenter", version, categories,
-// width, height, stride, base_channels, input encoding, and optionally the tuned
-// grouping: centre_threshold, nms_radius, min_area_px).
+// width, height, stride, base_channels, deep_channels when set, input encoding, and
+// optionally the tuned grouping: centre_threshold, nms_radius, min_area_px).
 
 #include <cstdint>
 #include <memory>
@@ -23,6 +23,9 @@ struct SegmenterInfo {
   int width = 224, height = 224;        // the only input size
   int stride = 2;                       // instance maps' resolution = input / stride
   int base_channels = 16;
+  // Width of the encoder's 1/8 stage (the 1/16 stage has twice it); 0: 4 x base_channels, as
+  // every model before it. In the file as "deep_channels", written only when set.
+  int deep_channels = 0;
   int version = 3;  // of the model file (segmenter_io.h; version 4 has stride 1)
   // 4: RGB and height; 5: plus the local relief (segmenter_input.h). In the file as
   // "input": "rgb-height-v1" or "rgb-height-relief-v1".

@@ -19,7 +19,7 @@ torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) {
   return torch::relu(bn->forward(conv->forward(x)));
 }
 
-SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version, int in_channels)
+SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version, int in_channels, int deep)
     : version_(version) {
   const bool residual_semantic = version >= 3;
   const int c0 = std::max(8, c / 2);  // width of the full-resolution stem
@@ -28,12 +28,13 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version, int in_chann
   e1b = register_module("e1b", ConvBnRelu(c, c));
   e2a = register_module("e2a", ConvBnRelu(c, 2 * c, 2));
   e2b = register_module("e2b", ConvBnRelu(2 * c, 2 * c));
-  e3a = register_module("e3a", ConvBnRelu(2 * c, 4 * c, 2));
-  e3b = register_module("e3b", ConvBnRelu(4 * c, 4 * c));
-  e4a = register_module("e4a", ConvBnRelu(4 * c, 8 * c, 2));
-  e4b = register_module("e4b", ConvBnRelu(8 * c, 8 * c, 1, 2));
-  e4c = register_module("e4c", ConvBnRelu(8 * c, 8 * c, 1, 4));
-  d3 = register_module("d3", ConvBnRelu(8 * c + 4 * c, 4 * c));
+  const int c3 = deep > 0 ? deep : 4 * c, c4 = 2 * c3;  // the two deepest stages
+  e3a = register_module("e3a", ConvBnRelu(2 * c, c3, 2));
+  e3b = register_module("e3b", ConvBnRelu(c3, c3));
+  e4a = register_module("e4a", ConvBnRelu(c3, c4, 2));
+  e4b = register_module("e4b", ConvBnRelu(c4, c4, 1, 2));
+  e4c = register_module("e4c", ConvBnRelu(c4, c4, 1, 4));
+  d3 = register_module("d3", ConvBnRelu(c4 + c3, 4 * c));
   d2 = register_module("d2", ConvBnRelu(4 * c + 2 * c, 3 * c));
   d1 = register_module("d1", ConvBnRelu(3 * c + c, 2 * c));
   head_sem = register_module("head_sem", ConvBnRelu(2 * c, 2 * c));

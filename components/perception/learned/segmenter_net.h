@@ -20,6 +20,10 @@
 // small objects' pixels were merged into the object they lie on because a 1/2 cell of a 3 px
 // pen mostly sees its neighbour and points at the neighbour's centre. The corrections start
 // at zero, so a version-3 model warm-starts a version-4 one with the same maps (upsampled).
+// Any version may widen the encoder's two deepest stages (`deep`: the 1/8 stage's width, the
+// 1/16 stage's twice it; 0: 4c and 8c). They run on 1/64 and 1/256 of the pixels, so width there
+// is cheap: at c = 16, deep = 96 costs about a sixth more multiply-adds than 64 (the decoder at
+// 1/2 and the full-resolution heads are where the time goes).
 
 #include <torch/torch.h>
 
@@ -48,8 +52,9 @@ struct SegmenterOut {
 struct SegmenterNetImpl : torch::nn::Module {
   // classes: object categories (background is extra); c: base width; version: of the model
   // file (2, 3 or 4; segmenter_io.h); in_channels: of the input encoding (4, or 5 with the
-  // local relief; segmenter_input.h), read by the stem and e1a.
-  SegmenterNetImpl(int classes, int c, int version, int in_channels = 4);
+  // local relief; segmenter_input.h), read by the stem and e1a; deep: the 1/8 stage's width
+  // (0: 4c).
+  SegmenterNetImpl(int classes, int c, int version, int in_channels = 4, int deep = 0);
   SegmenterOut forward(const torch::Tensor& x);
   int version() const { return version_; }
 

@@ -269,6 +269,40 @@ TEST(PerceptionTrainer, AWarmStartContinuesFromTheGivenWeights) {
   EXPECT_THROW(TrainPerception(frames, missing, log), std::invalid_argument);
 }
 
+TEST(PerceptionTrainer, TheDeepWidthTravelsWithTheModel) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(8, 7);
+  std::ostringstream log;
+  PerceptionTrainOptions plain = TinyOptions(TempPath("deep_plain.pt"));
+  plain.epochs = 1;
+  TrainPerception(frames, plain, log);
+  PerceptionTrainOptions deep = plain;
+  deep.out = TempPath("deep.pt");
+  deep.deep_channels = 24;  // 4 x base is 16
+  TrainPerception(frames, deep, log);
+  // The file names its width, and the wider stages have more weights than the default's.
+  const auto p = Segmenter::Load(plain.out), d = Segmenter::Load(deep.out);
+  EXPECT_EQ(p->info().deep_channels, 0);
+  EXPECT_EQ(d->info().deep_channels, 24);
+  EXPECT_GT(d->info().parameters, p->info().parameters);
+  // It runs on a frame like any model.
+  SegmenterMaps maps;
+  d->Run(frames[0].rgb.ptr<uint8_t>(), frames[0].depth.ptr<float>(), maps);
+  EXPECT_EQ(maps.semantic.size(), 64u * 64u);
+  // A warm start needs the same deep width.
+  PerceptionTrainOptions warm = plain;
+  warm.out = TempPath("deep_warm.pt");
+  warm.init = deep.out;
+  try {
+    TrainPerception(frames, warm, log);
+    ADD_FAILURE() << "another deep width was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("deep width 24"), std::string::npos) << e.what();
+  }
+  PerceptionTrainOptions bad = plain;
+  bad.deep_channels = -1;
+  EXPECT_THROW(TrainPerception(frames, bad, log), std::invalid_argument);
+}
+
 TEST(PerceptionTrainer, BadInputGivesClearErrors) {
   std::ostringstream log;
   PerceptionTrainOptions o = TinyOptions(TempPath("bad.pt"));
