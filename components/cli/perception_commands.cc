@@ -99,7 +99,8 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(0, 10000000));
   app.add_flag("--no-resume", no_resume, "ignore an existing checkpoint");
   app.add_option("--init", o.init,
-                 "start from this model's weights (same categories, frame size and --channels; "
+                 "start from this model's weights (same categories, frame size, --channels and "
+                 "--deep-channels; "
                  "a version-3 model may start a version-4 one)");
   app.add_option("--model-version", o.model_version,
                  "3: centre and offsets at 1/2, as the shipped weights; 4: at full resolution "

@@ -313,7 +313,11 @@ void WriteCurve(const std::vector<EpochRecord>& history, const std::string& path
 }  // namespace
 
 PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
-                                      const PerceptionTrainOptions& o, std::ostream& log) {
+                                      const PerceptionTrainOptions& options, std::ostream& log) {
+  // A deep width of 4 x base is the default network: one spelling of it (0) in the file, the
+  // checkpoint's fingerprint and the warm-start check.
+  PerceptionTrainOptions o = options;
+  if (o.deep_channels == 4 * o.base_channels) o.deep_channels = 0;
   if (o.out.empty()) throw std::invalid_argument("--out: the model file is required");
   if (o.epochs < 1) throw std::invalid_argument("--epochs: must be >= 1");
   if (o.batch < 1) throw std::invalid_argument("--batch: must be >= 1");
@@ -399,9 +403,13 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
                                   std::to_string(o.base_channels));
     }
     if (from.deep_channels != o.deep_channels) {
+      const auto width = [&](int deep) {
+        return std::to_string(deep > 0 ? deep : 4 * o.base_channels) +
+               (deep > 0 ? "" : " (4 x base)");
+      };
       throw std::invalid_argument("--init: " + o.init + " has deep width " +
-                                  std::to_string(from.deep_channels) + ", --deep-channels is " +
-                                  std::to_string(o.deep_channels));
+                                  width(from.deep_channels) + ", --deep-channels gives " +
+                                  width(o.deep_channels));
     }
     if (from.version > o.model_version) {
       throw std::invalid_argument("--init: " + o.init + " is of model version " +

@@ -206,6 +206,12 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
                                " input channels, the weights read " +
                                std::to_string(model->stem->conv->weight.size(1)));
     }
+    const int deep = info.deep_channels > 0 ? info.deep_channels : 4 * info.base_channels;
+    if (model->e3a->conv->weight.size(0) != deep) {
+      throw std::runtime_error("deep_channels: the metadata says " + std::to_string(deep) +
+                               " channels at 1/8, the weights have " +
+                               std::to_string(model->e3a->conv->weight.size(0)));
+    }
     info.parameters = 0;
     for (const torch::Tensor& p : model->parameters()) info.parameters += p.numel();
     if (info_out != nullptr) *info_out = info;

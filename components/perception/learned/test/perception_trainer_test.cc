@@ -296,7 +296,34 @@ TEST(PerceptionTrainer, TheDeepWidthTravelsWithTheModel) {
     TrainPerception(frames, warm, log);
     ADD_FAILURE() << "another deep width was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("deep width 24"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("deep width 24, --deep-channels gives 16 (4 x base)"),
+              std::string::npos)
+        << e.what();
+  }
+  // 4 x base is the default network, spelled 0 in the file.
+  PerceptionTrainOptions same = plain;
+  same.out = TempPath("deep_same.pt");
+  same.deep_channels = 16;
+  TrainPerception(frames, same, log);
+  EXPECT_EQ(Segmenter::Load(same.out)->info().deep_channels, 0);
+  // A checkpoint of another deep width is not resumed.
+  PerceptionTrainOptions resumed = deep;
+  resumed.resume = true;
+  resumed.deep_channels = 32;
+  std::ostringstream resume_log;
+  TrainPerception(frames, resumed, resume_log);
+  EXPECT_NE(resume_log.str().find("of other options"), std::string::npos) << resume_log.str();
+  EXPECT_EQ(Segmenter::Load(resumed.out)->info().deep_channels, 32);
+  // Metadata that names another width than the weights have is refused when loading.
+  SegmenterInfo mismatch = p->info();
+  mismatch.deep_channels = 24;
+  net::SegmenterNet narrow(2, 4, 3);  // the default 16 at 1/8
+  SaveSegmenterModel(narrow, mismatch, TempPath("deep_mismatch.pt"));
+  try {
+    Segmenter::Load(TempPath("deep_mismatch.pt"));
+    ADD_FAILURE() << "metadata of another deep width was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("deep_channels"), std::string::npos) << e.what();
   }
   PerceptionTrainOptions bad = plain;
   bad.deep_channels = -1;
