@@ -292,14 +292,17 @@ TEST(PerceptionTrainer, TheDeepWidthTravelsWithTheModel) {
   PerceptionTrainOptions warm = plain;
   warm.out = TempPath("deep_warm.pt");
   warm.init = deep.out;
-  try {
-    TrainPerception(frames, warm, log);
-    ADD_FAILURE() << "another deep width was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("deep width 24, --deep-channels gives 16 (4 x base)"),
-              std::string::npos)
-        << e.what();
-  }
+  const auto refusal = [&](const PerceptionTrainOptions& o) {
+    try {
+      TrainPerception(frames, o, log);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  const std::string refused = refusal(warm);
+  EXPECT_NE(refused.find("deep width 24, --deep-channels gives 16 (4 x base)"), std::string::npos)
+      << refused;
   // 4 x base is the default network, spelled 0 in the file.
   PerceptionTrainOptions same = plain;
   same.out = TempPath("deep_same.pt");
@@ -327,7 +330,7 @@ TEST(PerceptionTrainer, TheDeepWidthTravelsWithTheModel) {
   }
   PerceptionTrainOptions bad = plain;
   bad.deep_channels = -1;
-  EXPECT_THROW(TrainPerception(frames, bad, log), std::invalid_argument);
+  EXPECT_NE(refusal(bad).find("--deep-channels"), std::string::npos) << refusal(bad);
 }
 
 TEST(PerceptionTrainer, BadInputGivesClearErrors) {
