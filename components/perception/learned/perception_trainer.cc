@@ -404,7 +404,7 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
     }
     if (from.deep_channels != o.deep_channels) {
       const auto width = [&](int deep) {
-        return std::to_string(deep > 0 ? deep : 4 * o.base_channels) +
+        return std::to_string(net::DeepWidth(o.base_channels, deep)) +
                (deep > 0 ? "" : " (4 x base)");
       };
       throw std::invalid_argument("--init: " + o.init + " has deep width " +

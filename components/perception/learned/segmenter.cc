@@ -206,7 +206,7 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
                                " input channels, the weights read " +
                                std::to_string(model->stem->conv->weight.size(1)));
     }
-    const int deep = info.deep_channels > 0 ? info.deep_channels : 4 * info.base_channels;
+    const int deep = net::DeepWidth(info.base_channels, info.deep_channels);
     if (model->e3a->conv->weight.size(0) != deep) {
       throw std::runtime_error("deep_channels: the metadata says " + std::to_string(deep) +
                                " channels at 1/8, the weights have " +

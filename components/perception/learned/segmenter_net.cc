@@ -28,7 +28,7 @@ SegmenterNetImpl::SegmenterNetImpl(int classes, int c, int version, int in_chann
   e1b = register_module("e1b", ConvBnRelu(c, c));
   e2a = register_module("e2a", ConvBnRelu(c, 2 * c, 2));
   e2b = register_module("e2b", ConvBnRelu(2 * c, 2 * c));
-  const int c3 = deep > 0 ? deep : 4 * c, c4 = 2 * c3;  // the two deepest stages
+  const int c3 = DeepWidth(c, deep), c4 = 2 * c3;  // the two deepest stages
   e3a = register_module("e3a", ConvBnRelu(2 * c, c3, 2));
   e3b = register_module("e3b", ConvBnRelu(c3, c3));
   e4a = register_module("e4a", ConvBnRelu(c3, c4, 2));

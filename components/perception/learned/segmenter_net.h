@@ -39,6 +39,10 @@ struct ConvBnReluImpl : torch::nn::Module {
 };
 TORCH_MODULE(ConvBnRelu);
 
+// The 1/8 stage's width for base width c and the file's deep width (0: 4c); the 1/16 stage has
+// twice it.
+inline int DeepWidth(int c, int deep) { return deep > 0 ? deep : 4 * c; }
+
 // The instance maps' resolution: input / stride (2 up to version 3, 1 from version 4).
 inline int InstanceStride(int version) { return version >= 4 ? 1 : 2; }
 
