@@ -92,7 +92,7 @@ int RunTrainPerceptionCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(2, 128));
   app.add_option("--deep-channels", o.deep_channels,
                  "width of the encoder's 1/8 stage, its 1/16 stage twice it (0: 4 x --channels)")
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, perception::kMaxDeepChannels));
   app.add_option("--val-fraction", o.val_fraction, "share of scenes for validation")
       ->check(CLI::Range(0.0, 0.9));
   app.add_option("--max-frames", max_frames, "at most this many frames (0: all)")

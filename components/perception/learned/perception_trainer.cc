@@ -323,8 +323,9 @@ PerceptionTrainReport TrainPerception(const std::vector<LabelledFrame>& frames,
   if (o.batch < 1) throw std::invalid_argument("--batch: must be >= 1");
   if (o.threads < 1) throw std::invalid_argument("--threads: must be >= 1");
   if (o.base_channels < 2) throw std::invalid_argument("--channels: must be >= 2");
-  if (o.deep_channels < 0 || o.deep_channels > 1024) {
-    throw std::invalid_argument("--deep-channels: must be in [0, 1024]");
+  if (o.deep_channels < 0 || o.deep_channels > kMaxDeepChannels) {
+    throw std::invalid_argument("--deep-channels: must be in [0, " +
+                                std::to_string(kMaxDeepChannels) + "]");
   }
   if (!(o.small_instance_weight >= 1)) {
     throw std::invalid_argument("--small-instance-weight: must be >= 1");

@@ -187,7 +187,7 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     }
     if (info.categories.empty() || info.categories.size() > 250 || info.width <= 0 ||
         info.height <= 0 || info.base_channels <= 0 || info.deep_channels < 0 ||
-        info.deep_channels > 1024) {
+        info.deep_channels > kMaxDeepChannels) {
       throw std::runtime_error("invalid segmenter metadata");
     }
     if (info.stride != net::InstanceStride(info.version)) {

@@ -18,6 +18,9 @@
 
 namespace mqa::perception {
 
+// The widest deep stage a model file or `--deep-channels` may name (SegmenterInfo).
+inline constexpr int kMaxDeepChannels = 1024;
+
 struct SegmenterInfo {
   std::vector<std::string> categories;  // semantic class k >= 1 is categories[k - 1]
   int width = 224, height = 224;        // the only input size
