@@ -55,11 +55,19 @@ check tuned-written test -s "$work/tuned.pt"
 # A fixed centre threshold (what a QA validation chose): every row of the grid has it.
 "$mqa" tune perception --data "$work/data" --model "$work/tiny.pt" --out "$work/fixed.pt" \
   --centre-thresholds 0.25 > "$work/fixed.txt" 2>&1
-check tune-fixed-threshold bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==7 {n++; if (\$1 != \"0.25\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/fixed.txt'"
+check tune-fixed-threshold bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==10 {n++; if (\$1 != \"0.25\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/fixed.txt'"
 # A fixed minimum score (the grid's fourth column): every row has it.
 "$mqa" tune perception --data "$work/data" --model "$work/tiny.pt" --out "$work/scored.pt" \
   --centre-thresholds 0.25 --min-scores 0.3 > "$work/scored.txt" 2>&1
-check tune-fixed-min-score bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==7 {n++; if (\$4 != \"0.30\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/scored.txt'"
+check tune-fixed-min-score bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==10 {n++; if (\$4 != \"0.30\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/scored.txt'"
+# Class islands (the grid's sixth to eighth columns): every row has the one size asked for, and
+# an out-of-range level is refused.
+"$mqa" tune perception --data "$work/data" --model "$work/tiny.pt" --out "$work/islands.pt" \
+  --centre-thresholds 0.25 --island-min-areas 30 --island-min-centres 0.2 \
+  --island-min-semantics 0.7 > "$work/islands.txt" 2>&1
+check tune-fixed-islands bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==10 {n++; if (\$6 != \"30\" || \$7 != \"0.20\" || \$8 != \"0.70\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/islands.txt'"
+expect tune-island-out-of-range 2 "--island-min-semantics" -- "$mqa" tune perception \
+  --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --island-min-semantics 1.5
 # The semantic bias stage (levels per category): it runs, and a level out of range is refused.
 expect tune-semantic-bias 0 "best grouping written to $work/biased.pt" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/biased.pt" --centre-thresholds 0.25 \

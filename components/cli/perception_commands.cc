@@ -439,6 +439,22 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
       ->delimiter(',')
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
+  app.add_option("--island-min-areas", o.island_min_areas,
+                 "class-island sizes to try, px (comma-separated; 0: off): a region of one class "
+                 "inside an instance of another becomes an instance when this large")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  app.add_option("--island-min-centres", o.island_min_centres,
+                 "the islands' minimum centre heatmap values to try (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--island-min-semantics", o.island_min_semantics,
+                 "the islands' minimum mean semantic scores to try (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--semantic-biases", o.semantic_biases,
                  "semantic log bias levels to try per category (comma-separated; 0 alone: not "
                  "tuned): a class whose pixels the network under-calls gets its probability "
@@ -453,13 +469,15 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
     const std::vector<eval::GroupingScore> scores =
         eval::TuneGrouping(SplitDirs(data), model, o, &shape_trials);
     std::printf(
-        "centre_threshold nms_radius min_area min_score class_slack  recall_seen "
-        "precision_seen\n");
+        "centre_threshold nms_radius min_area min_score class_slack island island_centre "
+        "island_semantic  recall_seen precision_seen\n");
     for (size_t k = 0; k < std::min<size_t>(scores.size(), 10); ++k) {
       const eval::GroupingScore& g = scores[k];
-      std::printf("%16.2f %10d %8d %9.2f %11.1f  %11.3f %14.3f\n", g.grouping.centre_threshold,
-                  g.grouping.nms_radius, g.grouping.min_area_px, g.grouping.min_score,
-                  g.grouping.class_vote_slack_px, g.recall_seen, g.precision_seen);
+      std::printf("%16.2f %10d %8d %9.2f %11.1f %6d %13.2f %15.2f  %11.3f %14.3f\n",
+                  g.grouping.centre_threshold, g.grouping.nms_radius, g.grouping.min_area_px,
+                  g.grouping.min_score, g.grouping.class_vote_slack_px, g.grouping.island_min_px,
+                  g.grouping.island_min_centre, g.grouping.island_min_semantic, g.recall_seen,
+                  g.precision_seen);
     }
     // The model's category names, read once for both per-category lines.
     const perception::GroupingOptions& chosen = scores.front().grouping;

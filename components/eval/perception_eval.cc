@@ -333,6 +333,31 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
                                   " is outside [0, 100] px");
     }
   }
+  if (options.island_min_areas.empty()) throw std::invalid_argument("--island-min-areas: no value");
+  for (const int m : options.island_min_areas) {
+    if (!(m >= 0 && m <= 10000)) {
+      throw std::invalid_argument("--island-min-areas: " + std::to_string(m) +
+                                  " is outside [0, 10000] px");
+    }
+  }
+  if (options.island_min_centres.empty()) {
+    throw std::invalid_argument("--island-min-centres: no value");
+  }
+  for (const float c : options.island_min_centres) {
+    if (!(c >= 0 && c <= 1)) {
+      throw std::invalid_argument("--island-min-centres: " + std::to_string(c) +
+                                  " is outside [0, 1]");
+    }
+  }
+  if (options.island_min_semantics.empty()) {
+    throw std::invalid_argument("--island-min-semantics: no value");
+  }
+  for (const float c : options.island_min_semantics) {
+    if (!(c >= 0 && c <= 1)) {
+      throw std::invalid_argument("--island-min-semantics: " + std::to_string(c) +
+                                  " is outside [0, 1]");
+    }
+  }
   if (options.semantic_biases.empty()) throw std::invalid_argument("--semantic-biases: no value");
   for (const float b : options.semantic_biases) {
     if (!(b >= -10 && b <= 10)) {
@@ -369,13 +394,25 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
       for (int min_area : {10, 25, 50, 80}) {
         for (const double min_score : options.min_scores) {
           for (const float slack : options.class_vote_slacks) {
-            perception::GroupingOptions g;
-            g.centre_threshold = threshold;
-            g.nms_radius = radius;
-            g.min_area_px = min_area;
-            g.min_score = min_score;
-            g.class_vote_slack_px = slack;
-            scores.push_back(ScoreGrouping(g, frames, maps, names));
+            for (const int island : options.island_min_areas) {
+              // The islands' centre and semantic levels only where there are islands.
+              const size_t centres = island > 0 ? options.island_min_centres.size() : 1;
+              const size_t semantics = island > 0 ? options.island_min_semantics.size() : 1;
+              for (size_t c = 0; c < centres * semantics; ++c) {
+                perception::GroupingOptions g;
+                g.centre_threshold = threshold;
+                g.nms_radius = radius;
+                g.min_area_px = min_area;
+                g.min_score = min_score;
+                g.class_vote_slack_px = slack;
+                g.island_min_px = island;
+                if (island > 0) {
+                  g.island_min_centre = options.island_min_centres[c / semantics];
+                  g.island_min_semantic = options.island_min_semantics[c % semantics];
+                }
+                scores.push_back(ScoreGrouping(g, frames, maps, names));
+              }
+            }
           }
         }
       }

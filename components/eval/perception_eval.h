@@ -106,6 +106,12 @@ struct TuneGroupingOptions {
   std::vector<double> min_scores = {0.0};
   // The class-aware vote's slacks of the grid (GroupingOptions::class_vote_slack_px; 0 = off).
   std::vector<float> class_vote_slacks = {0.0f};
+  // The class islands' minimum sizes of the grid (GroupingOptions::island_min_px; 0 = off).
+  std::vector<int> island_min_areas = {0};
+  // Their minimum centre values (GroupingOptions::island_min_centre; only with islands on).
+  std::vector<float> island_min_centres = {0.05f};
+  // ... and their minimum mean semantic scores (GroupingOptions::island_min_semantic).
+  std::vector<float> island_min_semantics = {0.8f};
   // The semantic log bias levels tried per category (each in [-10, 10]); {0}: not tuned, the
   // model's argmax as it is.
   std::vector<float> semantic_biases = {0.0f};

@@ -41,6 +41,115 @@ struct Moments {
   }
 };
 
+// Step 2c of GroupInstances (the header): relabels `owner` in place, appending the new
+// instances' centres and peaks.
+void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, size_t classes,
+                     std::vector<int>& owner, std::vector<float>& cu, std::vector<float>& cv,
+                     std::vector<float>& peak_value) {
+  const int w = maps.width, h = maps.height, s = maps.stride, hw = maps.head_width();
+  const size_t n = owner.size(), centres = peak_value.size();
+  // Each centre's majority class over the pixels that voted for it (0: none).
+  std::vector<int> votes(centres * classes, 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (owner[i] >= 0) ++votes[static_cast<size_t>(owner[i]) * classes + maps.semantic[i]];
+  }
+  std::vector<int> majority(centres, 0);
+  for (size_t k = 0; k < centres; ++k) {
+    int best = 0;
+    for (size_t c = 1; c < classes; ++c) {
+      if (votes[k * classes + c] > best) {
+        best = votes[k * classes + c];
+        majority[k] = static_cast<int>(c);
+      }
+    }
+  }
+  // Stray: foreground, and not of the class of the centre it voted for (before any relabelling).
+  std::vector<uint8_t> is_stray(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    is_stray[i] = maps.semantic[i] != 0 && (owner[i] < 0 || majority[owner[i]] != maps.semantic[i]);
+  }
+  const auto stray = [&](size_t i) { return is_stray[i] != 0; };
+  // Flood fill each region of stray pixels of one class (4-connected), noting the instances of
+  // its class that it touches.
+  std::vector<uint8_t> visited(n, 0);
+  std::vector<size_t> region, stack;
+  std::vector<int> touches(centres, 0);
+  for (size_t start = 0; start < n; ++start) {
+    if (visited[start] || !stray(start)) continue;
+    const uint8_t cls = maps.semantic[start];
+    region.clear();
+    stack.assign(1, start);
+    visited[start] = 1;
+    std::fill(touches.begin(), touches.end(), 0);
+    while (!stack.empty()) {
+      const size_t i = stack.back();
+      stack.pop_back();
+      region.push_back(i);
+      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+      const int nu[4] = {u - 1, u + 1, u, u}, nv[4] = {v, v, v - 1, v + 1};
+      for (int d = 0; d < 4; ++d) {
+        if (nu[d] < 0 || nu[d] >= w || nv[d] < 0 || nv[d] >= h) continue;
+        const size_t j = static_cast<size_t>(nv[d]) * w + nu[d];
+        if (maps.semantic[j] != cls) continue;
+        if (stray(j)) {
+          if (!visited[j]) {
+            visited[j] = 1;
+            stack.push_back(j);
+          }
+        } else if (owner[j] >= 0 && static_cast<size_t>(owner[j]) < centres) {
+          ++touches[owner[j]];  // a pixel of cls in an instance whose majority is cls
+        }
+      }
+    }
+    // Touching none: the instances of its class within island_join_px (a fragment of an
+    // object that a thin one crosses lies a few pixels from the rest of it).
+    auto most = std::max_element(touches.begin(), touches.end());
+    const int r = options.island_join_px;
+    if (*most == 0 && r > 0) {
+      for (const size_t i : region) {
+        const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+        for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv) {
+          for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu) {
+            const size_t j = static_cast<size_t>(vv) * w + uu;
+            if (maps.semantic[j] == cls && !stray(j) && owner[j] >= 0 &&
+                static_cast<size_t>(owner[j]) < centres) {
+              ++touches[owner[j]];
+            }
+          }
+        }
+      }
+      most = std::max_element(touches.begin(), touches.end());
+    }
+    // Join the instance of its class it touches most, else stand alone when large enough.
+    const int min_px = options.island_min_px;
+    int to = -1;
+    if (*most > 0) {
+      to = static_cast<int>(most - touches.begin());
+    } else if (static_cast<int>(region.size()) >= min_px) {
+      double su = 0, sv = 0;
+      float peak = 0;
+      for (const size_t i : region) {
+        const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+        su += u;
+        sv += v;
+        peak = std::max(peak, maps.centre[static_cast<size_t>(v / s) * hw + u / s]);
+      }
+      if (peak < options.island_min_centre) continue;  // no sign of an object's centre
+      // ... and pixels the semantics are sure of (a patch of a large object that its
+      // classifier doubts is no object).
+      double semantic_sum = 0;
+      for (const size_t i : region) semantic_sum += maps.semantic_score[i];
+      if (semantic_sum < options.island_min_semantic * static_cast<double>(region.size())) continue;
+      to = static_cast<int>(peak_value.size());
+      cu.push_back(static_cast<float>(su / region.size()));
+      cv.push_back(static_cast<float>(sv / region.size()));
+      peak_value.push_back(peak);
+    }
+    if (to < 0) continue;
+    for (const size_t i : region) owner[i] = to;
+  }
+}
+
 }  // namespace
 
 double ShapeLogLikelihood(const CategoryShape& shape, double log_full_area, double log_elongation) {
@@ -216,10 +325,19 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
     }
   }
 
+  // 2c. Class islands (see the header): regions of one class inside an instance of another
+  // join an instance of their own class that they touch, or become instances of their own.
+  std::vector<float> peak_value(peaks.size());
+  for (size_t k = 0; k < peaks.size(); ++k) peak_value[k] = peaks[k].value;
+  if (options.island_min_px > 0) {
+    AddClassIslands(maps, options, classes, owner, cu, cv, peak_value);
+  }
+  const size_t centres = peak_value.size();
+
   // 3. Per centre: class votes, then the instance.
-  std::vector<int> votes(peaks.size() * classes, 0);
-  std::vector<Moments> moments(peaks.size());
-  std::vector<double> visible_sums(peaks.size(), 0.0);
+  std::vector<int> votes(centres * classes, 0);
+  std::vector<Moments> moments(centres);
+  std::vector<double> visible_sums(centres, 0.0);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const size_t i = static_cast<size_t>(v) * w + u;
@@ -232,7 +350,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
   }
   const bool use_shape = options.shape_weight > 0 && !options.category_shapes.empty();
   std::vector<GroupedInstance> out;
-  for (size_t k = 0; k < peaks.size(); ++k) {
+  for (size_t k = 0; k < centres; ++k) {
     int area = 0, best_class = 0, best_votes = 0;
     for (size_t c = 1; c < classes; ++c) {
       const int nv = votes[k * classes + c];
@@ -290,7 +408,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
     }
     g.bbox = {static_cast<double>(umin), static_cast<double>(vmin),
               static_cast<double>(umax - umin + 1), static_cast<double>(vmax - vmin + 1)};
-    g.score = peaks[k].value > 1.0f ? 1.0 : peaks[k].value;
+    g.score = peak_value[k] > 1.0f ? 1.0 : peak_value[k];
     g.score *= score_count > 0 ? score_sum / score_count : 0.0;
     g.visible_fraction = visible;
     if (g.score < options.MinScoreOf(g.category_index)) continue;

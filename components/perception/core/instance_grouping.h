@@ -29,6 +29,17 @@
 //      pixels around its peak) when that one is at most the slack farther than the nearest:
 //      a pen lying on a book, whose centre the heatmap found but whose pixels point at the
 //      book's centre, keeps the pixels the semantics call pen;
+//   2c. (island_min_px > 0) class islands: the foreground pixels whose semantic class is not
+//      the majority class of the centre they voted for (or that voted for none) form
+//      4-connected regions of one class each. A region touching a pixel of an instance whose
+//      majority is the region's class joins that instance (the one it touches most; touching
+//      none, the one with the most such pixels within island_join_px of it); any
+//      other region of at least island_min_px pixels, with a `centre` value of at least
+//      island_min_centre on its head cells and a mean semantic_score of at least
+//      island_min_semantic, becomes an instance of its own, with
+//      the region's centroid as its centre and the highest `centre` value over its head cells
+//      as its peak. A pen on a book whose centre the heatmap missed, and whose pixels
+//      point at the book's centre, is still a pen where the semantics call it one;
 //   3. per centre: the mask of its pixels; category = the majority semantic class
 //      of the mask, or with a shape prior (shape_weight > 0) the class c maximising
 //        log((votes_c + 1) / (area + classes)) + shape_weight * (log N(log full area;
@@ -95,6 +106,17 @@ struct GroupingOptions {
   double shape_weight = 0;
   // Step 2's class-aware vote: 0 = off (every pixel to the nearest centre).
   float class_vote_slack_px = 0;
+  // Step 2c's class islands: the smallest region that becomes an instance (0 = off: no step
+  // 2c, a region of another class stays with the centre its pixels voted for).
+  int island_min_px = 0;
+  // An island touching no instance of its class joins the one with the most pixels of its
+  // class within this many pixels of it (0: touching only).
+  int island_join_px = 6;
+  // A new island instance needs a `centre` value of at least this on its head cells (semantic
+  // noise on a large object has none).
+  float island_min_centre = 0.05f;
+  // ... and a mean semantic_score of at least this over its pixels.
+  float island_min_semantic = 0.8f;
   // Step 0's log bias per category index (empty: the network's argmax as it is).
   std::vector<float> semantic_log_bias;
   int MinAreaOf(int category_index) const {

@@ -42,6 +42,12 @@ std::string MetaJson(const SegmenterInfo& info) {
   if (info.grouping.class_vote_slack_px > 0) {
     j["grouping"]["class_vote_slack_px"] = info.grouping.class_vote_slack_px;
   }
+  if (info.grouping.island_min_px > 0) {
+    j["grouping"]["island_min_px"] = info.grouping.island_min_px;
+    j["grouping"]["island_join_px"] = info.grouping.island_join_px;
+    j["grouping"]["island_min_centre"] = info.grouping.island_min_centre;
+    j["grouping"]["island_min_semantic"] = info.grouping.island_min_semantic;
+  }
   // Per-category values by category name, so that the file says which is which (the bias:
   // only its nonzero entries; none at all: no key).
   const auto by_category = [&](const char* key, const auto& values, bool skip_zero) {
@@ -134,6 +140,24 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       info.grouping.class_vote_slack_px = g.value("class_vote_slack_px", 0.0f);
       if (!(info.grouping.class_vote_slack_px >= 0 && info.grouping.class_vote_slack_px <= 100)) {
         throw std::runtime_error("grouping.class_vote_slack_px: expected 0..100");
+      }
+      info.grouping.island_min_px = g.value("island_min_px", 0);
+      if (!(info.grouping.island_min_px >= 0 && info.grouping.island_min_px <= 10000)) {
+        throw std::runtime_error("grouping.island_min_px: expected 0..10000");
+      }
+      const GroupingOptions defaults;
+      info.grouping.island_join_px = g.value("island_join_px", defaults.island_join_px);
+      if (!(info.grouping.island_join_px >= 0 && info.grouping.island_join_px <= 100)) {
+        throw std::runtime_error("grouping.island_join_px: expected 0..100");
+      }
+      info.grouping.island_min_centre = g.value("island_min_centre", defaults.island_min_centre);
+      if (!(info.grouping.island_min_centre >= 0 && info.grouping.island_min_centre <= 1)) {
+        throw std::runtime_error("grouping.island_min_centre: expected 0..1");
+      }
+      info.grouping.island_min_semantic =
+          g.value("island_min_semantic", defaults.island_min_semantic);
+      if (!(info.grouping.island_min_semantic >= 0 && info.grouping.island_min_semantic <= 1)) {
+        throw std::runtime_error("grouping.island_min_semantic: expected 0..1");
       }
       if (g.contains("min_score_by_category")) {
         const json& by = g.at("min_score_by_category");

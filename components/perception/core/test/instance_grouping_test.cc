@@ -101,6 +101,134 @@ TEST(InstanceGrouping, TheClassAwareVoteKeepsASmallObjectsPixels) {
   for (size_t k = 0; k < ideal.size(); ++k) EXPECT_EQ(ideal[k].mask.data, ideal_plain[k].mask.data);
 }
 
+// A pen (class 2, v 9..10, u 6..15: 20 px) on a book (class 1, u 2..21, v 2..13), at full
+// resolution: one centre peak, the book's at (11, 5), and every pixel's offset pointing at it.
+// The heatmap has only a weak bump (0.05, under the threshold) on the pen.
+SegmenterMaps PenOnBookWithoutItsCentre() {
+  SegmenterMaps m;
+  m.width = 24;
+  m.height = 16;
+  m.stride = 1;
+  const size_t n = 24 * 16;
+  m.semantic.assign(n, 0);
+  m.semantic_score.assign(n, 0.9f);
+  m.centre.assign(n, 0.0f);
+  m.offset_u.assign(n, 0.0f);
+  m.offset_v.assign(n, 0.0f);
+  m.visible.assign(n, 1.0f);
+  for (int v = 2; v < 14; ++v) {
+    for (int u = 2; u < 22; ++u) {
+      const size_t i = v * 24 + u;
+      m.semantic[i] = (v == 9 || v == 10) && u >= 6 && u < 16 ? 2 : 1;
+      m.offset_u[i] = static_cast<float>(11 - u);
+      m.offset_v[i] = static_cast<float>(5 - v);
+    }
+  }
+  m.centre[5 * 24 + 11] = 0.95f;
+  m.centre[9 * 24 + 10] = 0.05f;
+  return m;
+}
+
+TEST(InstanceGrouping, AClassIslandBecomesAnInstance) {
+  const SegmenterMaps m = PenOnBookWithoutItsCentre();
+  GroupingOptions o;
+  const std::vector<GroupedInstance> off = GroupInstances(m, o);
+  ASSERT_EQ(off.size(), 1u);
+  EXPECT_EQ(off[0].category_index, 0);
+  EXPECT_EQ(off[0].mask.Area(), 240);
+
+  o.island_min_px = 10;
+  const std::vector<GroupedInstance> on = GroupInstances(m, o);
+  ASSERT_EQ(on.size(), 2u);
+  EXPECT_EQ(on[0].category_index, 0);
+  EXPECT_EQ(on[0].mask.Area(), 220);
+  EXPECT_FALSE(on[0].mask.At(8, 9));
+  EXPECT_EQ(on[1].category_index, 1);
+  EXPECT_EQ(on[1].mask.Area(), 20);
+  EXPECT_EQ(on[1].bbox, (graph::BoxPx{6, 9, 10, 2}));
+  EXPECT_NEAR(on[1].centre_u, 10.5, 1e-6);
+  EXPECT_NEAR(on[1].centre_v, 9.5, 1e-6);
+  EXPECT_NEAR(on[1].score, 0.05 * 0.9, 1e-6);  // its strongest heatmap value x its semantics
+
+  // An island smaller than the minimum stays with the centre it voted for, and so does one
+  // without a centre value of at least island_min_centre.
+  o.island_min_px = 21;
+  const std::vector<GroupedInstance> small = GroupInstances(m, o);
+  ASSERT_EQ(small.size(), 1u);
+  EXPECT_EQ(small[0].mask.Area(), 240);
+  o.island_min_px = 10;
+  o.island_min_centre = 0.06f;
+  const std::vector<GroupedInstance> weak = GroupInstances(m, o);
+  ASSERT_EQ(weak.size(), 1u);
+  EXPECT_EQ(weak[0].mask.Area(), 240);
+  // ... or one whose pixels the semantics are less sure of than island_min_semantic.
+  o.island_min_centre = 0.05f;
+  o.island_min_semantic = 0.95f;  // the maps' semantic score is 0.9
+  const std::vector<GroupedInstance> unsure = GroupInstances(m, o);
+  ASSERT_EQ(unsure.size(), 1u);
+  EXPECT_EQ(unsure[0].mask.Area(), 240);
+}
+
+// The pen's centre was found, but only its right end (u 12..15) points at it: the left end's
+// pixels point at the book's centre. As an island touching the pen's instance, the left end
+// joins the pen, whatever the islands' minimum size.
+TEST(InstanceGrouping, AClassIslandJoinsTheInstanceOfItsClassItTouches) {
+  SegmenterMaps m = PenOnBookWithoutItsCentre();
+  m.centre[9 * 24 + 14] = 0.8f;
+  for (int v = 9; v <= 10; ++v) {
+    for (int u = 12; u < 16; ++u) {
+      m.offset_u[v * 24 + u] = static_cast<float>(14 - u);
+      m.offset_v[v * 24 + u] = static_cast<float>(9 - v);
+    }
+  }
+  GroupingOptions o;
+  o.min_area_px = 5;
+  const std::vector<GroupedInstance> off = GroupInstances(m, o);
+  ASSERT_EQ(off.size(), 2u);
+  EXPECT_EQ(off[0].mask.Area(), 232);  // the book keeps the pen's left end
+  EXPECT_EQ(off[1].category_index, 1);
+  EXPECT_EQ(off[1].mask.Area(), 8);
+
+  o.island_min_px = 1000;
+  const std::vector<GroupedInstance> on = GroupInstances(m, o);
+  ASSERT_EQ(on.size(), 2u);
+  EXPECT_EQ(on[0].category_index, 0);
+  EXPECT_EQ(on[0].mask.Area(), 220);
+  EXPECT_EQ(on[1].category_index, 1);
+  EXPECT_EQ(on[1].mask.Area(), 20);
+  EXPECT_EQ(on[1].bbox, (graph::BoxPx{6, 9, 10, 2}));
+  EXPECT_NEAR(on[1].score, 0.8 * 0.9, 1e-6);
+
+  // A thin object of a third class across the pen (u 10..11) cuts its left end (u 6..9) off:
+  // within island_join_px of the pen's instance it still joins it; with 0 it is a pen of its
+  // own.
+  for (int v = 9; v <= 10; ++v) {
+    for (int u = 10; u < 12; ++u) m.semantic[v * 24 + u] = 3;
+  }
+  o.island_min_px = 5;
+  const std::vector<GroupedInstance> near = GroupInstances(m, o);
+  ASSERT_EQ(near.size(), 2u);  // the third class's 4 px are too few for an instance
+  EXPECT_EQ(near[1].category_index, 1);
+  EXPECT_EQ(near[1].mask.Area(), 16);
+  o.island_join_px = 0;
+  o.island_min_centre = 0;  // the heatmap is 0 on the cut-off end
+  const std::vector<GroupedInstance> apart = GroupInstances(m, o);
+  ASSERT_EQ(apart.size(), 3u);
+  EXPECT_EQ(apart[1].category_index, 1);
+  EXPECT_EQ(apart[2].category_index, 1);
+  EXPECT_EQ(apart[1].mask.Area() + apart[2].mask.Area(), 16);
+}
+
+// Islands of an object's own class change nothing when every pixel votes for its own object.
+TEST(InstanceGrouping, ClassIslandsLeaveIdealMapsAsTheyAre) {
+  GroupingOptions o;
+  o.island_min_px = 1;
+  const std::vector<GroupedInstance> on = GroupInstances(TwoSquares(1, 2), o);
+  const std::vector<GroupedInstance> off = GroupInstances(TwoSquares(1, 2));
+  ASSERT_EQ(on.size(), off.size());
+  for (size_t k = 0; k < on.size(); ++k) EXPECT_EQ(on[k].mask.data, off[k].mask.data);
+}
+
 TEST(InstanceGrouping, SameClassTouchingObjectsStaySeparate) {
   const std::vector<GroupedInstance> out = GroupInstances(TwoSquares(3, 3));
   ASSERT_EQ(out.size(), 2u);

@@ -420,6 +420,18 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_EQ(shaped.grouping.category_shapes, g.category_shapes);
   EXPECT_DOUBLE_EQ(shaped.grouping.min_score, 0.35);
   EXPECT_EQ(shaped.grouping.min_score_by_category, g.min_score_by_category);
+  EXPECT_EQ(shaped.grouping.island_min_px, 0);
+  // The class islands' settings too.
+  g.island_min_px = 60;
+  g.island_join_px = 4;
+  g.island_min_centre = 0.2f;
+  g.island_min_semantic = 0.7f;
+  WriteSegmenterGrouping(model, g, TempPath("grouping_islands.pt"));
+  const GroupingOptions islands = Segmenter::Load(TempPath("grouping_islands.pt"))->info().grouping;
+  EXPECT_EQ(islands.island_min_px, 60);
+  EXPECT_EQ(islands.island_join_px, 4);
+  EXPECT_FLOAT_EQ(islands.island_min_centre, 0.2f);
+  EXPECT_FLOAT_EQ(islands.island_min_semantic, 0.7f);
 }
 
 // A loaded Segmenter runs channels-last (faster convolutions); its maps are those of the
