@@ -66,6 +66,7 @@ check tune-fixed-min-score bash -c "awk '/^centre_threshold/{t=1; next} /^minimu
   --centre-thresholds 0.25 --island-min-areas 30 --island-min-centres 0.2 \
   --island-min-semantics 0.7 > "$work/islands.txt" 2>&1
 check tune-fixed-islands bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==10 {n++; if (\$6 != \"30\" || \$7 != \"0.20\" || \$8 != \"0.70\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/islands.txt'"
+check tune-islands-in-the-model bash -c "grep -a -q '\"island_min_px\":30' '$work/islands.pt'"
 expect tune-island-out-of-range 2 "--island-min-semantics" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --island-min-semantics 1.5
 # The semantic bias stage (levels per category): it runs, and a level out of range is refused.

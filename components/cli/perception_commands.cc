@@ -441,7 +441,9 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
       ->capture_default_str();
   app.add_option("--island-min-areas", o.island_min_areas,
                  "class-island sizes to try, px (comma-separated; 0: off): a region of one class "
-                 "inside an instance of another becomes an instance when this large")
+                 "inside an instance of another joins one of its class nearby, or becomes an "
+                 "instance when this large (and its centre value and semantic score pass the two "
+                 "options below)")
       ->delimiter(',')
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
@@ -473,11 +475,16 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
         "island_semantic  recall_seen precision_seen\n");
     for (size_t k = 0; k < std::min<size_t>(scores.size(), 10); ++k) {
       const eval::GroupingScore& g = scores[k];
-      std::printf("%16.2f %10d %8d %9.2f %11.1f %6d %13.2f %15.2f  %11.3f %14.3f\n",
+      // The islands' two levels only where islands are on ("-" otherwise).
+      char centre[16] = "-", semantic[16] = "-";
+      if (g.grouping.island_min_px > 0) {
+        std::snprintf(centre, sizeof(centre), "%.2f", g.grouping.island_min_centre);
+        std::snprintf(semantic, sizeof(semantic), "%.2f", g.grouping.island_min_semantic);
+      }
+      std::printf("%16.2f %10d %8d %9.2f %11.1f %6d %13s %15s  %11.3f %14.3f\n",
                   g.grouping.centre_threshold, g.grouping.nms_radius, g.grouping.min_area_px,
                   g.grouping.min_score, g.grouping.class_vote_slack_px, g.grouping.island_min_px,
-                  g.grouping.island_min_centre, g.grouping.island_min_semantic, g.recall_seen,
-                  g.precision_seen);
+                  centre, semantic, g.recall_seen, g.precision_seen);
     }
     // The model's category names, read once for both per-category lines.
     const perception::GroupingOptions& chosen = scores.front().grouping;

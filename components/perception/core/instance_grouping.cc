@@ -44,10 +44,13 @@ struct Moments {
 // Step 2c of GroupInstances (the header): relabels `owner` in place, appending the new
 // instances' centres and peaks.
 void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, size_t classes,
-                     std::vector<int>& owner, std::vector<float>& cu, std::vector<float>& cv,
+                     const std::vector<CentrePeak>& peaks, std::vector<int>& owner,
+                     std::vector<float>& cu, std::vector<float>& cv,
                      std::vector<float>& peak_value) {
-  const int w = maps.width, h = maps.height, s = maps.stride, hw = maps.head_width();
+  const int w = maps.width, h = maps.height, s = maps.stride;
+  const int hw = maps.head_width(), hh = maps.head_height();
   const size_t n = owner.size(), centres = peak_value.size();
+  const int r = options.island_join_px;
   // Each centre's majority class over the pixels that voted for it (0: none).
   std::vector<int> votes(centres * classes, 0);
   for (size_t i = 0; i < n; ++i) {
@@ -63,24 +66,41 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
       }
     }
   }
-  // Stray: foreground, and not of the class of the centre it voted for (before any relabelling).
+  // Stray: foreground, and not of the class of the centre it voted for, or voting for none
+  // (before any relabelling). A pixel of an instance whose majority is its class is a target.
   std::vector<uint8_t> is_stray(n, 0);
   for (size_t i = 0; i < n; ++i) {
     is_stray[i] = maps.semantic[i] != 0 && (owner[i] < 0 || majority[owner[i]] != maps.semantic[i]);
   }
-  const auto stray = [&](size_t i) { return is_stray[i] != 0; };
-  // Flood fill each region of stray pixels of one class (4-connected), noting the instances of
-  // its class that it touches.
-  std::vector<uint8_t> visited(n, 0);
-  std::vector<size_t> region, stack;
+  const auto target = [&](size_t j, uint8_t cls) {
+    return maps.semantic[j] == cls && !is_stray[j] && owner[j] >= 0;
+  };
+  const auto on_border = [&](size_t i, const std::vector<int>& label) {
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    return u == 0 || u == w - 1 || v == 0 || v == h - 1 || label[i - 1] != label[i] ||
+           label[i + 1] != label[i] || label[i - w] != label[i] || label[i + w] != label[i];
+  };
+
+  // 1. Each 4-connected region of stray pixels of one class joins the instance of its class
+  // with the most distinct pixels touching it, or, touching none, within the square window of
+  // island_join_px around its border. The others are kept as islands.
+  std::vector<int> region_of(n, -1), stamp(n, -1);
   std::vector<int> touches(centres, 0);
-  for (size_t start = 0; start < n; ++start) {
-    if (visited[start] || !stray(start)) continue;
+  std::vector<std::vector<size_t>> islands;  // their pixels
+  std::vector<uint8_t> island_class;
+  std::vector<size_t> region, stack;
+  int id = 0;
+  for (size_t start = 0; start < n; ++start, region.clear()) {
+    if (region_of[start] >= 0 || !is_stray[start]) continue;
     const uint8_t cls = maps.semantic[start];
-    region.clear();
     stack.assign(1, start);
-    visited[start] = 1;
+    region_of[start] = id;
     std::fill(touches.begin(), touches.end(), 0);
+    const auto count = [&](size_t j) {
+      if (stamp[j] == id || !target(j, cls)) return;
+      stamp[j] = id;
+      ++touches[owner[j]];
+    };
     while (!stack.empty()) {
       const size_t i = stack.back();
       stack.pop_back();
@@ -90,63 +110,132 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
       for (int d = 0; d < 4; ++d) {
         if (nu[d] < 0 || nu[d] >= w || nv[d] < 0 || nv[d] >= h) continue;
         const size_t j = static_cast<size_t>(nv[d]) * w + nu[d];
-        if (maps.semantic[j] != cls) continue;
-        if (stray(j)) {
-          if (!visited[j]) {
-            visited[j] = 1;
-            stack.push_back(j);
-          }
-        } else if (owner[j] >= 0 && static_cast<size_t>(owner[j]) < centres) {
-          ++touches[owner[j]];  // a pixel of cls in an instance whose majority is cls
+        if (is_stray[j] && maps.semantic[j] == cls && region_of[j] < 0) {
+          region_of[j] = id;
+          stack.push_back(j);
+        } else {
+          count(j);
         }
       }
     }
-    // Touching none: the instances of its class within island_join_px (a fragment of an
-    // object that a thin one crosses lies a few pixels from the rest of it).
-    auto most = std::max_element(touches.begin(), touches.end());
-    const int r = options.island_join_px;
-    if (*most == 0 && r > 0) {
+    const bool touching = std::any_of(touches.begin(), touches.end(), [](int t) { return t > 0; });
+    if (!touching && r > 0) {
       for (const size_t i : region) {
+        if (!on_border(i, region_of)) continue;
         const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
         for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv) {
           for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu) {
-            const size_t j = static_cast<size_t>(vv) * w + uu;
-            if (maps.semantic[j] == cls && !stray(j) && owner[j] >= 0 &&
-                static_cast<size_t>(owner[j]) < centres) {
-              ++touches[owner[j]];
-            }
+            count(static_cast<size_t>(vv) * w + uu);
           }
         }
       }
-      most = std::max_element(touches.begin(), touches.end());
     }
-    // Join the instance of its class it touches most, else stand alone when large enough.
-    const int min_px = options.island_min_px;
-    int to = -1;
-    if (*most > 0) {
-      to = static_cast<int>(most - touches.begin());
-    } else if (static_cast<int>(region.size()) >= min_px) {
-      double su = 0, sv = 0;
-      float peak = 0;
-      for (const size_t i : region) {
-        const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-        su += u;
-        sv += v;
-        peak = std::max(peak, maps.centre[static_cast<size_t>(v / s) * hw + u / s]);
+    ++id;
+    const auto most = std::max_element(touches.begin(), touches.end());
+    if (most != touches.end() && *most > 0) {
+      for (const size_t i : region) owner[i] = static_cast<int>(most - touches.begin());
+    } else {
+      islands.push_back(region);
+      island_class.push_back(cls);
+    }
+  }
+
+  // 2. Islands of one class within island_join_px of each other are one (union-find): the two
+  // ends of a pen whose centre was missed, cut by a thin object across it.
+  std::vector<int> island_of(n, -1), parent(islands.size());
+  for (size_t a = 0; a < islands.size(); ++a) {
+    parent[a] = static_cast<int>(a);
+    for (const size_t i : islands[a]) island_of[i] = static_cast<int>(a);
+  }
+  const auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (size_t a = 0; a < islands.size() && r > 0; ++a) {
+    for (const size_t i : islands[a]) {
+      if (!on_border(i, island_of)) continue;
+      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv) {
+        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu) {
+          const int b = island_of[static_cast<size_t>(vv) * w + uu];
+          if (b >= 0 && island_class[b] == island_class[a])
+            parent[find(b)] = find(static_cast<int>(a));
+        }
       }
-      if (peak < options.island_min_centre) continue;  // no sign of an object's centre
-      // ... and pixels the semantics are sure of (a patch of a large object that its
-      // classifier doubts is no object).
-      double semantic_sum = 0;
-      for (const size_t i : region) semantic_sum += maps.semantic_score[i];
-      if (semantic_sum < options.island_min_semantic * static_cast<double>(region.size())) continue;
-      to = static_cast<int>(peak_value.size());
-      cu.push_back(static_cast<float>(su / region.size()));
-      cv.push_back(static_cast<float>(sv / region.size()));
-      peak_value.push_back(peak);
     }
-    if (to < 0) continue;
-    for (const size_t i : region) owner[i] = to;
+  }
+  std::vector<std::vector<size_t>> merged(islands.size());
+  for (size_t a = 0; a < islands.size(); ++a) {
+    std::vector<size_t>& to = merged[find(static_cast<int>(a))];
+    to.insert(to.end(), islands[a].begin(), islands[a].end());
+  }
+
+  // 3. An island holding the pixel of a found peak that no pixel voted for is that peak's
+  // instance (step 2 gave its pixels to a neighbour). The head cells within the NMS window of
+  // a found peak: their centre values are that peak's, not an island's.
+  for (size_t k = 0; k < centres; ++k) {
+    if (majority[k] != 0) continue;
+    const auto [pu, pv] = CalcFramePixel(peaks[k], s, w, h);
+    const int a = island_of[static_cast<size_t>(pv) * w + pu];
+    if (a < 0) continue;
+    for (const size_t i : merged[find(a)]) owner[i] = static_cast<int>(k);
+    merged[find(a)].clear();
+  }
+  std::vector<uint8_t> near_peak(static_cast<size_t>(hw) * hh, 0);
+  const int nr = options.nms_radius;
+  for (const CentrePeak& p : peaks) {
+    for (int v = std::max(0, p.v - nr); v <= std::min(hh - 1, p.v + nr); ++v) {
+      for (int u = std::max(0, p.u - nr); u <= std::min(hw - 1, p.u + nr); ++u) {
+        near_peak[static_cast<size_t>(v) * hw + u] = 1;
+      }
+    }
+  }
+
+  // 4. An island large enough for its category, with a centre value of its own and sure
+  // semantics, becomes an instance; the largest first, up to max_instances centres in all.
+  struct Candidate {
+    size_t island;
+    float peak;
+  };
+  std::vector<Candidate> candidates;
+  for (size_t a = 0; a < merged.size(); ++a) {
+    const std::vector<size_t>& px = merged[a];
+    if (px.empty()) continue;
+    const int cls = island_class[a];
+    if (static_cast<int>(px.size()) < std::max(options.island_min_px, options.MinAreaOf(cls - 1))) {
+      continue;
+    }
+    float peak = 0;
+    double semantic_sum = 0;
+    for (const size_t i : px) {
+      const size_t j = static_cast<size_t>(i / w / s) * hw + (i % w) / s;
+      if (!near_peak[j]) peak = std::max(peak, maps.centre[j]);
+      semantic_sum += maps.semantic_score[i];
+    }
+    if (peak < options.island_min_centre) continue;  // no sign of an object's centre
+    // A patch of a large object that its classifier doubts is no object.
+    if (semantic_sum < options.island_min_semantic * static_cast<double>(px.size())) continue;
+    candidates.push_back({a, peak});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [&](const Candidate& x, const Candidate& y) {
+                     return merged[x.island].size() > merged[y.island].size();
+                   });
+  const size_t room = static_cast<size_t>(std::max(0, options.max_instances)) -
+                      std::min(centres, static_cast<size_t>(std::max(0, options.max_instances)));
+  if (candidates.size() > room) candidates.resize(room);
+  for (const Candidate& c : candidates) {
+    double su = 0, sv = 0;
+    const int k = static_cast<int>(peak_value.size());
+    for (const size_t i : merged[c.island]) {
+      su += static_cast<double>(i % w);
+      sv += static_cast<double>(i / w);
+      owner[i] = k;
+    }
+    const double count = static_cast<double>(merged[c.island].size());
+    cu.push_back(static_cast<float>(su / count));
+    cv.push_back(static_cast<float>(sv / count));
+    peak_value.push_back(c.peak);
   }
 }
 
@@ -257,7 +346,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
 
   // 1. Centres, in full-resolution pixels (the centre of their head cell).
   const std::vector<CentrePeak> peaks = FindCentres(maps.centre, hw, hh, options);
-  if (peaks.empty()) return {};
+  if (peaks.empty() && options.island_min_px <= 0) return {};  // (islands need no peak)
   std::vector<float> cu(peaks.size()), cv(peaks.size());
   for (size_t k = 0; k < peaks.size(); ++k) {
     cu[k] = CalcFramePosition(peaks[k].u, s);
@@ -330,7 +419,7 @@ std::vector<GroupedInstance> GroupInstances(const SegmenterMaps& maps,
   std::vector<float> peak_value(peaks.size());
   for (size_t k = 0; k < peaks.size(); ++k) peak_value[k] = peaks[k].value;
   if (options.island_min_px > 0) {
-    AddClassIslands(maps, options, classes, owner, cu, cv, peak_value);
+    AddClassIslands(maps, options, classes, peaks, owner, cu, cv, peak_value);
   }
   const size_t centres = peak_value.size();
 

@@ -23,23 +23,31 @@
 //   1. centres = local maxima of `centre` over a (2 nms_radius + 1)^2 window that are
 //      >= centre_threshold, strongest first, at most max_instances;
 //   2. every foreground pixel votes for the centre nearest to (pixel + its offset);
-//      a pixel farther than max_vote_distance_px from every centre is dropped. With
+//      a pixel farther than max_vote_distance_px from every centre is dropped (but see 2c). With
 //      class_vote_slack_px > 0 a pixel votes instead for the nearest centre of its own
 //      semantic class (a centre's class: the majority class of the 5 x 5 full-resolution
 //      pixels around its peak) when that one is at most the slack farther than the nearest:
 //      a pen lying on a book, whose centre the heatmap found but whose pixels point at the
 //      book's centre, keeps the pixels the semantics call pen;
 //   2c. (island_min_px > 0) class islands: the foreground pixels whose semantic class is not
-//      the majority class of the centre they voted for (or that voted for none) form
-//      4-connected regions of one class each. A region touching a pixel of an instance whose
-//      majority is the region's class joins that instance (the one it touches most; touching
-//      none, the one with the most such pixels within island_join_px of it); any
-//      other region of at least island_min_px pixels, with a `centre` value of at least
-//      island_min_centre on its head cells and a mean semantic_score of at least
-//      island_min_semantic, becomes an instance of its own, with
-//      the region's centroid as its centre and the highest `centre` value over its head cells
-//      as its peak. A pen on a book whose centre the heatmap missed, and whose pixels
-//      point at the book's centre, is still a pen where the semantics call it one;
+//      the majority class of the centre they voted for, or that voted for none (so with islands
+//      on, a pixel beyond max_vote_distance_px is not simply dropped, and a frame without
+//      peaks can still have instances), form 4-connected regions of one class each.
+//      a. A region joins the instance of its class (majority) with the most distinct pixels
+//         4-adjacent to it, or, adjacent to none, the one with the most distinct pixels of
+//         its class in the square window of island_join_px around the region's border pixels;
+//      b. the regions left (islands) of one class within that window of each other are one
+//         (a pen whose centre was missed, cut in two by a thin object across it);
+//      c. an island holding the pixel of a step-1 peak that no pixel voted for becomes that
+//         peak's instance; any other becomes an instance of its own when it has at least
+//         max(island_min_px, its category's minimum area) pixels, a `centre` value of at least
+//         island_min_centre on a head cell outside the NMS windows of step 1's peaks (those
+//         are the peaks' own values), and a mean semantic_score of at least
+//         island_min_semantic; its centre is its centroid and its peak that value. Largest
+//         first, up to max_instances centres in all. The pixels of an island that does not
+//         become one stay with the centre they voted for (or none).
+//      A pen on a book whose centre the heatmap missed, and whose pixels point at the book's
+//      centre, is still a pen where the semantics call it one;
 //   3. per centre: the mask of its pixels; category = the majority semantic class
 //      of the mask, or with a shape prior (shape_weight > 0) the class c maximising
 //        log((votes_c + 1) / (area + classes)) + shape_weight * (log N(log full area;
@@ -109,11 +117,11 @@ struct GroupingOptions {
   // Step 2c's class islands: the smallest region that becomes an instance (0 = off: no step
   // 2c, a region of another class stays with the centre its pixels voted for).
   int island_min_px = 0;
-  // An island touching no instance of its class joins the one with the most pixels of its
-  // class within this many pixels of it (0: touching only).
+  // Step 2c.a and b's window: a region adjacent to no instance of its class joins one within
+  // this many pixels (square window; 0: adjacent only), and islands this close are one.
   int island_join_px = 6;
-  // A new island instance needs a `centre` value of at least this on its head cells (semantic
-  // noise on a large object has none).
+  // Step 2c.c: a new island instance needs a `centre` value of at least this on its own head
+  // cells (semantic noise on a large object has none) ...
   float island_min_centre = 0.05f;
   // ... and a mean semantic_score of at least this over its pixels.
   float island_min_semantic = 0.8f;

@@ -219,6 +219,95 @@ TEST(InstanceGrouping, AClassIslandJoinsTheInstanceOfItsClassItTouches) {
   EXPECT_EQ(apart[1].mask.Area() + apart[2].mask.Area(), 16);
 }
 
+// The two ends of a pen whose centre was missed, cut by a thin object across it (class 3,
+// u 10..11), are 8 px each: too few alone, one pen of 16 px together, when within
+// island_join_px of each other.
+TEST(InstanceGrouping, NearbyIslandsOfOneClassAreOne) {
+  SegmenterMaps m = PenOnBookWithoutItsCentre();
+  for (int v = 9; v <= 10; ++v) {
+    for (int u = 10; u < 12; ++u) m.semantic[v * 24 + u] = 3;
+  }
+  m.centre[9 * 24 + 10] = 0;
+  m.centre[9 * 24 + 13] = 0.05f;  // the bump on the right end
+  GroupingOptions o;
+  o.island_min_px = 10;
+  const std::vector<GroupedInstance> joined = GroupInstances(m, o);
+  ASSERT_EQ(joined.size(), 2u);
+  EXPECT_EQ(joined[1].category_index, 1);
+  EXPECT_EQ(joined[1].mask.Area(), 16);
+  EXPECT_EQ(joined[1].bbox, (graph::BoxPx{6, 9, 10, 2}));
+  o.island_join_px = 0;
+  const std::vector<GroupedInstance> apart = GroupInstances(m, o);
+  ASSERT_EQ(apart.size(), 1u);
+  EXPECT_EQ(apart[0].category_index, 0);
+}
+
+// An island's centre value is its own: the heatmap within the NMS window of a found peak is
+// that peak's. A pen across the book's peak has none of its own.
+TEST(InstanceGrouping, AnIslandDoesNotBorrowAPeaksValue) {
+  SegmenterMaps m = PenOnBookWithoutItsCentre();
+  for (int v = 2; v < 14; ++v) {
+    for (int u = 2; u < 22; ++u)
+      m.semantic[v * 24 + u] = (v == 5 || v == 6) && u >= 6 && u < 16 ? 2 : 1;
+  }
+  m.centre[9 * 24 + 10] = 0;
+  GroupingOptions o;
+  o.island_min_px = 10;
+  ASSERT_EQ(GroupInstances(m, o).size(), 1u);  // the pen covers the book's peak cell (11, 5)
+  o.island_min_centre = 0;
+  const std::vector<GroupedInstance> any = GroupInstances(m, o);
+  ASSERT_EQ(any.size(), 2u);
+  EXPECT_EQ(any[1].category_index, 1);
+  EXPECT_EQ(any[1].score, 0);
+}
+
+// With islands on, a frame whose heatmap has no peak above the threshold can still have an
+// instance: every pixel voted for none, and the pen has a centre value of its own (the book,
+// with none, does not become one).
+TEST(InstanceGrouping, IslandsNeedNoPeak) {
+  SegmenterMaps m = PenOnBookWithoutItsCentre();
+  m.centre[5 * 24 + 11] = 0;
+  EXPECT_TRUE(GroupInstances(m).empty());
+  GroupingOptions o;
+  o.island_min_px = 10;
+  const std::vector<GroupedInstance> out = GroupInstances(m, o);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].category_index, 1);
+  EXPECT_EQ(out[0].mask.Area(), 20);
+  // At most max_instances centres in all.
+  o.max_instances = 0;
+  EXPECT_TRUE(GroupInstances(m, o).empty());
+}
+
+// At stride 2: the pen's centre was found but every pixel points at the book's (the maps of
+// TheClassAwareVoteKeepsASmallObjectsPixels). The pen's pixels are an island that holds its
+// peak, which no pixel voted for: they become that peak's instance.
+TEST(InstanceGrouping, AnIslandTakesTheUnvotedPeakItHolds) {
+  SegmenterMaps m = TwoSquares(1, 2);
+  for (int hv = 0; hv < 8; ++hv) {
+    for (int hu = 0; hu < 16; ++hu) {
+      const int u = hu * 2, v = hv * 2;
+      if (v < 4 || v >= 12 || u < 4 || u >= 20) continue;
+      m.offset_u[hv * 16 + hu] = static_cast<float>(7.5 - u);
+      m.offset_v[hv * 16 + hu] = static_cast<float>(7.5 - v);
+    }
+  }
+  // Break the 64 / 64 tie towards the book: two of the pen's pixels are called book.
+  m.semantic[4 * 32 + 19] = 1;
+  m.semantic[5 * 32 + 19] = 1;
+  GroupingOptions o;
+  o.min_area_px = 10;
+  ASSERT_EQ(GroupInstances(m, o).size(), 1u);
+  o.island_min_px = 1000;  // no island large enough to stand alone
+  const std::vector<GroupedInstance> out = GroupInstances(m, o);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].category_index, 0);
+  EXPECT_EQ(out[0].mask.Area(), 66);
+  EXPECT_EQ(out[1].category_index, 1);
+  EXPECT_EQ(out[1].mask.Area(), 62);
+  EXPECT_NEAR(out[1].score, 0.9 * 0.9, 1e-6);
+}
+
 // Islands of an object's own class change nothing when every pixel votes for its own object.
 TEST(InstanceGrouping, ClassIslandsLeaveIdealMapsAsTheyAre) {
   GroupingOptions o;

@@ -432,6 +432,16 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_EQ(islands.island_join_px, 4);
   EXPECT_FLOAT_EQ(islands.island_min_centre, 0.2f);
   EXPECT_FLOAT_EQ(islands.island_min_semantic, 0.7f);
+  // An out-of-range value is refused, naming its key.
+  g.island_min_centre = 1.5f;
+  WriteSegmenterGrouping(model, g, TempPath("grouping_islands_bad.pt"));
+  try {
+    Segmenter::Load(TempPath("grouping_islands_bad.pt"));
+    ADD_FAILURE() << "an island_min_centre of 1.5 was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("grouping.island_min_centre"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A loaded Segmenter runs channels-last (faster convolutions); its maps are those of the
