@@ -170,20 +170,42 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
     to.insert(to.end(), islands[a].begin(), islands[a].end());
   }
 
-  // 3. An island holding the pixel of a found peak that no pixel voted for is that peak's
-  // instance (step 2 gave its pixels to a neighbour). The head cells within the NMS window of
-  // a found peak: their centre values are that peak's, not an island's.
+  // Whether an island's pixels pass the checks of an instance of class `cls` (its category's
+  // minimum area, and at least `min_px`) and of sure semantics.
+  const auto sure = [&](const std::vector<size_t>& px, int cls, int min_px) {
+    if (static_cast<int>(px.size()) < std::max(min_px, options.MinAreaOf(cls - 1))) return false;
+    double semantic_sum = 0;
+    for (const size_t i : px) semantic_sum += maps.semantic_score[i];
+    // A patch of a large object that its classifier doubts is no object.
+    return semantic_sum >= options.island_min_semantic * static_cast<double>(px.size());
+  };
+
+  // 3. An island with a pixel in the head cell of a found peak that no pixel voted for is that
+  // peak's instance (step 2 gave its pixels to a neighbour), if it passes the checks of
+  // `sure`. The head cells within the NMS window of a peak that has pixels now: their centre
+  // values are that peak's, not an island's.
+  std::vector<uint8_t> has_pixels(centres, 0);
   for (size_t k = 0; k < centres; ++k) {
-    if (majority[k] != 0) continue;
-    const auto [pu, pv] = CalcFramePixel(peaks[k], s, w, h);
-    const int a = island_of[static_cast<size_t>(pv) * w + pu];
-    if (a < 0) continue;
-    for (const size_t i : merged[find(a)]) owner[i] = static_cast<int>(k);
-    merged[find(a)].clear();
+    has_pixels[k] = majority[k] != 0;
+    if (has_pixels[k]) continue;
+    for (int v = peaks[k].v * s; v < (peaks[k].v + 1) * s && !has_pixels[k]; ++v) {
+      for (int u = peaks[k].u * s; u < (peaks[k].u + 1) * s; ++u) {
+        const int a = island_of[static_cast<size_t>(v) * w + u];
+        if (a < 0) continue;
+        std::vector<size_t>& px = merged[find(a)];
+        if (px.empty() || !sure(px, island_class[find(a)], 0)) continue;
+        for (const size_t i : px) owner[i] = static_cast<int>(k);
+        px.clear();
+        has_pixels[k] = 1;
+        break;
+      }
+    }
   }
   std::vector<uint8_t> near_peak(static_cast<size_t>(hw) * hh, 0);
   const int nr = options.nms_radius;
-  for (const CentrePeak& p : peaks) {
+  for (size_t k = 0; k < centres; ++k) {
+    if (!has_pixels[k]) continue;
+    const CentrePeak& p = peaks[k];
     for (int v = std::max(0, p.v - nr); v <= std::min(hh - 1, p.v + nr); ++v) {
       for (int u = std::max(0, p.u - nr); u <= std::min(hw - 1, p.u + nr); ++u) {
         near_peak[static_cast<size_t>(v) * hw + u] = 1;
@@ -200,21 +222,13 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
   std::vector<Candidate> candidates;
   for (size_t a = 0; a < merged.size(); ++a) {
     const std::vector<size_t>& px = merged[a];
-    if (px.empty()) continue;
-    const int cls = island_class[a];
-    if (static_cast<int>(px.size()) < std::max(options.island_min_px, options.MinAreaOf(cls - 1))) {
-      continue;
-    }
+    if (px.empty() || !sure(px, island_class[a], options.island_min_px)) continue;
     float peak = 0;
-    double semantic_sum = 0;
     for (const size_t i : px) {
       const size_t j = static_cast<size_t>(i / w / s) * hw + (i % w) / s;
       if (!near_peak[j]) peak = std::max(peak, maps.centre[j]);
-      semantic_sum += maps.semantic_score[i];
     }
     if (peak < options.island_min_centre) continue;  // no sign of an object's centre
-    // A patch of a large object that its classifier doubts is no object.
-    if (semantic_sum < options.island_min_semantic * static_cast<double>(px.size())) continue;
     candidates.push_back({a, peak});
   }
   std::stable_sort(candidates.begin(), candidates.end(),

@@ -38,14 +38,16 @@
 //         its class in the square window of island_join_px around the region's border pixels;
 //      b. the regions left (islands) of one class within that window of each other are one
 //         (a pen whose centre was missed, cut in two by a thin object across it);
-//      c. an island holding the pixel of a step-1 peak that no pixel voted for becomes that
-//         peak's instance; any other becomes an instance of its own when it has at least
-//         max(island_min_px, its category's minimum area) pixels, a `centre` value of at least
-//         island_min_centre on a head cell outside the NMS windows of step 1's peaks (those
-//         are the peaks' own values), and a mean semantic_score of at least
-//         island_min_semantic; its centre is its centroid and its peak that value. Largest
-//         first, up to max_instances centres in all. The pixels of an island that does not
-//         become one stay with the centre they voted for (or none).
+//      c. an island with a pixel in the head cell of a step-1 peak that no pixel voted for
+//         becomes that peak's instance, if it has its category's minimum area and a mean
+//         semantic_score of at least island_min_semantic; any other becomes an instance of
+//         its own when it has at least max(island_min_px, its category's minimum area)
+//         pixels, the same mean semantic_score, and a `centre` value of at least
+//         island_min_centre on a head cell outside the NMS windows of the peaks that have
+//         pixels now (those are the peaks' own values); its centre is its centroid and its
+//         peak the highest such value. Largest first, up to max_instances centres in all.
+//         The pixels of an island that becomes neither stay with the centre they voted for
+//         (or none). Ties (2c.a) go to the lower centre index.
 //      A pen on a book whose centre the heatmap missed, and whose pixels point at the book's
 //      centre, is still a pen where the semantics call it one;
 //   3. per centre: the mask of its pixels; category = the majority semantic class
@@ -114,8 +116,9 @@ struct GroupingOptions {
   double shape_weight = 0;
   // Step 2's class-aware vote: 0 = off (every pixel to the nearest centre).
   float class_vote_slack_px = 0;
-  // Step 2c's class islands: the smallest region that becomes an instance (0 = off: no step
-  // 2c, a region of another class stays with the centre its pixels voted for).
+  // Step 2c's class islands: the fewest pixels of an island (merged, 2c.b) that becomes an
+  // instance of its own (0 = off: no step 2c, a region of another class stays with the centre
+  // its pixels voted for).
   int island_min_px = 0;
   // Step 2c.a and b's window: a region adjacent to no instance of its class joins one within
   // this many pixels (square window; 0: adjacent only), and islands this close are one.

@@ -219,6 +219,43 @@ TEST(InstanceGrouping, AClassIslandJoinsTheInstanceOfItsClassItTouches) {
   EXPECT_EQ(apart[1].mask.Area() + apart[2].mask.Area(), 16);
 }
 
+// An island needs its category's minimum area too; one below it leaves its pixels with the
+// centre they voted for.
+TEST(InstanceGrouping, AnIslandNeedsItsCategorysMinimumArea) {
+  const SegmenterMaps m = PenOnBookWithoutItsCentre();
+  GroupingOptions o;
+  o.island_min_px = 10;
+  o.min_area_px_by_category = {10, 30};  // a pen needs 30 px; the island has 20
+  const std::vector<GroupedInstance> out = GroupInstances(m, o);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].category_index, 0);
+  EXPECT_EQ(out[0].mask.Area(), 240);
+}
+
+// A second pen (v 2..3, u 14..19: 12 px, its own bump at (18, 3)) beside the first (20 px):
+// with room for one more centre beside the book's, the larger island gets it.
+TEST(InstanceGrouping, IslandsFillTheRoomLeftLargestFirst) {
+  SegmenterMaps m = PenOnBookWithoutItsCentre();
+  for (int v = 2; v <= 3; ++v) {
+    for (int u = 14; u < 20; ++u) m.semantic[v * 24 + u] = 2;
+  }
+  m.centre[3 * 24 + 18] = 0.05f;
+  GroupingOptions o;
+  o.island_min_px = 10;
+  o.island_join_px = 2;  // the two pens are 6 rows apart: two islands
+  o.max_instances = 3;
+  const std::vector<GroupedInstance> both = GroupInstances(m, o);
+  ASSERT_EQ(both.size(), 3u);
+  EXPECT_EQ(both[1].mask.Area() + both[2].mask.Area(), 32);
+  o.max_instances = 2;
+  const std::vector<GroupedInstance> one = GroupInstances(m, o);
+  ASSERT_EQ(one.size(), 2u);
+  EXPECT_EQ(one[0].category_index, 0);
+  EXPECT_EQ(one[0].mask.Area(), 220);  // 208 of its own and the second pen's 12, which stay
+  EXPECT_EQ(one[1].category_index, 1);
+  EXPECT_EQ(one[1].mask.Area(), 20);
+}
+
 // The two ends of a pen whose centre was missed, cut by a thin object across it (class 3,
 // u 10..11), are 8 px each: too few alone, one pen of 16 px together, when within
 // island_join_px of each other.
