@@ -303,6 +303,21 @@ GroupingScore ScoreGrouping(const perception::GroupingOptions& g,
   return out;
 }
 
+// A grid's levels: throws std::invalid_argument naming `flag` when there are none or one lies
+// outside [lo, hi] (`unit` after the range).
+template <typename T>
+void RequireLevels(const char* flag, const std::vector<T>& levels, double lo, double hi,
+                   const char* unit = "") {
+  if (levels.empty()) throw std::invalid_argument(std::string(flag) + ": no value");
+  for (const T v : levels) {
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream range;
+      range << " is outside [" << lo << ", " << hi << "]" << unit;
+      throw std::invalid_argument(std::string(flag) + ": " + std::to_string(v) + range.str());
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
@@ -324,47 +339,11 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
       throw std::invalid_argument("--min-scores: " + std::to_string(m) + " is outside [0, 1)");
     }
   }
-  if (options.class_vote_slacks.empty()) {
-    throw std::invalid_argument("--class-vote-slacks: no value");
-  }
-  for (const float m : options.class_vote_slacks) {
-    if (!(m >= 0 && m <= 100)) {
-      throw std::invalid_argument("--class-vote-slacks: " + std::to_string(m) +
-                                  " is outside [0, 100] px");
-    }
-  }
-  if (options.island_min_areas.empty()) throw std::invalid_argument("--island-min-areas: no value");
-  for (const int m : options.island_min_areas) {
-    if (!(m >= 0 && m <= 10000)) {
-      throw std::invalid_argument("--island-min-areas: " + std::to_string(m) +
-                                  " is outside [0, 10000] px");
-    }
-  }
-  if (options.island_min_centres.empty()) {
-    throw std::invalid_argument("--island-min-centres: no value");
-  }
-  for (const float c : options.island_min_centres) {
-    if (!(c >= 0 && c <= 1)) {
-      throw std::invalid_argument("--island-min-centres: " + std::to_string(c) +
-                                  " is outside [0, 1]");
-    }
-  }
-  if (options.island_min_semantics.empty()) {
-    throw std::invalid_argument("--island-min-semantics: no value");
-  }
-  for (const float c : options.island_min_semantics) {
-    if (!(c >= 0 && c <= 1)) {
-      throw std::invalid_argument("--island-min-semantics: " + std::to_string(c) +
-                                  " is outside [0, 1]");
-    }
-  }
-  if (options.semantic_biases.empty()) throw std::invalid_argument("--semantic-biases: no value");
-  for (const float b : options.semantic_biases) {
-    if (!(b >= -10 && b <= 10)) {
-      throw std::invalid_argument("--semantic-biases: " + std::to_string(b) +
-                                  " is outside [-10, 10]");
-    }
-  }
+  RequireLevels("--class-vote-slacks", options.class_vote_slacks, 0, 100, " px");
+  RequireLevels("--island-min-areas", options.island_min_areas, 0, 10000, " px");
+  RequireLevels("--island-min-centres", options.island_min_centres, 0, 1);
+  RequireLevels("--island-min-semantics", options.island_min_semantics, 0, 1);
+  RequireLevels("--semantic-biases", options.semantic_biases, -10, 10);
   const bool tune_bias = options.semantic_biases.size() > 1 || options.semantic_biases[0] != 0;
   SetTorchThreads(options.threads);
   // The grid starts from the network's plain argmax, whatever bias the model had.

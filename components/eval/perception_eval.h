@@ -118,7 +118,8 @@ struct TuneGroupingOptions {
 };
 // `shape_trials`, when given, receives the shape prior's candidates (weight 0 first).
 // Throws std::invalid_argument for no frames, a threshold outside (0, 1), a minimum score
-// outside [0, 1) or a semantic bias outside [-10, 10].
+// outside [0, 1), a semantic bias outside [-10, 10], or a grid level (slack, island size,
+// centre or semantic score) outside its range.
 std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs,
                                         const std::string& model,
                                         const TuneGroupingOptions& options,
