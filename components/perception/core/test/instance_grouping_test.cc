@@ -129,6 +129,13 @@ SegmenterMaps PenOnBookWithoutItsCentre() {
   return m;
 }
 
+// Labels the full-resolution pixels u0..u1, v0..v1 (inclusive) class `cls`.
+void Paint(SegmenterMaps& m, int u0, int u1, int v0, int v1, uint8_t cls) {
+  for (int v = v0; v <= v1; ++v) {
+    for (int u = u0; u <= u1; ++u) m.semantic[static_cast<size_t>(v) * m.width + u] = cls;
+  }
+}
+
 TEST(InstanceGrouping, AClassIslandBecomesAnInstance) {
   const SegmenterMaps m = PenOnBookWithoutItsCentre();
   GroupingOptions o;
@@ -202,9 +209,7 @@ TEST(InstanceGrouping, AClassIslandJoinsTheInstanceOfItsClassItTouches) {
   // A thin object of a third class across the pen (u 10..11) cuts its left end (u 6..9) off:
   // within island_join_px of the pen's instance it still joins it; with 0 it is a pen of its
   // own.
-  for (int v = 9; v <= 10; ++v) {
-    for (int u = 10; u < 12; ++u) m.semantic[v * 24 + u] = 3;
-  }
+  Paint(m, 10, 11, 9, 10, 3);
   o.island_min_px = 5;
   const std::vector<GroupedInstance> near = GroupInstances(m, o);
   ASSERT_EQ(near.size(), 2u);  // the third class's 4 px are too few for an instance
@@ -236,9 +241,7 @@ TEST(InstanceGrouping, AnIslandNeedsItsCategorysMinimumArea) {
 // with room for one more centre beside the book's, the larger island gets it.
 TEST(InstanceGrouping, IslandsFillTheRoomLeftLargestFirst) {
   SegmenterMaps m = PenOnBookWithoutItsCentre();
-  for (int v = 2; v <= 3; ++v) {
-    for (int u = 14; u < 20; ++u) m.semantic[v * 24 + u] = 2;
-  }
+  Paint(m, 14, 19, 2, 3, 2);
   m.centre[3 * 24 + 18] = 0.05f;
   GroupingOptions o;
   o.island_min_px = 10;
@@ -261,9 +264,7 @@ TEST(InstanceGrouping, IslandsFillTheRoomLeftLargestFirst) {
 // island_join_px of each other.
 TEST(InstanceGrouping, NearbyIslandsOfOneClassAreOne) {
   SegmenterMaps m = PenOnBookWithoutItsCentre();
-  for (int v = 9; v <= 10; ++v) {
-    for (int u = 10; u < 12; ++u) m.semantic[v * 24 + u] = 3;
-  }
+  Paint(m, 10, 11, 9, 10, 3);
   m.centre[9 * 24 + 10] = 0;
   m.centre[9 * 24 + 13] = 0.05f;  // the bump on the right end
   GroupingOptions o;
@@ -283,10 +284,8 @@ TEST(InstanceGrouping, NearbyIslandsOfOneClassAreOne) {
 // that peak's. A pen across the book's peak has none of its own.
 TEST(InstanceGrouping, AnIslandDoesNotBorrowAPeaksValue) {
   SegmenterMaps m = PenOnBookWithoutItsCentre();
-  for (int v = 2; v < 14; ++v) {
-    for (int u = 2; u < 22; ++u)
-      m.semantic[v * 24 + u] = (v == 5 || v == 6) && u >= 6 && u < 16 ? 2 : 1;
-  }
+  Paint(m, 6, 15, 9, 10, 1);  // the pen moves from v 9..10 to 5..6
+  Paint(m, 6, 15, 5, 6, 2);
   m.centre[9 * 24 + 10] = 0;
   GroupingOptions o;
   o.island_min_px = 10;
