@@ -75,6 +75,15 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
   const auto target = [&](size_t j, uint8_t cls) {
     return maps.semantic[j] == cls && !is_stray[j] && owner[j] >= 0;
   };
+  // Calls visit(j) for every pixel j in the square window of island_join_px around pixel i.
+  const auto for_window = [&](size_t i, const auto& visit) {
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv) {
+      for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu) {
+        visit(static_cast<size_t>(vv) * w + uu);
+      }
+    }
+  };
   const auto on_border = [&](size_t i, const std::vector<int>& label) {
     const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
     return u == 0 || u == w - 1 || v == 0 || v == h - 1 || label[i - 1] != label[i] ||
@@ -121,13 +130,7 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
     const bool touching = std::any_of(touches.begin(), touches.end(), [](int t) { return t > 0; });
     if (!touching && r > 0) {
       for (const size_t i : region) {
-        if (!on_border(i, region_of)) continue;
-        const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-        for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv) {
-          for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu) {
-            count(static_cast<size_t>(vv) * w + uu);
-          }
-        }
+        if (on_border(i, region_of)) for_window(i, count);
       }
     }
     ++id;
@@ -154,14 +157,11 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
   for (size_t a = 0; a < islands.size() && r > 0; ++a) {
     for (const size_t i : islands[a]) {
       if (!on_border(i, island_of)) continue;
-      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
-      for (int vv = std::max(0, v - r); vv <= std::min(h - 1, v + r); ++vv) {
-        for (int uu = std::max(0, u - r); uu <= std::min(w - 1, u + r); ++uu) {
-          const int b = island_of[static_cast<size_t>(vv) * w + uu];
-          if (b >= 0 && island_class[b] == island_class[a])
-            parent[find(b)] = find(static_cast<int>(a));
-        }
-      }
+      for_window(i, [&](size_t j) {
+        const int b = island_of[j];
+        if (b >= 0 && island_class[b] == island_class[a])
+          parent[find(b)] = find(static_cast<int>(a));
+      });
     }
   }
   std::vector<std::vector<size_t>> merged(islands.size());
@@ -192,8 +192,9 @@ void AddClassIslands(const SegmenterMaps& maps, const GroupingOptions& options, 
       for (int u = peaks[k].u * s; u < (peaks[k].u + 1) * s; ++u) {
         const int a = island_of[static_cast<size_t>(v) * w + u];
         if (a < 0) continue;
-        std::vector<size_t>& px = merged[find(a)];
-        if (px.empty() || !sure(px, island_class[find(a)], 0)) continue;
+        const int root = find(a);
+        std::vector<size_t>& px = merged[root];
+        if (px.empty() || !sure(px, island_class[root], 0)) continue;
         for (const size_t i : px) owner[i] = static_cast<int>(k);
         px.clear();
         has_pixels[k] = 1;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "components/perception/learned/segmenter_input.h"
@@ -133,32 +134,24 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
       info.grouping.centre_threshold = g.at("centre_threshold").get<float>();
       info.grouping.nms_radius = g.at("nms_radius").get<int>();
       info.grouping.min_area_px = g.at("min_area_px").get<int>();
-      info.grouping.min_score = g.value("min_score", 0.0);
-      if (!(info.grouping.min_score >= 0 && info.grouping.min_score <= 1)) {
-        throw std::runtime_error("grouping.min_score: expected 0..1");
-      }
-      info.grouping.class_vote_slack_px = g.value("class_vote_slack_px", 0.0f);
-      if (!(info.grouping.class_vote_slack_px >= 0 && info.grouping.class_vote_slack_px <= 100)) {
-        throw std::runtime_error("grouping.class_vote_slack_px: expected 0..100");
-      }
-      info.grouping.island_min_px = g.value("island_min_px", 0);
-      if (!(info.grouping.island_min_px >= 0 && info.grouping.island_min_px <= 10000)) {
-        throw std::runtime_error("grouping.island_min_px: expected 0..10000");
-      }
+      // An optional scalar of the grouping: `fallback` when absent, else within [lo, hi].
+      const auto read = [&g](const char* key, auto fallback, double lo, double hi) {
+        const auto value = g.value(key, fallback);
+        if (!(value >= lo && value <= hi)) {
+          std::ostringstream range;
+          range << "grouping." << key << ": expected " << lo << ".." << hi;
+          throw std::runtime_error(range.str());
+        }
+        return value;
+      };
       const GroupingOptions defaults;
-      info.grouping.island_join_px = g.value("island_join_px", defaults.island_join_px);
-      if (!(info.grouping.island_join_px >= 0 && info.grouping.island_join_px <= 100)) {
-        throw std::runtime_error("grouping.island_join_px: expected 0..100");
-      }
-      info.grouping.island_min_centre = g.value("island_min_centre", defaults.island_min_centre);
-      if (!(info.grouping.island_min_centre >= 0 && info.grouping.island_min_centre <= 1)) {
-        throw std::runtime_error("grouping.island_min_centre: expected 0..1");
-      }
+      info.grouping.min_score = read("min_score", 0.0, 0, 1);
+      info.grouping.class_vote_slack_px = read("class_vote_slack_px", 0.0f, 0, 100);
+      info.grouping.island_min_px = read("island_min_px", 0, 0, 10000);
+      info.grouping.island_join_px = read("island_join_px", defaults.island_join_px, 0, 100);
+      info.grouping.island_min_centre = read("island_min_centre", defaults.island_min_centre, 0, 1);
       info.grouping.island_min_semantic =
-          g.value("island_min_semantic", defaults.island_min_semantic);
-      if (!(info.grouping.island_min_semantic >= 0 && info.grouping.island_min_semantic <= 1)) {
-        throw std::runtime_error("grouping.island_min_semantic: expected 0..1");
-      }
+          read("island_min_semantic", defaults.island_min_semantic, 0, 1);
       if (g.contains("min_score_by_category")) {
         const json& by = g.at("min_score_by_category");
         for (const std::string& c : info.categories) {
