@@ -5,5 +5,5 @@ perception:
   backend: learned            # learned: the trained RGB-D segmenter (model below) | ground-truth: from the sim's truth topic (ablations, upper bounds)
   model: models/perception.pt # learned: the weights (relative paths are under deploy/)
   threads: 1                  # learned: torch threads (1..64)
-  flip_average: false         # learned: each frame and its mirror, maps averaged (2x the time; README, Perception)
+  symmetries: 0               # learned: test-time views of each frame averaged, 1, 2, 4 or 8 (0: the count the model was tuned with; README, Perception)
   max_pending_frames: 4       # observations / truths waiting for their partner (1..64)

@@ -61,6 +61,10 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  "learned perception: the model file (default deploy/models/perception.pt)");
   qa->add_option("--threads", o.threads, "learned perception and planner: torch threads")
       ->check(CLI::Range(1, 64));
+  qa->add_option("--symmetries", o.symmetries,
+                 "learned perception: test-time views of each frame averaged, 1, 2, 4 or 8 (0: "
+                 "the model's)")
+      ->check(CLI::IsMember({0, 1, 2, 4, 8}));
   qa->add_option("--planner", o.planner,
                  "planner: graph, oracle (reads the truth: a ceiling), none, or a learned "
                  "encoder")
@@ -105,9 +109,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  "with --over-dds: seconds to wait for each reset and each answer")
       ->check(CLI::Range(1.0, 86400.0))
       ->needs(over_dds_flag);
-  for (const char* in_process :
-       {"--perception", "--model", "--planner", "--planner-model", "--learned-stop",
-        "--learned-push", "--alignment", "--relations", "--keep-refuted", "--trace"}) {
+  for (const char* in_process : {"--perception", "--model", "--planner", "--planner-model",
+                                 "--learned-stop", "--learned-push", "--alignment", "--relations",
+                                 "--keep-refuted", "--trace", "--symmetries"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 

@@ -154,8 +154,10 @@ int RunEvalPerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--data", data, "test dataset directories (repeat or comma-separate)")->required();
   app.add_option("--model", o.model, "model file (default deploy/models/perception.pt)");
   app.add_option("--threads", o.threads, "torch threads")->check(CLI::Range(1, 64));
-  app.add_flag("--flip-average", o.flip_average,
-               "test-time augmentation: each frame and its mirror, maps averaged (2x the time)");
+  app.add_option("--symmetries", o.symmetries,
+                 "test-time views of each frame averaged: 1, 2 (and its mirror), 4, 8 (0: the "
+                 "model's)")
+      ->check(CLI::IsMember({0, 1, 2, 4, 8}));
   app.add_option("--limit", o.limit, "at most this many frames per dataset (0: all)")
       ->check(CLI::Range(0, 10000000));
   app.add_option("--out", o.out_dir, "write the confusion and overlay pictures here");
@@ -419,6 +421,10 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--model", model, "model file")->required();
   app.add_option("--out", out, "write the model with the best grouping here (default: --model)");
   app.add_option("--threads", o.threads, "torch threads")->check(CLI::Range(1, 64));
+  app.add_option("--symmetries", o.symmetries,
+                 "test-time views of each frame averaged while tuning, 1, 2, 4 or 8, recorded in "
+                 "the file (0: the model's)")
+      ->check(CLI::IsMember({0, 1, 2, 4, 8}));
   app.add_option("--limit", o.limit, "at most this many frames (0: all)")
       ->check(CLI::Range(0, 10000000));
   app.add_option("--centre-thresholds", o.centre_thresholds,
@@ -529,7 +535,9 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
           "without it)\n",
           g.right_seen);
     }
-    perception::WriteSegmenterGrouping(model, scores.front().grouping, out);
+    const int symmetries =
+        o.symmetries != 0 ? o.symmetries : perception::Segmenter::Load(model)->info().symmetries;
+    perception::WriteSegmenterGrouping(model, scores.front().grouping, symmetries, out);
     std::printf("best grouping written to %s\n", out.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -78,7 +78,7 @@ PerceptionEvalReport EvaluatePerception(const std::string& data_dir,
       std::string(dataset::DifficultyName(dataset::ReadManifest(data_dir).config.difficulty));
   SetTorchThreads(o.threads);
   perception::LearnedDetector detector(o.model);
-  detector.set_flip_average(o.flip_average);
+  detector.set_symmetries(o.symmetries);
   perception::FrameDatasetOptions fo;
   fo.max_frames = o.limit;
   const std::vector<perception::LabelledFrame> frames =
@@ -348,6 +348,7 @@ std::vector<GroupingScore> TuneGrouping(const std::vector<std::string>& val_dirs
   SetTorchThreads(options.threads);
   // The grid starts from the network's plain argmax, whatever bias the model had.
   perception::LearnedDetector detector(model);
+  detector.set_symmetries(options.symmetries);
   perception::GroupingOptions unbiased = detector.grouping();
   unbiased.semantic_log_bias.clear();
   detector.set_grouping(unbiased);

@@ -29,10 +29,10 @@ namespace mqa::eval {
 struct PerceptionEvalOptions {
   std::string model;  // the learned backend's model file
   int threads = 1;
-  bool flip_average = false;  // test-time augmentation (LearnedDetector::set_flip_average)
-  int limit = 0;              // at most this many frames (0: all)
-  int overlays = 0;           // write overlay pictures of the first N frames
-  std::string out_dir;        // pictures (confusion, overlays); "" = none
+  int symmetries = 0;  // test-time views averaged (LearnedDetector::set_symmetries; 0: the model's)
+  int limit = 0;       // at most this many frames (0: all)
+  int overlays = 0;    // write overlay pictures of the first N frames
+  std::string out_dir;  // pictures (confusion, overlays); "" = none
   bool progress = true;
 };
 
@@ -97,6 +97,9 @@ struct GroupingScore {
 };
 struct TuneGroupingOptions {
   int threads = 1;
+  // Test-time views of each frame averaged while tuning (LearnedDetector::set_symmetries; 0: the
+  // model's); the tuned file records the count.
+  int symmetries = 0;
   int limit = 0;  // at most this many frames (0: all)
   // The centre thresholds of the grid (each in (0, 1)). The detection score favours the
   // precision of seen objects; a question answerer may need more recall of the partly

@@ -224,8 +224,8 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
   // The detector: the ground truth's, or the learned model (never shown the truth).
   const std::unique_ptr<perception::Detector> detector = perception::MakeDetector(
       options.perception,
-      {options.model.empty() ? DeployPath("models/perception.pt") : options.model,
-       options.threads});
+      {options.model.empty() ? DeployPath("models/perception.pt") : options.model, options.threads,
+       options.symmetries});
 
   // The learned planner: its weights, and refused if they hold another encoder.
   std::unique_ptr<planner::learned::LearnedPlanner> learned;

@@ -39,6 +39,7 @@ struct QaEvalOptions {
   std::string perception = "ground-truth";  // ground-truth | learned (perception/backends)
   std::string model;                        // learned: the model file
   int threads = 1;                          // learned: torch threads
+  int symmetries = 0;  // learned perception: test-time views averaged (0: the model's)
   // graph | oracle | none, or a learned encoder (gru, lstm, rnn, transformer: the imitation
   // learner of planner_model, from `planner_model`; it sees the frames and the question text).
   std::string planner = "graph";

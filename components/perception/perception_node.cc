@@ -25,7 +25,11 @@ PerceptionNodeOptions PerceptionNodeOptions::Load(ConfigReader& config, const Co
   o.max_pending_frames =
       static_cast<int>(p.GetInt("max_pending_frames", o.max_pending_frames, 1, 64));
   o.threads = static_cast<int>(p.GetInt("threads", o.threads, 1, 64));
-  o.flip_average = p.GetBool("flip_average", o.flip_average);
+  o.symmetries = static_cast<int>(p.GetInt("symmetries", o.symmetries, 0, 8));
+  if (o.symmetries == 3 || (o.symmetries > 4 && o.symmetries < 8)) {
+    p.Fail("symmetries",
+           "expected 0 (the model's), 1, 2, 4 or 8, got " + std::to_string(o.symmetries));
+  }
   p.Finish();
   return o;
 }
@@ -131,7 +135,7 @@ PerceptionNode::PerceptionNode(PerceptionNodeOptions options)
     : Node(options.node),
       options_(std::move(options)),
       detector_(MakeDetector(options_.backend,
-                             {options_.model_path, options_.threads, options_.flip_average})),
+                             {options_.model_path, options_.threads, options_.symmetries})),
       detections_pub_(participant(), dds::topics::kDetections),
       joiner_(static_cast<size_t>(options_.max_pending_frames), detector_->needs_truth()) {
   // Subscriptions last: their transient-local history may arrive at once.

@@ -42,10 +42,10 @@ struct PerceptionNodeOptions {
   std::string model_path;                // learned backends: the weights file
   int max_pending_frames = 4;            // per input, waiting for its partner
   int threads = 1;                       // learned backends: torch threads
-  bool flip_average = false;             // learned: each frame and its mirror, averaged
+  int symmetries = 0;                    // learned: test-time views averaged (0: the model's)
 
   // deploy/perception.yaml: `dds:` and `perception:` (backend, model, threads,
-  // flip_average, max_pending_frames). A relative `model` is under deploy/ (DeployPath).
+  // symmetries, max_pending_frames). A relative `model` is under deploy/ (DeployPath).
   static PerceptionNodeOptions Load(ConfigReader& config, const ComponentArgs& args);
 };
 

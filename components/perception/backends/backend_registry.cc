@@ -28,7 +28,7 @@ std::unique_ptr<Detector> MakeLearned(const DetectorOptions& options) {
   try {
     SetTorchThreads(options.threads);
     auto detector = std::make_unique<LearnedDetector>(options.model_path);
-    detector->set_flip_average(options.flip_average);
+    detector->set_symmetries(options.symmetries);
     return detector;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string("perception.model: ") + e.what());

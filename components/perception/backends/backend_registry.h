@@ -20,9 +20,9 @@ namespace mqa::perception {
 inline constexpr std::string_view kLearnedBackend = "learned";
 
 struct DetectorOptions {
-  std::string model_path;     // learned backends: the weights file (absolute or as given)
-  int threads = 1;            // learned backends: torch intra-op threads (set explicitly)
-  bool flip_average = false;  // learned: test-time augmentation (LearnedDetector)
+  std::string model_path;  // learned backends: the weights file (absolute or as given)
+  int threads = 1;         // learned backends: torch intra-op threads (set explicitly)
+  int symmetries = 0;      // learned: test-time views averaged, 1, 2, 4 or 8 (0: the model's)
 };
 
 using DetectorFactory = std::function<std::unique_ptr<Detector>(const DetectorOptions&)>;

@@ -27,8 +27,10 @@ class LearnedDetector final : public Detector {
   // Another grouping than the model's (for tuning it).
   void set_grouping(const GroupingOptions& grouping);
   const GroupingOptions& grouping() const { return grouping_; }
-  // Test-time augmentation (Segmenter::set_flip_average); off by default.
-  void set_flip_average(bool on) { segmenter_->set_flip_average(on); }
+  // Test-time augmentation (Segmenter::set_symmetries): the model's view count unless set; 0
+  // restores it.
+  void set_symmetries(int n) { segmenter_->set_symmetries(n); }
+  int symmetries() const { return segmenter_->symmetries(); }
   // Every class's probability in last_maps().semantic_prob (for tuning the semantic bias); on
   // by itself while the grouping has a semantic bias.
   void set_keep_probabilities(bool on);

@@ -3,12 +3,15 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "components/perception/learned/segmenter_input.h"
 #include "components/perception/learned/segmenter_io.h"
@@ -36,6 +39,7 @@ std::string MetaJson(const SegmenterInfo& info) {
   if (info.deep_channels > 0) j["deep_channels"] = info.deep_channels;
   j["input"] = info.input_channels == kSegmenterReliefInputChannels ? kInputRgbHeightRelief
                                                                     : kInputRgbHeight;
+  if (info.symmetries > 1) j["symmetries"] = info.symmetries;
   j["grouping"] = {{"centre_threshold", info.grouping.centre_threshold},
                    {"nms_radius", info.grouping.nms_radius},
                    {"min_area_px", info.grouping.min_area_px}};
@@ -120,6 +124,11 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
     info.stride = j.at("stride").get<int>();
     info.base_channels = j.at("base_channels").get<int>();
     info.deep_channels = j.value("deep_channels", 0);
+    info.symmetries = j.value("symmetries", 1);
+    if (!IsSegmenterSymmetryCount(info.symmetries)) {
+      throw std::runtime_error("symmetries: expected 1, 2, 4 or 8, got " +
+                               std::to_string(info.symmetries));
+    }
     const std::string input = j.value("input", std::string(kInputRgbHeight));
     if (input == kInputRgbHeight) {
       info.input_channels = kSegmenterInputChannels;
@@ -246,10 +255,15 @@ net::SegmenterNet LoadSegmenterModel(const std::string& path, SegmenterInfo* inf
 }
 
 void WriteSegmenterGrouping(const std::string& model_path, const GroupingOptions& grouping,
-                            const std::string& out_path) {
+                            int symmetries, const std::string& out_path) {
+  if (!IsSegmenterSymmetryCount(symmetries)) {
+    throw std::invalid_argument("symmetries: expected 1, 2, 4 or 8, got " +
+                                std::to_string(symmetries));
+  }
   SegmenterInfo info;
   net::SegmenterNet model = LoadSegmenterModel(model_path, &info);
   info.grouping = grouping;
+  info.symmetries = symmetries;
   SaveSegmenterModel(model, info, out_path);
 }
 
@@ -275,14 +289,24 @@ std::unique_ptr<Segmenter> Segmenter::Load(const std::string& path) {
       if (p.dim() == 4) p.set_data(p.contiguous(at::MemoryFormat::ChannelsLast));
     }
   }
-  return std::unique_ptr<Segmenter>(new Segmenter(std::move(impl)));
+  auto segmenter = std::unique_ptr<Segmenter>(new Segmenter(std::move(impl)));
+  segmenter->symmetries_ = segmenter->impl_->info.symmetries;
+  return segmenter;
+}
+
+void Segmenter::set_symmetries(int n) {
+  if (n != 0 && !IsSegmenterSymmetryCount(n)) {
+    throw std::invalid_argument("symmetries: expected 0 (the model's), 1, 2, 4 or 8, got " +
+                                std::to_string(n));
+  }
+  symmetries_ = n == 0 ? impl_->info.symmetries : n;
 }
 
 const SegmenterInfo& Segmenter::info() const { return impl_->info; }
 
 void Segmenter::Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps) {
   RunSegmenterNet(impl_->model, impl_->info, rgb, depth, impl_->input, maps,
-                  {.flip_average = flip_average_, .keep_probabilities = keep_probabilities_});
+                  {.symmetries = symmetries_, .keep_probabilities = keep_probabilities_});
 }
 
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,
@@ -301,24 +325,79 @@ void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const 
     x = x.contiguous(at::MemoryFormat::ChannelsLast);
   }
   torch::Tensor semantic_prob, centre_map, offset_map, visible_map;
-  if (!options.flip_average) {
+  if (!IsSegmenterSymmetryCount(options.symmetries) || (options.symmetries == 8 && w != h)) {
+    throw std::invalid_argument("symmetries: " + std::to_string(options.symmetries) +
+                                " views of a " + std::to_string(w) + " x " + std::to_string(h) +
+                                " frame (1, 2 or 4; 8 for a square frame)");
+  }
+  if (options.symmetries == 1) {
     const net::SegmenterOut out = model->forward(x);
     semantic_prob = torch::softmax(out.semantic, 1);
     centre_map = out.centre;
     offset_map = out.offset;
     visible_map = out.visible;
   } else {
-    // The frame and its mirror in one batch; the mirror's maps flipped back and averaged in.
-    const net::SegmenterOut out = model->forward(torch::cat({x, x.flip({3})}, 0));
-    const auto mean = [](const torch::Tensor& t) {
-      return 0.5 * (t.narrow(0, 0, 1) + t.narrow(0, 1, 1).flip({3}));
+    // The views, as (left-right mirror first, then quarter turns counter-clockwise): 2 adds the
+    // mirror; 4 the half turns of both (the half-turned mirror is the up-down mirror); 8 the
+    // quarter turns of both (the diagonal mirrors among them).
+    static constexpr std::array<std::pair<bool, int>, 8> kViews = {{{false, 0},
+                                                                    {true, 0},
+                                                                    {false, 2},
+                                                                    {true, 2},
+                                                                    {false, 1},
+                                                                    {true, 1},
+                                                                    {false, 3},
+                                                                    {true, 3}}};
+    const int views = options.symmetries;
+    std::vector<torch::Tensor> inputs;
+    for (int k = 0; k < views; ++k) {
+      const auto [mirror, turns] = kViews[k];
+      torch::Tensor v = mirror ? x.flip({3}) : x;
+      inputs.push_back(turns == 0 ? v : torch::rot90(v, turns, {2, 3}));
+    }
+    torch::Tensor batch = torch::cat(inputs, 0);
+    if (x.is_contiguous(at::MemoryFormat::ChannelsLast) && h > 1 && w > 1) {
+      batch = batch.contiguous(at::MemoryFormat::ChannelsLast);
+    }
+    const net::SegmenterOut out = model->forward(batch);
+    // Each view's map back in the frame: the turns undone, then the mirror.
+    const auto back = [&](const torch::Tensor& t, int k) {
+      const auto [mirror, turns] = kViews[k];
+      torch::Tensor m = t.narrow(0, k, 1);
+      if (turns != 0) m = torch::rot90(m, -turns, {2, 3});
+      return mirror ? m.flip({3}) : m;
     };
-    semantic_prob = mean(torch::softmax(out.semantic, 1));
-    centre_map = mean(out.centre);
-    visible_map = mean(out.visible);
-    // Offsets: the mirror's u offset points the other way.
-    const torch::Tensor mirror_sign = torch::tensor({1.0f, 1.0f, -1.0f, 1.0f}).view({2, 2, 1, 1});
-    offset_map = mean(out.offset * mirror_sign);
+    // A view's offset vector (u, v) back in the frame: each quarter turn (rot90 over H, W
+    // takes the frame's (u, v) to (v, -u)) undone as (u, v) <- (-v, u), then the mirror
+    // negates u.
+    const auto back_offset = [&](int k) {
+      const auto [mirror, turns] = kViews[k];
+      torch::Tensor m = back(out.offset, k);
+      torch::Tensor u = m.narrow(1, 0, 1), v = m.narrow(1, 1, 1);
+      for (int t = 0; t < turns; ++t) {
+        torch::Tensor nu = -v;
+        v = u;
+        u = nu;
+      }
+      if (mirror) u = -u;
+      return torch::cat({u, v}, 1);
+    };
+    const torch::Tensor probs = torch::softmax(out.semantic, 1);
+    semantic_prob = back(probs, 0);
+    centre_map = back(out.centre, 0);
+    visible_map = back(out.visible, 0);
+    offset_map = back_offset(0);
+    for (int k = 1; k < views; ++k) {
+      semantic_prob = semantic_prob + back(probs, k);
+      centre_map = centre_map + back(out.centre, k);
+      visible_map = visible_map + back(out.visible, k);
+      offset_map = offset_map + back_offset(k);
+    }
+    const double scale = 1.0 / views;
+    semantic_prob = semantic_prob * scale;
+    centre_map = centre_map * scale;
+    visible_map = visible_map * scale;
+    offset_map = offset_map * scale;
   }
   // Semantic (at the input size): the most likely class and its probability.
   const auto [prob, cls] = semantic_prob.max(1);

@@ -7,7 +7,8 @@
 // Model file: a torch serialize archive holding the network's parameters and
 // buffers and a "meta" string (JSON: format "mqa-segmenter", version, categories,
 // width, height, stride, base_channels, deep_channels when set, input encoding, and
-// optionally the tuned grouping: centre_threshold, nms_radius, min_area_px).
+// optionally the tuned grouping: centre_threshold, nms_radius, min_area_px, and "symmetries",
+// the test-time views the grouping was tuned with, when more than 1).
 
 #include <cstdint>
 #include <memory>
@@ -36,12 +37,23 @@ struct SegmenterInfo {
   int64_t parameters = 0;
   // The grouping the model was tuned with (`mqa tune perception`; defaults otherwise).
   GroupingOptions grouping;
+  // Test-time augmentation the grouping was tuned with: each frame goes through the network in
+  // this many views, the symmetries of the square bin, and their maps are averaged
+  // (SegmenterRunOptions): 1 (none), 2 (and its left-right mirror), 4 (also the up-down mirror
+  // and the half turn) or 8 (also the quarter turns and the diagonal mirrors). In the file as
+  // "symmetries", written only when more than 1.
+  int symmetries = 1;
 };
 
-// Writes `model_path` again with `grouping` in its metadata (weights unchanged) to
-// `out_path` (may be the same file). Throws std::runtime_error naming a file.
+// 1, 2, 4 and 8: the test-time view counts a segmenter runs (SegmenterInfo::symmetries).
+inline bool IsSegmenterSymmetryCount(int n) { return n == 1 || n == 2 || n == 4 || n == 8; }
+
+// Writes `model_path` again with `grouping` and the test-time `symmetries` it was tuned with in
+// its metadata (weights unchanged) to `out_path` (may be the same file). Throws
+// std::runtime_error naming a file, std::invalid_argument for a symmetry count other than 1, 2,
+// 4 or 8.
 void WriteSegmenterGrouping(const std::string& model_path, const GroupingOptions& grouping,
-                            const std::string& out_path);
+                            int symmetries, const std::string& out_path);
 
 class Segmenter {
  public:
@@ -55,10 +67,11 @@ class Segmenter {
   // Fills every map of `maps` (resized only when the size changes; the network's own
   // tensors are allocated per call by torch).
   void Run(const uint8_t* rgb, const float* depth, SegmenterMaps& maps);
-  // Test-time augmentation: each frame and its mirror image, maps averaged (segmenter_io.h,
-  // RunSegmenterNet); off by default.
-  void set_flip_average(bool on) { flip_average_ = on; }
-  bool flip_average() const { return flip_average_; }
+  // Test-time augmentation: the number of views of each frame whose maps are averaged
+  // (SegmenterInfo::symmetries); the model file's count unless set. 0 restores the model's;
+  // throws std::invalid_argument for anything but 0, 1, 2, 4 and 8.
+  void set_symmetries(int n);
+  int symmetries() const { return symmetries_; }
   // Every class's probability in SegmenterMaps::semantic_prob (for ApplySemanticBias; a
   // 3.4 MB copy a frame at 16 categories); off by default.
   void set_keep_probabilities(bool on) { keep_probabilities_ = on; }
@@ -67,7 +80,7 @@ class Segmenter {
   struct Impl;
   explicit Segmenter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
-  bool flip_average_ = false;
+  int symmetries_ = 1;
   bool keep_probabilities_ = false;
 };
 

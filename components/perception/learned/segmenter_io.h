@@ -31,13 +31,14 @@ struct SegmenterInputBuffer {
 // One frame through `model` (in eval mode, no gradient) into `maps`; `input` is
 // reused between calls (the encoded frame and its working space), and the frame takes the layout of
 // the model's weights (channels-last in a loaded Segmenter, torch's default in training). With
-// `flip_average` the frame and its mirror image (left-right) go through in one batch of two, and
-// the maps are the mean of the two (the mirror's mapped back: semantic probabilities, centres,
-// visible fractions, and offsets with their u component negated): test-time augmentation, at twice
-// the network's time. With `keep_probabilities` maps.semantic_prob receives every class's
-// probability (for ApplySemanticBias); otherwise it is left empty.
+// `symmetries` > 1 the frame goes through in that many views, one batch: test-time augmentation
+// over the symmetries of the square bin (SegmenterInfo::symmetries), at about that many times the
+// network's time. Each view's maps are mapped back to the frame (semantic probabilities, centres,
+// visible fractions, and the offset vectors turned and mirrored back) and the maps are their mean.
+// With `keep_probabilities` maps.semantic_prob receives every class's probability (for
+// ApplySemanticBias); otherwise it is left empty.
 struct SegmenterRunOptions {
-  bool flip_average = false;
+  int symmetries = 1;  // 1, 2, 4 or 8 (IsSegmenterSymmetryCount); 8 needs a square frame
   bool keep_probabilities = false;
 };
 void RunSegmenterNet(net::SegmenterNet& model, const SegmenterInfo& info, const uint8_t* rgb,

@@ -406,6 +406,13 @@ TEST(PerceptionNodeTest, ConfigIsValidated) {
               HasSubstr("perception.max_pending_frames"));
   EXPECT_THAT(error_of("perception:\n  first_publish_wait_s: 2\n"),
               HasSubstr("perception.first_publish_wait_s"));  // removed: unknown key
+  // Test-time views: 0 (the model's), 1, 2, 4 or 8; flip_average was replaced by them.
+  EXPECT_EQ(o.symmetries, 0);
+  EXPECT_THAT(error_of("perception:\n  symmetries: 3\n"), HasSubstr("perception.symmetries"));
+  EXPECT_THAT(error_of("perception:\n  symmetries: 16\n"), HasSubstr("perception.symmetries"));
+  EXPECT_THAT(error_of("perception:\n  flip_average: true\n"),
+              HasSubstr("perception.flip_average"));
+  EXPECT_EQ(error_of("perception:\n  symmetries: 4\n"), "");
 }
 
 // ---- conversions (no DDS) ----

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <utility>
 
 #include "components/common/random/random.h"
 #include "components/perception/learned/learned_detector.h"
@@ -399,7 +400,7 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   g.nms_radius = 4;
   g.min_area_px = 50;
   g.min_area_px_by_category = {20, 70};
-  WriteSegmenterGrouping(model, g, TempPath("grouping_tuned.pt"));
+  WriteSegmenterGrouping(model, g, 1, TempPath("grouping_tuned.pt"));
   const SegmenterInfo info = Segmenter::Load(TempPath("grouping_tuned.pt"))->info();
   EXPECT_FLOAT_EQ(info.grouping.centre_threshold, 0.3f);
   EXPECT_EQ(info.grouping.nms_radius, 4);
@@ -414,7 +415,7 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   g.min_score_by_category = {0.2, 0.45};
   g.shape_weight = 0.5;
   g.category_shapes = {{5.0, 0.4, 0.1, 0.2}, {7.0, 0.3, 1.5, 0.25}};
-  WriteSegmenterGrouping(model, g, TempPath("grouping_shaped.pt"));
+  WriteSegmenterGrouping(model, g, 1, TempPath("grouping_shaped.pt"));
   const SegmenterInfo shaped = Segmenter::Load(TempPath("grouping_shaped.pt"))->info();
   EXPECT_EQ(shaped.grouping.shape_weight, 0.5);
   EXPECT_EQ(shaped.grouping.category_shapes, g.category_shapes);
@@ -426,7 +427,7 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   g.island_join_px = 4;
   g.island_min_centre = 0.2f;
   g.island_min_semantic = 0.7f;
-  WriteSegmenterGrouping(model, g, TempPath("grouping_islands.pt"));
+  WriteSegmenterGrouping(model, g, 1, TempPath("grouping_islands.pt"));
   const GroupingOptions islands = Segmenter::Load(TempPath("grouping_islands.pt"))->info().grouping;
   EXPECT_EQ(islands.island_min_px, 60);
   EXPECT_EQ(islands.island_join_px, 4);
@@ -434,7 +435,7 @@ TEST(Segmenter, TheTunedGroupingTravelsWithTheModel) {
   EXPECT_FLOAT_EQ(islands.island_min_semantic, 0.7f);
   // An out-of-range value is refused, naming its key.
   g.island_min_centre = 1.5f;
-  WriteSegmenterGrouping(model, g, TempPath("grouping_islands_bad.pt"));
+  WriteSegmenterGrouping(model, g, 1, TempPath("grouping_islands_bad.pt"));
   try {
     Segmenter::Load(TempPath("grouping_islands_bad.pt"));
     ADD_FAILURE() << "an island_min_centre of 1.5 was accepted";
@@ -475,49 +476,132 @@ TEST(Segmenter, ChannelsLastInferenceGivesTheMapsOfTheDefaultLayout) {
   }
 }
 
-// Test-time flip averaging makes the maps exactly mirror-equivariant: the maps of a mirrored
-// frame are the mirrored maps of the frame, with the u offsets negated (a wrong flip or sign
-// breaks this for any network, trained or not).
-TEST(Segmenter, FlipAverageIsMirrorEquivariant) {
-  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 8);
-  std::unique_ptr<Segmenter> seg = Segmenter::Load(TrainOneEpoch(frames, "flip.pt"));
-  seg->set_flip_average(true);
-  const LabelledFrame& f = frames[0];
-  cv::Mat rgb_m, depth_m;
-  cv::flip(f.rgb, rgb_m, 1);
-  cv::flip(f.depth, depth_m, 1);
-  SegmenterMaps a, b;
-  seg->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), a);
-  seg->Run(rgb_m.ptr<uint8_t>(), depth_m.ptr<float>(), b);
-  const int w = a.width, h = a.height, hw = a.head_width(), hh = a.head_height();
-  double worst_score = 0, worst_centre = 0, worst_u = 0, worst_v = 0, worst_vis = 0;
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      worst_score = std::max(worst_score, std::abs(double(a.semantic_score[v * w + u]) -
-                                                   b.semantic_score[v * w + (w - 1 - u)]));
-  for (int v = 0; v < hh; ++v)
-    for (int u = 0; u < hw; ++u) {
-      const int i = v * hw + u, j = v * hw + (hw - 1 - u);
-      worst_centre = std::max(worst_centre, std::abs(double(a.centre[i]) - b.centre[j]));
-      worst_u = std::max(worst_u, std::abs(double(a.offset_u[i]) + b.offset_u[j]));
-      worst_v = std::max(worst_v, std::abs(double(a.offset_v[i]) - b.offset_v[j]));
-      worst_vis = std::max(worst_vis, std::abs(double(a.visible[i]) - b.visible[j]));
+// How far the maps `b` of a transformed frame are from the maps `a` of the frame carried by the
+// same transform: `cell(n, row, col)` is where a (row, col) of an n x n map goes, `turn(u, v)`
+// what becomes of an offset vector. Each figure is the worst over the map.
+struct Equivariance {
+  double score = 0, centre = 0, offset = 0, visible = 0;
+};
+template <typename Cell, typename Turn>
+Equivariance CalcEquivariance(const SegmenterMaps& a, const SegmenterMaps& b, Cell cell,
+                              Turn turn) {
+  Equivariance e;
+  const int w = a.width, hw = a.head_width();
+  for (int v = 0; v < a.height; ++v)
+    for (int u = 0; u < w; ++u) {
+      const auto [r, c] = cell(w, v, u);
+      e.score = std::max(
+          e.score, std::abs(double(a.semantic_score[v * w + u]) - b.semantic_score[r * w + c]));
     }
-  EXPECT_LT(worst_score, 1e-4);
-  EXPECT_LT(worst_centre, 1e-4);
-  EXPECT_LT(worst_u, 1e-3);  // pixels
-  EXPECT_LT(worst_v, 1e-3);
-  EXPECT_LT(worst_vis, 1e-4);
-  // Without it the one network's maps are not mirror-equivariant (the offsets show it).
-  seg->set_flip_average(false);
-  seg->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), a);
-  seg->Run(rgb_m.ptr<uint8_t>(), depth_m.ptr<float>(), b);
-  double plain_u = 0;
-  for (int v = 0; v < hh; ++v)
-    for (int u = 0; u < hw; ++u)
-      plain_u = std::max(
-          plain_u, std::abs(double(a.offset_u[v * hw + u]) + b.offset_u[v * hw + (hw - 1 - u)]));
-  EXPECT_GT(plain_u, 1e-2);
+  for (int v = 0; v < a.head_height(); ++v)
+    for (int u = 0; u < hw; ++u) {
+      const auto [r, c] = cell(hw, v, u);
+      const int i = v * hw + u, j = r * hw + c;
+      const auto [tu, tv] = turn(double(a.offset_u[i]), double(a.offset_v[i]));
+      e.centre = std::max(e.centre, std::abs(double(a.centre[i]) - b.centre[j]));
+      e.offset =
+          std::max(e.offset, std::max(std::abs(tu - b.offset_u[j]), std::abs(tv - b.offset_v[j])));
+      e.visible = std::max(e.visible, std::abs(double(a.visible[i]) - b.visible[j]));
+    }
+  return e;
+}
+
+// Test-time views make the maps exactly equivariant under the views' symmetries: the maps of a
+// mirrored or turned frame are the maps of the frame mirrored or turned, their offset vectors
+// with them (a wrong flip, turn or sign breaks this for any network, trained or not). The
+// transforms are OpenCV's, not the views' torch code.
+TEST(Segmenter, TestTimeViewsAreEquivariantUnderTheirSymmetries) {
+  const std::vector<LabelledFrame> frames = SyntheticFrames(4, 8);
+  std::unique_ptr<Segmenter> seg = Segmenter::Load(TrainOneEpoch(frames, "views.pt"));
+  EXPECT_EQ(seg->symmetries(), 1);
+  const LabelledFrame& f = frames[0];
+  // (row, col) of an n x n map after each transform, and an offset (u, v) after it.
+  const auto mirror_cell = [](int n, int r, int c) { return std::pair{r, n - 1 - c}; };
+  const auto mirror_turn = [](double u, double v) { return std::pair{-u, v}; };
+  const auto half_cell = [](int n, int r, int c) { return std::pair{n - 1 - r, n - 1 - c}; };
+  const auto half_turn = [](double u, double v) { return std::pair{-u, -v}; };
+  // Counter-clockwise: a step right (u + 1) becomes a step up (v - 1).
+  const auto quarter_cell = [](int n, int r, int c) { return std::pair{n - 1 - c, r}; };
+  const auto quarter_turn = [](double u, double v) { return std::pair{v, -u}; };
+  const auto run = [&](int code, SegmenterMaps& a, SegmenterMaps& b) {
+    cv::Mat rgb_t, depth_t;
+    if (code == -1) {
+      cv::flip(f.rgb, rgb_t, 1);
+      cv::flip(f.depth, depth_t, 1);
+    } else {
+      cv::rotate(f.rgb, rgb_t, code);
+      cv::rotate(f.depth, depth_t, code);
+    }
+    seg->Run(f.rgb.ptr<uint8_t>(), f.depth.ptr<float>(), a);
+    seg->Run(rgb_t.ptr<uint8_t>(), depth_t.ptr<float>(), b);
+  };
+  const auto expect_equivariant = [](const Equivariance& e, const std::string& what) {
+    EXPECT_LT(e.score, 1e-4) << what;
+    EXPECT_LT(e.centre, 1e-4) << what;
+    EXPECT_LT(e.offset, 1e-3) << what;  // pixels
+    EXPECT_LT(e.visible, 1e-4) << what;
+  };
+  SegmenterMaps a, b;
+  // 2 views: the mirror.
+  seg->set_symmetries(2);
+  run(-1, a, b);
+  expect_equivariant(CalcEquivariance(a, b, mirror_cell, mirror_turn), "2 views, mirror");
+  // 4 views: the mirror and the half turn, but not the quarter turn.
+  seg->set_symmetries(4);
+  run(-1, a, b);
+  expect_equivariant(CalcEquivariance(a, b, mirror_cell, mirror_turn), "4 views, mirror");
+  run(cv::ROTATE_180, a, b);
+  expect_equivariant(CalcEquivariance(a, b, half_cell, half_turn), "4 views, half turn");
+  run(cv::ROTATE_90_COUNTERCLOCKWISE, a, b);
+  EXPECT_GT(CalcEquivariance(a, b, quarter_cell, quarter_turn).offset, 1e-2);
+  // 8 views: the quarter turn too.
+  seg->set_symmetries(8);
+  run(cv::ROTATE_90_COUNTERCLOCKWISE, a, b);
+  expect_equivariant(CalcEquivariance(a, b, quarter_cell, quarter_turn), "8 views, quarter turn");
+  run(cv::ROTATE_180, a, b);
+  expect_equivariant(CalcEquivariance(a, b, half_cell, half_turn), "8 views, half turn");
+  // One view: the one network's maps are not mirror-equivariant (the offsets show it).
+  seg->set_symmetries(1);
+  run(-1, a, b);
+  EXPECT_GT(CalcEquivariance(a, b, mirror_cell, mirror_turn).offset, 1e-2);
+  // Other counts are refused; 0 restores the model's.
+  EXPECT_THROW(seg->set_symmetries(3), std::invalid_argument);
+  EXPECT_THROW(seg->set_symmetries(16), std::invalid_argument);
+  seg->set_symmetries(8);
+  seg->set_symmetries(0);
+  EXPECT_EQ(seg->symmetries(), 1);
+}
+
+// The view count the grouping was tuned with travels in the model file, and sets the
+// segmenter's and the detector's; a count that is not one of 1, 2, 4, 8 is refused.
+TEST(Segmenter, TheTunedViewCountTravelsWithTheModel) {
+  const std::string model = TrainOneEpoch(SyntheticFrames(4, 8), "views_meta.pt");
+  const GroupingOptions g = Segmenter::Load(model)->info().grouping;
+  WriteSegmenterGrouping(model, g, 4, TempPath("views_meta4.pt"));
+  EXPECT_EQ(Segmenter::Load(TempPath("views_meta4.pt"))->info().symmetries, 4);
+  EXPECT_EQ(Segmenter::Load(TempPath("views_meta4.pt"))->symmetries(), 4);
+  LearnedDetector detector(TempPath("views_meta4.pt"));
+  EXPECT_EQ(detector.symmetries(), 4);
+  detector.set_symmetries(1);
+  EXPECT_EQ(detector.symmetries(), 1);
+  detector.set_symmetries(0);
+  EXPECT_EQ(detector.symmetries(), 4);
+  // Written back with 1, the key is gone and the count is 1 again.
+  WriteSegmenterGrouping(TempPath("views_meta4.pt"), g, 1, TempPath("views_meta1.pt"));
+  EXPECT_EQ(Segmenter::Load(TempPath("views_meta1.pt"))->info().symmetries, 1);
+  EXPECT_THROW(WriteSegmenterGrouping(model, g, 3, TempPath("views_bad.pt")),
+               std::invalid_argument);
+  // A file that says 3 is refused at load, naming the key.
+  SegmenterInfo info;
+  net::SegmenterNet net = LoadSegmenterModel(model, &info);
+  info.symmetries = 3;
+  SaveSegmenterModel(net, info, TempPath("views_bad.pt"));
+  try {
+    Segmenter::Load(TempPath("views_bad.pt"));
+    ADD_FAILURE() << "a model of 3 views was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("symmetries"), std::string::npos) << e.what();
+  }
 }
 
 // Model files of version 2 (the narrow full-resolution semantic head), 3 (that head residual
@@ -752,7 +836,7 @@ TEST(LearnedDetector, TheSemanticBiasTravelsWithTheModelAndIsApplied) {
 
   GroupingOptions g = seg->info().grouping;
   g.semantic_log_bias = {0.0f, 10.0f};
-  WriteSegmenterGrouping(model, g, TempPath("bias_tuned.pt"));
+  WriteSegmenterGrouping(model, g, 1, TempPath("bias_tuned.pt"));
   EXPECT_EQ(Segmenter::Load(TempPath("bias_tuned.pt"))->info().grouping.semantic_log_bias,
             g.semantic_log_bias);
   LearnedDetector unbiased(model), biased(TempPath("bias_tuned.pt"));
@@ -764,7 +848,7 @@ TEST(LearnedDetector, TheSemanticBiasTravelsWithTheModelAndIsApplied) {
   EXPECT_GT(second(biased.last_maps()), second(unbiased.last_maps()));
 
   g.semantic_log_bias = {0.0f, 20.0f};
-  WriteSegmenterGrouping(model, g, TempPath("bias_bad.pt"));
+  WriteSegmenterGrouping(model, g, 1, TempPath("bias_bad.pt"));
   try {
     Segmenter::Load(TempPath("bias_bad.pt"));
     ADD_FAILURE() << "a bias of 20 was read";
