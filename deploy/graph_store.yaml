@@ -9,10 +9,12 @@ graph_store:
   fsync_each_step: false      # true: synchronous=FULL (survives power loss, slower)
   frame_cache: 8              # observations / unjoined detections kept, by (episode, step)
   episode_cache: 4            # episodes' dynamic graphs kept in memory
-  relations: mask             # mask: touching masks + depth step (ours) | learned: a forest over the pairs'
-                              # evidence (ours, trained) | paper: the paper's box rule
+  relations: learned          # learned: a forest over the pairs' evidence (ours, trained) | mask: touching
+                              # masks + depth step (ours) | paper: the paper's box rule
   relation_model: models/relations.forest  # relations: learned: the forest (relative to deploy/, or absolute)
-  relation_threshold: -1      # relations: learned: stacked when the forest's score reaches this (< 0: the model's)
+  relation_threshold: 0.25    # relations: learned: stacked when the forest's score reaches this (< 0: the
+                              # model's, 0.36); 0.25 was chosen on the QA validation splits with the
+                              # learned detector (models/relations.md, "Closed loop")
   alignment: tracked          # tracked: Hungarian over all nodes | paper: key-node shift
   seen_threshold: 0.5         # visible fraction that counts an object as seen
   push_length_px: 56

@@ -42,7 +42,7 @@ add_dependencies(sim_driver_system_test mqa-sim-node mqa-ur-driver-node mqa)
 
 add_test(NAME cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
 set_tests_properties(cli_test PROPERTIES TIMEOUT 300 LABELS dds
-  ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
+  ENVIRONMENT "MQA_BIN_DIR=${CMAKE_BINARY_DIR}/bin;MQA_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests;MQA_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 
 
 # The whole system answering over DDS (six processes); serial: it needs both cores.

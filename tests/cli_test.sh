@@ -37,6 +37,13 @@ expect eval-launch-needs-over-dds 2 "--launch requires --over-dds" -- \
   "$mqa" eval qa --data "$toy/data" --launch deploy/launch/local.yaml
 expect eval-over-dds-excludes-planner 2 "--planner excludes --over-dds" -- \
   "$mqa" eval qa --data "$toy/data" --over-dds --planner graph
+# eval qa measures the graph store as shipped: its relations and threshold are
+# deploy/graph_store.yaml's (the CLI's defaults must follow that file when it changes).
+store=${MQA_SOURCE_DIR:?}/deploy/graph_store.yaml
+shipped_relations=$(awk '$1 == "relations:" { print $2 }' "$store")
+shipped_threshold=$(awk '$1 == "relation_threshold:" { print $2 }' "$store")
+expect eval-qa-shipped-relations 0 "relations $shipped_relations (threshold $shipped_threshold)" -- \
+  "$mqa" eval qa --data "$toy/data" --quiet
 # An interrupted split resumes: only the unfinished scene's episodes are written again.
 "$mqa" dataset generate --backend toy-test --split test --difficulty easy --scenes 3 \
   --questions-per-scene 2 --seed 3 --out "$toy/resume" --no-progress >/dev/null 2>&1

@@ -33,11 +33,20 @@ CLI::Option* AddLearnedStopOption(CLI::App* app, std::string& value) {
       ->capture_default_str();
 }
 
+// The graph store's relations as deploy/graph_store.yaml ships them (`relations`,
+// `relation_threshold`): the defaults of eval qa, graph and all, so that they measure the shipped
+// graph. The threshold was chosen on the QA validation splits with the shipped detector
+// (deploy/models/relations.md, "Closed loop"); the forest file's own 0.36 was chosen on frame
+// pairs of both perception backends pooled. tests/cli_test.sh checks the two files agree.
+constexpr const char* kShippedRelations = "learned";
+constexpr double kShippedRelationThreshold = 0.25;
+
 // --relation-model of eval qa, graph and all.
 constexpr const char* kRelationModelHelp =
     "relations learned: the forest (default deploy/models/relations.forest)";
 constexpr const char* kRelationThresholdHelp =
-    "relations learned: stacked when the forest's score reaches this (default: the model's)";
+    "relations learned: stacked when the forest's score reaches this (default 0.25, the graph "
+    "store's as shipped)";
 std::string RelationModel(const std::string& given) {
   return given.empty() ? DeployPath("models/relations.forest") : given;
 }
@@ -50,8 +59,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   CLI::App app{"mqa eval: evaluation of the system's cores in one process", "mqa eval"};
   app.require_subcommand(1);
   CLI::App* qa = app.add_subcommand("qa", "closed-loop question answering over a dataset split");
-  std::string data, json_path, alignment = "tracked", relations = "mask";
+  std::string data, json_path, alignment = "tracked", relations = kShippedRelations;
   eval::QaEvalOptions o;
+  o.graph.relations.learned_threshold = kShippedRelationThreshold;
   bool quiet = false;
   qa->add_option("--data", data, "dataset directory (mqa dataset generate)")->required();
   qa->add_option("--max-steps", o.max_steps, "push budget per question")->check(CLI::Range(0, 100));
@@ -87,7 +97,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  kRelationThresholdHelp)
       ->check(CLI::Range(0.0, 1.0));
   qa->add_option("--relations", relations, "relation rule of one frame")
-      ->check(CLI::IsMember({"paper", "mask", "learned"}));
+      ->check(CLI::IsMember({"paper", "mask", "learned"}))
+      ->capture_default_str();
   bool keep_refuted = false;
   qa->add_flag("--keep-refuted", keep_refuted, kKeepRefutedHelp);
   qa->add_option("--limit", o.limit, "at most this many episodes (0: all)")
@@ -118,8 +129,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   CLI::App* gr = app.add_subcommand(
       "graph", "the dynamic scene graph over a dataset's recorded frames against its truth");
   std::vector<std::string> graph_data;
-  std::string graph_json, graph_alignment = "tracked", graph_relations = "mask";
+  std::string graph_json, graph_alignment = "tracked", graph_relations = kShippedRelations;
   eval::GraphEvalOptions go;
+  go.graph.relations.learned_threshold = kShippedRelationThreshold;
   gr->add_option("--data", graph_data, "dataset directory; repeat for easy and hard")->required();
   gr->add_option("--perception", go.perception, "perception backend")
       ->check(CLI::IsMember({"ground-truth", "learned"}));
@@ -130,7 +142,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   gr->add_option("--alignment", graph_alignment, "dynamic-graph alignment")
       ->check(CLI::IsMember({"paper", "tracked"}));
   gr->add_option("--relations", graph_relations, "relation rule of one frame")
-      ->check(CLI::IsMember({"paper", "mask", "learned"}));
+      ->check(CLI::IsMember({"paper", "mask", "learned"}))
+      ->capture_default_str();
   gr->add_option("--relation-model", graph_relation_model, kRelationModelHelp);
   gr->add_option("--relation-threshold", go.graph.relations.learned_threshold,
                  kRelationThresholdHelp)
@@ -163,7 +176,8 @@ int RunEvalCommand(const std::vector<std::string>& args) {
 
   CLI::App* all = app.add_subcommand("all", "every QA table of the paper, into OUT.md and OUT/");
   eval::ResultsOptions ro;
-  std::string all_relations = "mask", all_alignment = "tracked";
+  std::string all_relations = kShippedRelations, all_alignment = "tracked";
+  ro.graph.relations.learned_threshold = kShippedRelationThreshold;
   all->add_option("--easy", ro.easy_dir, "easy test split");
   all->add_option("--hard", ro.hard_dir, "hard test split");
   all->add_option("--out", ro.out_dir, "output (docs/results: docs/results.md + docs/results/)")
@@ -177,7 +191,9 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                   "learned planner: the model file (default deploy/models/planner_gru.pt)");
   all->add_option("--threads", ro.threads, "torch threads of the learned parts")
       ->check(CLI::Range(1, 64));
-  all->add_option("--relations", all_relations)->check(CLI::IsMember({"paper", "mask", "learned"}));
+  all->add_option("--relations", all_relations, "relation rule of one frame")
+      ->check(CLI::IsMember({"paper", "mask", "learned"}))
+      ->capture_default_str();
   all->add_option("--relation-model", all_relation_model, kRelationModelHelp);
   all->add_option("--relation-threshold", ro.graph.relations.learned_threshold,
                   kRelationThresholdHelp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -30,6 +31,14 @@
 
 namespace mqa::eval {
 namespace {
+
+// Mode `learned`'s threshold as the graph applies it (the option, else the forest's own); -1 in
+// the other modes.
+double LearnedRelationThreshold(const graph::RelationOptions& r) {
+  if (r.mode != graph::RelationMode::kLearned) return -1;
+  if (r.learned_threshold >= 0) return r.learned_threshold;
+  return r.scorer != nullptr ? r.scorer->threshold() : -1;
+}
 
 using nlohmann::json;
 
@@ -433,6 +442,9 @@ std::string ToJson(const QaEvalReport& report) {
   j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
   j["drop_refuted"] = report.options.graph.drop_refuted;
   j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
+  if (const double t = LearnedRelationThreshold(report.options.graph.relations); t >= 0) {
+    j["relation_threshold"] = t;
+  }
   for (const auto& [type, s] : report.by_type) j["scores"][type] = ToJson(s);
   for (const auto& [type, s] : report.by_type_needs_manipulation) {
     j["scores_needs_manipulation"][type] = ToJson(s);
@@ -493,8 +505,13 @@ std::string ToMarkdown(const QaEvalReport& report) {
         IsLearnedPlanner(report.options.planner)) {
       out << " (pushing detected objects only)";
     }
-    out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode)
-        << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment)
+    out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode);
+    if (const double t = LearnedRelationThreshold(report.options.graph.relations); t >= 0) {
+      char threshold[32];
+      std::snprintf(threshold, sizeof(threshold), "%g", t);
+      out << " (threshold " << threshold << ")";
+    }
+    out << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment)
         << (report.options.graph.drop_refuted ? "" : ", refuted detections kept");
   }
   out << ", max steps " << report.options.max_steps << "\n";

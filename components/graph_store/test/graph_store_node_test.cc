@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include "components/common/config/deploy_path.h"
 #include "components/common/dds/conversions.h"
 #include "components/common/dds/scene_graph_wire.h"
 #include "components/common/scene_graph/mask_rle.h"
@@ -251,6 +252,14 @@ TEST(GraphStoreNodeOptions, ALearnedRelationModelIsCheckedAtLoad) {
   EXPECT_EQ(learned.graph.relations.mode, graph::RelationMode::kLearned);
   ASSERT_NE(learned.graph.relations.scorer, nullptr);
   EXPECT_FALSE(learned.graph.relations.scorer->categories().empty());
+  // The shipped file (deploy/graph_store.yaml) uses it, at a threshold of its own.
+  ConfigReader file = ConfigReader::LoadFile(DeployPath("graph_store.yaml"));
+  const GraphStoreNodeOptions as_shipped = GraphStoreNodeOptions::Load(file, args);
+  file.Finish();
+  EXPECT_EQ(as_shipped.graph.relations.mode, graph::RelationMode::kLearned);
+  ASSERT_NE(as_shipped.graph.relations.scorer, nullptr);
+  EXPECT_GT(as_shipped.graph.relations.learned_threshold, 0);
+  EXPECT_LT(as_shipped.graph.relations.learned_threshold, 1);
   ConfigReader bad = ConfigReader::Parse(
       "graph_store:\n  relations: learned\n  relation_model: /nonexistent/relations.forest\n",
       "store.yaml");
