@@ -67,6 +67,13 @@ check tune-fixed-min-score bash -c "awk '/^centre_threshold/{t=1; next} /^minimu
   --island-min-semantics 0.7 > "$work/islands.txt" 2>&1
 check tune-fixed-islands bash -c "awk '/^centre_threshold/{t=1; next} /^minimum|^shape/{t=0} t && NF==10 {n++; if (\$6 != \"30\" || \$7 != \"0.20\" || \$8 != \"0.70\") bad++} END {exit !(n > 0 && bad == 0)}' '$work/islands.txt'"
 check tune-islands-in-the-model bash -c "grep -a -q '\"island_min_px\":30' '$work/islands.pt'"
+# Test-time views: tuned over 2, the count travels in the file, and a later tuning keeps it.
+expect tune-views 0 "tuned over 2 test-time view(s)" -- "$mqa" tune perception \
+  --data "$work/data" --model "$work/tiny.pt" --out "$work/views.pt" --centre-thresholds 0.25 \
+  --symmetries 2
+check tune-views-in-the-model bash -c "grep -a -q '\"symmetries\":2' '$work/views.pt'"
+expect tune-views-kept 0 "tuned over 2 test-time view(s)" -- "$mqa" tune perception \
+  --data "$work/data" --model "$work/views.pt" --out "$work/views2.pt" --centre-thresholds 0.25
 expect tune-island-out-of-range 2 "--island-min-semantics" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --island-min-semantics 1.5
 # The semantic bias stage (levels per category): it runs, and a level out of range is refused.
@@ -80,6 +87,8 @@ expect tune-min-score-out-of-range 2 "--min-scores" -- "$mqa" tune perception \
 expect tune-threshold-out-of-range 2 "--centre-thresholds" -- "$mqa" tune perception \
   --data "$work/data" --model "$work/tiny.pt" --out "$work/x.pt" --centre-thresholds 0.3,1.5
 expect bench 0 "threads 2: network" -- "$mqa" bench perception --model "$work/tiny.pt" --quick
+expect bench-views 0 "4 test-time view(s)" -- "$mqa" bench perception --model "$work/tiny.pt" --quick --symmetries 4
+expect bench-bad-views 2 "--symmetries" -- "$mqa" bench perception --model "$work/tiny.pt" --quick --symmetries 3
 
 expect train-no-data 2 "--data is required" -- "$mqa" train perception --seed 1 --out "$work/x.pt"
 # Bad input files (a missing dataset or model, a corrupt model, the wrong image) are bad usage:

@@ -336,6 +336,10 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
   app.add_option("--data", data, "take frames from this dataset (default: a synthetic frame)");
   app.add_option("--frames", frames, "timed frames per thread count")->check(CLI::Range(1, 100000));
   app.add_flag("--quick", quick, "5 frames");
+  int symmetries = 0;
+  app.add_option("--symmetries", symmetries,
+                 "test-time views of each frame averaged, 1, 2, 4 or 8 (0: the model's)")
+      ->check(CLI::IsMember({0, 1, 2, 4, 8}));
   bool over_dds = false;
   int domain = 97;
   app.add_flag("--dds", over_dds,
@@ -345,6 +349,7 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
   if (quick) frames = 5;
   try {
     perception::LearnedDetector detector(model);
+    detector.set_symmetries(symmetries);
     const perception::SegmenterInfo info = detector.model_info();
     std::vector<perception::RgbdFrame> inputs;
     if (!data.empty()) {
@@ -364,13 +369,16 @@ int RunBenchPerceptionCommand(const std::vector<std::string>& args) {
       frame.depth.data.assign(static_cast<size_t>(info.width) * info.height, 0.8f);
       inputs.push_back(std::move(frame));
     }
-    std::printf("bench perception: model %s (%lld parameters, %dx%d), %d frames per setting\n",
-                model.c_str(), static_cast<long long>(info.parameters), info.width, info.height,
-                frames);
+    std::printf(
+        "bench perception: model %s (%lld parameters, %dx%d), %d frames per setting, %d test-time "
+        "view(s)\n",
+        model.c_str(), static_cast<long long>(info.parameters), info.width, info.height, frames,
+        detector.symmetries());
     json out = json::array();
     for (int threads : {1, 2}) {
       SetTorchThreads(threads);
       auto seg = perception::Segmenter::Load(model);
+      seg->set_symmetries(symmetries);
       perception::SegmenterMaps maps;
       std::vector<double> net_ms, group_ms, detect_ms;
       for (int k = 0; k < 3; ++k) detector.Detect(inputs[k % inputs.size()]);  // warm-up
@@ -538,7 +546,8 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
     const int symmetries =
         o.symmetries != 0 ? o.symmetries : perception::Segmenter::Load(model)->info().symmetries;
     perception::WriteSegmenterGrouping(model, scores.front().grouping, symmetries, out);
-    std::printf("best grouping written to %s\n", out.c_str());
+    std::printf("best grouping written to %s (tuned over %d test-time view(s))\n", out.c_str(),
+                symmetries);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "mqa tune perception: " << e.what() << "\n";
