@@ -10,6 +10,7 @@
 #include "components/common/log/log.h"
 #include "components/common/scene_graph/mask_rle.h"
 #include "components/perception/backends/backend_registry.h"
+#include "components/perception/learned/segmenter.h"
 
 namespace mqa::perception {
 
@@ -26,7 +27,7 @@ PerceptionNodeOptions PerceptionNodeOptions::Load(ConfigReader& config, const Co
       static_cast<int>(p.GetInt("max_pending_frames", o.max_pending_frames, 1, 64));
   o.threads = static_cast<int>(p.GetInt("threads", o.threads, 1, 64));
   o.symmetries = static_cast<int>(p.GetInt("symmetries", o.symmetries, 0, 8));
-  if (o.symmetries == 3 || (o.symmetries > 4 && o.symmetries < 8)) {
+  if (o.symmetries != 0 && !IsSegmenterSymmetryCount(o.symmetries)) {
     p.Fail("symmetries",
            "expected 0 (the model's), 1, 2, 4 or 8, got " + std::to_string(o.symmetries));
   }
