@@ -44,9 +44,12 @@ double BoxIou(const BoxPx& a, const BoxPx& b) {
 }
 
 double NormalisedCentreDistance(const BoxPx& a, const BoxPx& b) {
-  const double diag = std::max(std::hypot(a.w, a.h), std::hypot(b.w, b.h));
+  // sqrt of the sum of squares, not std::hypot: box sides and centres are far from
+  // overflow, and hypot was a few percent of a frame's relations.
+  const auto norm = [](double x, double y) { return std::sqrt(x * x + y * y); };
+  const double diag = std::max(norm(a.w, a.h), norm(b.w, b.h));
   if (diag <= 0) return std::numeric_limits<double>::infinity();
-  return std::hypot(a.CentreX() - b.CentreX(), a.CentreY() - b.CentreY()) / diag;
+  return norm(a.CentreX() - b.CentreX(), a.CentreY() - b.CentreY()) / diag;
 }
 
 PairClass ClassifyPaper(const BoxPx& a, const BoxPx& b, const RelationOptions& options) {
@@ -219,15 +222,25 @@ void CalcContacts(const FrameDetections& frame, const DepthMap& depth, int radiu
       ++s.boundary_px[static_cast<size_t>(a)];
       bool occluded = false;
       others.clear();
+      // Row by row over the window, a run of one label at a time: runs of no mask and of a
+      // are skipped whole.
       for (int vv = std::max(v - radius, 0); vv <= std::min(v + radius, h - 1); ++vv) {
-        for (int uu = std::max(u - radius, 0); uu <= std::min(u + radius, w - 1); ++uu) {
-          const int b = label[static_cast<size_t>(vv) * w + uu];
-          if (b < 0 || b == a) continue;
-          if (std::find(others.begin(), others.end(), b) == others.end()) others.push_back(b);
-          const float zb = has_depth ? depth.At(uu, vv) : std::nanf("");
-          const bool finite = std::isfinite(za) && std::isfinite(zb);
-          if (finite && zb < za - occluding_step_m) occluded = true;
-          if (b > a && finite) s.steps[static_cast<size_t>(a) * n + b].push_back(zb - za);
+        const size_t r0 = static_cast<size_t>(vv) * w;
+        const int last = std::min(u + radius, w - 1);
+        for (int uu = std::max(u - radius, 0); uu <= last;) {
+          const int b = label[r0 + uu];
+          const int end = std::min(s.run_end[r0 + uu], last);
+          if (b >= 0 && b != a) {
+            if (std::find(others.begin(), others.end(), b) == others.end()) others.push_back(b);
+            std::vector<float>* steps = b > a ? &s.steps[static_cast<size_t>(a) * n + b] : nullptr;
+            for (int x = uu; x <= end; ++x) {
+              const float zb = has_depth ? depth.data[r0 + x] : std::nanf("");
+              const bool finite = std::isfinite(za) && std::isfinite(zb);
+              if (finite && zb < za - occluding_step_m) occluded = true;
+              if (steps != nullptr && finite) steps->push_back(zb - za);
+            }
+          }
+          uu = end + 1;
         }
       }
       for (int b : others) ++s.touching_px[static_cast<size_t>(a) * n + b];
@@ -424,18 +437,17 @@ void CalcPairFeatures(const FrameDetections& frame, const DepthMap& depth,
     own[i].category = it == categories.end() ? -1 : static_cast<int>(it - categories.begin());
   }
   const int cols = PairFeatureCount(categories.size());
-  // The step quantiles of the pair of the rows being written (computed once for both orders).
+  // The step quantiles of the pair of the rows being written, and how many of its steps
+  // exceed depth_step_m either way (computed once for both orders).
   float q_lo = 0, q_mid = 0, q_hi = 0;
+  int first_nearer = 0, second_nearer = 0;
   const auto row = [&](size_t a, size_t b, const std::vector<float>& steps, bool a_first) {
     // steps hold depth(second of the unordered pair) - depth(first): a_first says whether
     // a is that first one; the features use depth(b) - depth(a) (> 0: a nearer).
     const float sign = a_first ? 1.0f : -1.0f;
     const size_t m = steps.size();
-    int a_nearer = 0, b_nearer = 0;
-    for (float x : steps) {
-      a_nearer += sign * x > static_cast<float>(options.depth_step_m);
-      b_nearer += sign * x < -static_cast<float>(options.depth_step_m);
-    }
+    const int a_nearer = a_first ? first_nearer : second_nearer;
+    const int b_nearer = a_first ? second_nearer : first_nearer;
     const Detection &da = dets[a], &db = dets[b];
     const double inter = BoxIntersectionArea(da.bbox, db.bbox);
     const int touch_a = s.touching_px[a * n + b], touch_b = s.touching_px[b * n + a];
@@ -507,6 +519,13 @@ void CalcPairFeatures(const FrameDetections& frame, const DepthMap& depth,
       const bool touch = s.touching_px[i * n + j] > 0 || s.touching_px[j * n + i] > 0;
       if (!touch && BoxIntersectionArea(dets[i].bbox, dets[j].bbox) <= 0) continue;
       std::vector<float>& steps = s.steps[i * n + j];
+      const float t = static_cast<float>(options.depth_step_m);
+      first_nearer = 0;
+      second_nearer = 0;
+      for (float x : steps) {
+        first_nearer += x > t;
+        second_nearer += x < -t;
+      }
       Quantiles(steps, 0.25, 0.75, &q_lo, &q_mid, &q_hi);
       row(i, j, steps, true);
       row(j, i, steps, false);
