@@ -44,6 +44,12 @@ shipped_relations=$(awk '$1 == "relations:" { print $2 }' "$store")
 shipped_threshold=$(awk '$1 == "relation_threshold:" { print $2 }' "$store")
 expect eval-qa-shipped-relations 0 "relations $shipped_relations (threshold $shipped_threshold)" -- \
   "$mqa" eval qa --data "$toy/data" --quiet
+# bench graph --data times the update on recorded frames, the shipped relations first; a
+# missing dataset fails before the benchmarks run.
+expect bench-graph-recorded-frames 0 "| $toy/data (easy) | $shipped_relations |" -- \
+  "$mqa" bench graph --quick --data "$toy/data"
+expect bench-graph-no-dataset 2 "--data: no dataset at '/nonexistent'" -- \
+  "$mqa" bench graph --data /nonexistent
 # An interrupted split resumes: only the unfinished scene's episodes are written again.
 "$mqa" dataset generate --backend toy-test --split test --difficulty easy --scenes 3 \
   --questions-per-scene 2 --seed 3 --out "$toy/resume" --no-progress >/dev/null 2>&1

@@ -19,7 +19,8 @@ mqa_cc_library(NAME mqa_graph_command SRCS graph_command.cc HDRS graph_command.h
   PRIVATE_DEPS mqa_scene_graph_wire mqa_graph_db mqa_graph_picture mqa_deploy_path yaml-cpp
   mqa::opencv)
 mqa_cc_library(NAME mqa_bench_graph_command SRCS bench_graph_command.cc HDRS bench_graph_command.h
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  shipped_relations.h PRIVATE_DEPS mqa_graph_eval mqa_relation_forest mqa_percentile
+  mqa_deploy_path nlohmann_json::nlohmann_json)
 mqa_cc_library(NAME mqa_episode_command SRCS episode_command.cc HDRS episode_command.h
   DEPS mqa_dds mqa_wire_format mqa_cli11_parse mqa_mailbox)
 mqa_cc_library(NAME mqa_bench_dds_command SRCS bench_dds_command.cc HDRS bench_dds_command.h
@@ -45,7 +46,7 @@ mqa_cc_library(NAME mqa_qa_eval_over_dds SRCS qa_eval_over_dds.cc HDRS qa_eval_o
 mqa_cc_library(NAME mqa_parse_command SRCS parse_command.cc HDRS parse_command.h
   DEPS mqa_question_parser mqa_cli11_parse mqa_deploy_path mqa_catalogue nlohmann_json::nlohmann_json)
 
-mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h
+mqa_cc_library(NAME mqa_eval_command SRCS eval_command.cc HDRS eval_command.h shipped_relations.h
   PRIVATE_DEPS mqa_qa_eval mqa_qa_eval_over_dds mqa_results_report mqa_graph_eval
   mqa_eval_planner_command mqa_relation_forest mqa_deploy_path)
 mqa_cc_library(NAME mqa_watch_command SRCS watch_command.cc HDRS watch_command.h

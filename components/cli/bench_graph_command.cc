@@ -1,6 +1,10 @@
 #include "components/cli/bench_graph_command.h"
 
 #include "components/cli/cli11_parse.h"
+#include "components/cli/shipped_relations.h"
+#include "components/common/scene_graph/relation_forest.h"
+#include "components/common/stats/percentile.h"
+#include "components/eval/graph_eval.h"
 
 #include <unistd.h>
 
@@ -12,6 +16,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <vector>
 
 namespace mqa::cli {
 namespace {
@@ -37,6 +42,66 @@ std::string Quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+// The graph update on a dataset's recorded frames (`--data`): the graph store's core on
+// ground-truth detections with tracked alignment, every frame of every episode in order, as
+// `mqa eval graph` runs it, for each relation mode (the shipped one first). Prints one table row
+// per directory and mode and appends its figures to `j`.
+void BenchRecordedFrames(const std::vector<std::string>& dirs, nlohmann::json& j) {
+  std::printf(
+      "\nthe graph update on recorded frames (ground-truth detections, tracked alignment; wall "
+      "time of each frame's update; relations %s at %.2f as shipped):\n\n",
+      kShippedRelations, kShippedRelationThreshold);
+  std::printf(
+      "| data | relations | frames | detections median / max | median [ms] | p90 [ms] | max "
+      "[ms] | median, >= 25 detections [ms] | target | ok |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> modes = {kShippedRelations};
+  for (const char* m : {"learned", "mask", "paper"}) {
+    if (m != modes.front()) modes.push_back(m);
+  }
+  for (const std::string& dir : dirs) {
+    for (const std::string& mode : modes) {
+      eval::GraphEvalOptions o;
+      graph::UseRelationMode(mode, RelationModel(""), &o.graph.relations);
+      o.graph.relations.learned_threshold = kShippedRelationThreshold;
+      const eval::GraphEvalReport r = eval::RunGraphEval(dir, o);
+      if (r.update_ms.empty()) throw std::invalid_argument("--data " + dir + ": no frames");
+      std::vector<double> dets(r.update_detections.begin(), r.update_detections.end());
+      std::vector<double> crowded;  // frames of 25 detections or more
+      for (size_t k = 0; k < r.update_ms.size(); ++k) {
+        if (r.update_detections[k] >= 25) crowded.push_back(r.update_ms[k]);
+      }
+      const double median = stats::Median(r.update_ms);
+      const double p90 = stats::Percentile(r.update_ms, 0.9);
+      const double max = stats::Percentile(r.update_ms, 1.0);
+      const double crowded_median = crowded.empty() ? 0.0 : stats::Median(crowded);
+      char crowded_text[64] = "-";
+      if (!crowded.empty()) {
+        std::snprintf(crowded_text, sizeof crowded_text, "%.3f (%zu frames)", crowded_median,
+                      crowded.size());
+      }
+      std::printf("| %s (%s) | %s | %zu | %.0f / %.0f | %.3f | %.3f | %.3f | %s | <= 1 ms | %s |\n",
+                  dir.c_str(), r.difficulty.c_str(), mode.c_str(), r.update_ms.size(),
+                  stats::Median(dets), stats::Percentile(dets, 1.0), median, p90, max, crowded_text,
+                  median <= 1.0 ? "yes" : "NO");
+      std::fflush(stdout);
+      j.push_back({{"name", "recorded_frames"},
+                   {"data", dir},
+                   {"difficulty", r.difficulty},
+                   {"relations", mode},
+                   {"frames", r.update_ms.size()},
+                   {"detections_median", stats::Median(dets)},
+                   {"detections_max", stats::Percentile(dets, 1.0)},
+                   {"median_real_ms", median},
+                   {"p90_real_ms", p90},
+                   {"max_real_ms", max},
+                   {"crowded_frames", crowded.size()},
+                   {"crowded_median_real_ms", crowded_median},
+                   {"target_ms", 1.0}});
+    }
+  }
 }
 
 }  // namespace
@@ -76,12 +141,24 @@ int RunBenchGraphCommand(const std::vector<std::string>& args) {
   app.add_option("--repetitions", repetitions, "repetitions (default 5, quick 3)")
       ->check(CLI::Range(1, 1000));
   app.add_option("--bench", bench, "the graph_store_bench binary");
+  std::vector<std::string> data;
+  app.add_option("--data", data,
+                 "also time the graph update on this dataset's recorded frames (repeat for easy "
+                 "and hard)")
+      ->delimiter(',');
   if (const auto rc = ParseCommandLine(app, args)) return *rc;
   try {
     const std::string path = FindBench(bench);
     if (access(path.c_str(), X_OK) != 0) {
       throw std::invalid_argument("--bench: no benchmark binary at '" + path +
                                   "' (build target graph_store_bench: libbenchmark-dev)");
+    }
+    // A dataset that is not there fails now, before the benchmarks run.
+    for (const std::string& dir : data) {
+      if (!std::filesystem::exists(std::filesystem::path(dir) / "manifest.json")) {
+        throw std::invalid_argument("--data: no dataset at '" + dir + "' (" + dir +
+                                    "/manifest.json is missing)");
+      }
     }
     if (repetitions == 0) repetitions = quick ? 3 : 5;
     const std::string cmd = Quote(path) +
@@ -127,6 +204,7 @@ int RunBenchGraphCommand(const std::vector<std::string>& args) {
                    {"repetitions", m.repetitions},
                    {"target_ms", target_ms}});
     }
+    if (!data.empty()) BenchRecordedFrames(data, j);
     if (!json_path.empty()) {
       std::ofstream(json_path) << j.dump(2) << "\n";
       std::printf("report: %s\n", json_path.c_str());

@@ -9,6 +9,7 @@
 
 #include "components/cli/eval_planner_command.h"
 #include "components/cli/qa_eval_over_dds.h"
+#include "components/cli/shipped_relations.h"
 #include "components/common/config/deploy_path.h"
 #include "components/common/scene_graph/relation_forest.h"
 #include "components/eval/graph_eval.h"
@@ -33,23 +34,12 @@ CLI::Option* AddLearnedStopOption(CLI::App* app, std::string& value) {
       ->capture_default_str();
 }
 
-// The graph store's relations as deploy/graph_store.yaml ships them (`relations`,
-// `relation_threshold`): the defaults of eval qa, graph and all, so that they measure the shipped
-// graph. The threshold was chosen on the QA validation splits with the shipped detector
-// (deploy/models/relations.md, "Closed loop"); the forest file's own 0.36 was chosen on frame
-// pairs of both perception backends pooled. tests/cli_test.sh checks the two files agree.
-constexpr const char* kShippedRelations = "learned";
-constexpr double kShippedRelationThreshold = 0.25;
-
 // --relation-model of eval qa, graph and all.
 constexpr const char* kRelationModelHelp =
     "relations learned: the forest (default deploy/models/relations.forest)";
 constexpr const char* kRelationThresholdHelp =
     "relations learned: stacked when the forest's score reaches this (default 0.25, the graph "
     "store's as shipped)";
-std::string RelationModel(const std::string& given) {
-  return given.empty() ? DeployPath("models/relations.forest") : given;
-}
 
 }  // namespace
 

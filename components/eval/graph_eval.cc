@@ -1,6 +1,7 @@
 #include "components/eval/graph_eval.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -613,7 +614,12 @@ GraphEvalReport RunGraphEval(const std::string& data_dir, const GraphEvalOptions
                                      a.at("direction").get<int>(), a.value("accepted", true)};
         r.pushes += push->accepted;
       }
+      const auto update_start = std::chrono::steady_clock::now();
       const graph::SceneGraph& g = graph.Update(d, frame.depth, push);
+      report.update_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - update_start)
+              .count());
+      report.update_detections.push_back(static_cast<int>(d.detections.size()));
       if (db) db->WriteStep(g, ++writes);
       const std::map<int, int> node_to_truth = NodeToTruth(graph.last_assignment());
       FrameRelationMistakes mistakes;

@@ -198,6 +198,11 @@ struct GraphEvalReport {
   // (both objects detected) that were no candidate pair (never stacked by mode `learned`).
   graph::RelationSamples relation_samples;
   int relation_truth_outside = 0;
+  // Per frame, in order: the wall time of its DynamicGraph::Update (ms) and its detections.
+  // For `mqa bench graph --data` (recorded frames); not in the JSON, which stays the same
+  // from run to run.
+  std::vector<double> update_ms;
+  std::vector<int> update_detections;
 };
 
 using GraphProgress = std::function<void(int, int)>;
