@@ -44,6 +44,16 @@ shipped_relations=$(awk '$1 == "relations:" { print $2 }' "$store")
 shipped_threshold=$(awk '$1 == "relation_threshold:" { print $2 }' "$store")
 expect eval-qa-shipped-relations 0 "relations $shipped_relations (threshold $shipped_threshold)" -- \
   "$mqa" eval qa --data "$toy/data" --quiet
+# --relation-threshold -1 asks for the forest file's own threshold; over DDS the graph store
+# applies its own relations, so the relation options are refused there.
+forest_threshold=$(grep -o '"threshold": [0-9.]*' "${MQA_SOURCE_DIR:?}/deploy/models/relations.json" |
+  head -1 | awk '{ print $2 }')
+expect eval-qa-forest-threshold 0 "relations learned (threshold $forest_threshold)" -- \
+  "$mqa" eval qa --data "$toy/data" --quiet --relation-threshold -1
+expect eval-over-dds-excludes-relation-threshold 2 "--relation-threshold excludes --over-dds" -- \
+  "$mqa" eval qa --data "$toy/data" --over-dds --relation-threshold 0.3
+expect eval-over-dds-excludes-relation-model 2 "--relation-model excludes --over-dds" -- \
+  "$mqa" eval qa --data "$toy/data" --over-dds --relation-model deploy/models/relations.forest
 # bench graph --data times the update on recorded frames, the shipped relations first; a
 # missing dataset fails before the benchmarks run.
 expect bench-graph-recorded-frames 0 "| $toy/data (easy) | $shipped_relations |" -- \

@@ -39,7 +39,7 @@ constexpr const char* kRelationModelHelp =
     "relations learned: the forest (default deploy/models/relations.forest)";
 constexpr const char* kRelationThresholdHelp =
     "relations learned: stacked when the forest's score reaches this (default 0.25, the graph "
-    "store's as shipped)";
+    "store's as shipped; -1: the forest file's own)";
 
 }  // namespace
 
@@ -85,7 +85,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   qa->add_option("--relation-model", relation_model, kRelationModelHelp);
   qa->add_option("--relation-threshold", o.graph.relations.learned_threshold,
                  kRelationThresholdHelp)
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::Range(-1.0, 1.0));
   qa->add_option("--relations", relations, "relation rule of one frame")
       ->check(CLI::IsMember({"paper", "mask", "learned"}))
       ->capture_default_str();
@@ -110,9 +110,10 @@ int RunEvalCommand(const std::vector<std::string>& args) {
                  "with --over-dds: seconds to wait for each reset and each answer")
       ->check(CLI::Range(1.0, 86400.0))
       ->needs(over_dds_flag);
-  for (const char* in_process : {"--perception", "--model", "--planner", "--planner-model",
-                                 "--learned-stop", "--learned-push", "--alignment", "--relations",
-                                 "--keep-refuted", "--trace", "--symmetries"}) {
+  for (const char* in_process :
+       {"--perception", "--model", "--planner", "--planner-model", "--learned-stop",
+        "--learned-push", "--alignment", "--relations", "--relation-model", "--relation-threshold",
+        "--keep-refuted", "--trace", "--symmetries"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 
@@ -137,7 +138,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   gr->add_option("--relation-model", graph_relation_model, kRelationModelHelp);
   gr->add_option("--relation-threshold", go.graph.relations.learned_threshold,
                  kRelationThresholdHelp)
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::Range(-1.0, 1.0));
   gr->add_option("--mask-through-stack-px", go.graph.relations.through_stack_overlap_px,
                  "mask: box overlap (px) that relates A on C on B as A over B (0: off)")
       ->check(CLI::Range(0.0, 224.0 * 224.0))
@@ -187,7 +188,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   all->add_option("--relation-model", all_relation_model, kRelationModelHelp);
   all->add_option("--relation-threshold", ro.graph.relations.learned_threshold,
                   kRelationThresholdHelp)
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::Range(-1.0, 1.0));
   all->add_option("--alignment", all_alignment)->check(CLI::IsMember({"paper", "tracked"}));
   bool all_keep_refuted = false;
   all->add_flag("--keep-refuted", all_keep_refuted, kKeepRefutedHelp);
@@ -261,7 +262,11 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   o.learned_stop = planner::learned::ParseStopRule(learned_stop);
   o.learned_push = planner::learned::ParsePushChoice(learned_push);
   try {
-    graph::UseRelationMode(relations, RelationModel(relation_model), &o.graph.relations);
+    // Over DDS the graph store applies its own relations (deploy/graph_store.yaml): no forest
+    // is loaded here.
+    if (!over_dds) {
+      graph::UseRelationMode(relations, RelationModel(relation_model), &o.graph.relations);
+    }
     const auto show = [&](int done, int total) {
       if (!quiet) std::fprintf(stderr, "\r[eval qa] %d/%d episodes", done, total);
     };

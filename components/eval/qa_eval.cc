@@ -32,14 +32,6 @@
 namespace mqa::eval {
 namespace {
 
-// Mode `learned`'s threshold as the graph applies it (the option, else the forest's own); -1 in
-// the other modes.
-double LearnedRelationThreshold(const graph::RelationOptions& r) {
-  if (r.mode != graph::RelationMode::kLearned) return -1;
-  if (r.learned_threshold >= 0) return r.learned_threshold;
-  return r.scorer != nullptr ? r.scorer->threshold() : -1;
-}
-
 using nlohmann::json;
 
 // The frame the sim world rendered, as the perception core takes it (0 depth = no hit).
@@ -431,19 +423,21 @@ std::string ToJson(const QaEvalReport& report) {
   j["difficulty"] = report.difficulty;
   j["max_steps"] = report.options.max_steps;
   if (!report.over_dds.empty()) {
-    j["over_dds"] = report.over_dds;  // perception and planner: as launched
+    // Perception, planner and graph store: as launched, with their own configuration; this
+    // command's in-process settings did not apply, so none is written.
+    j["over_dds"] = report.over_dds;
   } else {
     j["perception"] = report.options.perception;
     j["planner"] = report.options.planner;
-  }
-  if (!report.options.planner_model.empty()) j["planner_model"] = report.options.planner_model;
-  j["learned_stop"] = std::string(planner::learned::StopRuleName(report.options.learned_stop));
-  j["learned_push"] = std::string(planner::learned::PushChoiceName(report.options.learned_push));
-  j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
-  j["drop_refuted"] = report.options.graph.drop_refuted;
-  j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
-  if (const double t = LearnedRelationThreshold(report.options.graph.relations); t >= 0) {
-    j["relation_threshold"] = t;
+    if (!report.options.planner_model.empty()) j["planner_model"] = report.options.planner_model;
+    j["learned_stop"] = std::string(planner::learned::StopRuleName(report.options.learned_stop));
+    j["learned_push"] = std::string(planner::learned::PushChoiceName(report.options.learned_push));
+    j["alignment"] = std::string(graph_store::AlignmentModeName(report.options.graph.alignment));
+    j["drop_refuted"] = report.options.graph.drop_refuted;
+    j["relations"] = std::string(graph::RelationModeName(report.options.graph.relations.mode));
+    if (const double t = graph::AppliedLearnedThreshold(report.options.graph.relations); t >= 0) {
+      j["relation_threshold"] = t;
+    }
   }
   for (const auto& [type, s] : report.by_type) j["scores"][type] = ToJson(s);
   for (const auto& [type, s] : report.by_type_needs_manipulation) {
@@ -506,7 +500,7 @@ std::string ToMarkdown(const QaEvalReport& report) {
       out << " (pushing detected objects only)";
     }
     out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode);
-    if (const double t = LearnedRelationThreshold(report.options.graph.relations); t >= 0) {
+    if (const double t = graph::AppliedLearnedThreshold(report.options.graph.relations); t >= 0) {
       char threshold[32];
       std::snprintf(threshold, sizeof(threshold), "%g", t);
       out << " (threshold " << threshold << ")";

@@ -29,6 +29,12 @@ RelationMode ParseRelationMode(std::string_view name) {
                               "'");
 }
 
+double AppliedLearnedThreshold(const RelationOptions& options) {
+  if (options.mode != RelationMode::kLearned) return -1;
+  if (options.learned_threshold >= 0) return options.learned_threshold;
+  return options.scorer != nullptr ? options.scorer->threshold() : -1;
+}
+
 // ---- box metrics -----------------------------------------------------------------
 
 double BoxIntersectionArea(const BoxPx& a, const BoxPx& b) {
@@ -567,8 +573,7 @@ std::vector<Edge> CalcFrameRelations(const FrameDetections& frame, const DepthMa
       if (options.learned_threshold > 1) {
         throw std::invalid_argument("relations: learned_threshold must be <= 1");
       }
-      const double threshold =
-          options.learned_threshold >= 0 ? options.learned_threshold : scorer.threshold();
+      const double threshold = AppliedLearnedThreshold(options);
       CalcPairFeatures(frame, depth, options, scorer.categories(), &contacts);
       const size_t cols = static_cast<size_t>(PairFeatureCount(scorer.categories().size()));
       for (size_t r = 0; r + 1 < contacts.pair_first.size(); r += 2) {

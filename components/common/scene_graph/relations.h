@@ -138,6 +138,10 @@ struct RelationOptions {
   double learned_threshold = -1;
 };
 
+// Mode `learned`'s threshold as CalcFrameRelations applies it: learned_threshold when >= 0,
+// else the scorer's own; -1 in the other modes, or in mode learned without a scorer.
+double AppliedLearnedThreshold(const RelationOptions& options);
+
 // Area of the intersection of two boxes (px^2; 0 when they do not overlap).
 double BoxIntersectionArea(const BoxPx& a, const BoxPx& b);
 // Intersection over union of two boxes (0 when both are empty).

@@ -42,6 +42,23 @@ std::string TinyPlanner(const std::string& encoder) {
   return t.out;
 }
 
+// Over DDS the launched components apply their own configuration: the report names none of
+// this command's in-process settings, which did not apply.
+TEST(QaEvalTest, AReportOverDdsNamesNoInProcessSetting) {
+  QaEvalOptions o;
+  o.planner = "graph";
+  QaEvalReport a = RunQaEval(ToySplit(), o);
+  ASSERT_THAT(ToJson(a), HasSubstr("\"relations\""));
+  a.over_dds = "deploy/launch/local.yaml";
+  const std::string json = ToJson(a);
+  EXPECT_THAT(json, HasSubstr("\"over_dds\": \"deploy/launch/local.yaml\""));
+  for (const char* key : {"\"perception\"", "\"planner\"", "\"relations\"", "\"alignment\"",
+                          "\"learned_stop\"", "\"drop_refuted\""}) {
+    EXPECT_THAT(json, ::testing::Not(HasSubstr(key))) << key;
+  }
+  EXPECT_THAT(ToMarkdown(a), ::testing::Not(HasSubstr("relations")));
+}
+
 TEST(QaEvalTest, SameSplitSameOptionsSameJson) {
   QaEvalOptions o;
   o.planner = "graph";
