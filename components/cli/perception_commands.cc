@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -500,12 +501,17 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
                   g.grouping.min_score, g.grouping.class_vote_slack_px, g.grouping.island_min_px,
                   centre, semantic, g.recall_seen, g.precision_seen);
     }
-    // The model's category names, read once for both per-category lines.
+    // The model's metadata (category names, its view count), loaded once, when first needed.
+    std::unique_ptr<perception::Segmenter> loaded;
+    const auto info = [&]() -> const perception::SegmenterInfo& {
+      if (loaded == nullptr) loaded = perception::Segmenter::Load(model);
+      return loaded->info();
+    };
     const perception::GroupingOptions& chosen = scores.front().grouping;
     std::vector<std::string> names;
     if (!chosen.min_area_px_by_category.empty() || !chosen.min_score_by_category.empty() ||
         !chosen.semantic_log_bias.empty()) {
-      names = perception::Segmenter::Load(model)->info().categories;
+      names = info().categories;
     }
     if (const auto& by = chosen.min_area_px_by_category; !by.empty()) {
       std::printf(
@@ -543,8 +549,7 @@ int RunTunePerceptionCommand(const std::vector<std::string>& args) {
           "without it)\n",
           g.right_seen);
     }
-    const int symmetries =
-        o.symmetries != 0 ? o.symmetries : perception::Segmenter::Load(model)->info().symmetries;
+    const int symmetries = o.symmetries != 0 ? o.symmetries : info().symmetries;
     perception::WriteSegmenterGrouping(model, scores.front().grouping, symmetries, out);
     std::printf("best grouping written to %s (tuned over %d test-time view(s))\n", out.c_str(),
                 symmetries);
