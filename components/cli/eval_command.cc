@@ -39,7 +39,7 @@ constexpr const char* kRelationModelHelp =
     "relations learned: the forest (default deploy/models/relations.forest)";
 constexpr const char* kRelationThresholdHelp =
     "relations learned: stacked when the forest's score reaches this (default 0.25, the graph "
-    "store's as shipped; -1: the forest file's own)";
+    "store's as shipped; negative, e.g. -1: the forest file's own)";
 
 }  // namespace
 

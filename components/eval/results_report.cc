@@ -195,7 +195,8 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
      << (o.limit > 0 ? " --limit " + std::to_string(o.limit) : std::string())
      << (o.learned ? "" : " --no-learned") << (o.graph.drop_refuted ? "" : " --keep-refuted")
      << " --relations " << graph::RelationModeName(o.graph.relations.mode)
-     << relation_threshold_option
+     << relation_threshold_option << " --alignment "
+     << graph_store::AlignmentModeName(o.graph.alignment)
      << (o.learned
              ? " --learned-stop " + std::string(planner::learned::StopRuleName(o.learned_stop))
              : std::string())

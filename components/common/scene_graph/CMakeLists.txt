@@ -5,8 +5,8 @@ mqa_cc_library(NAME mqa_scene_graph SRCS scene_graph.cc HDRS scene_graph.h detec
 mqa_cc_library(NAME mqa_mask_rle SRCS mask_rle.cc HDRS mask_rle.h DEPS mqa_scene_graph)
 mqa_cc_library(NAME mqa_relations SRCS relations.cc HDRS relations.h DEPS mqa_scene_graph)
 # The per-pixel contact loops are the graph update's hot path: -O3 (after the build type's -O2)
-# took mode learned's frame relations from 1.06 to 0.90 ms in graph_store_bench, the same
-# relations to the bit (README "The scene graph and its store").
+# took mode learned's frame relations from 1.06 to 0.90 ms in graph_store_bench, with the same
+# relations (README "The scene graph and its store").
 set_source_files_properties(relations.cc PROPERTIES COMPILE_OPTIONS "-O3")
 
 mqa_cc_test(NAME scene_graph_test SRCS test/scene_graph_test.cc DEPS mqa_scene_graph)

@@ -50,8 +50,9 @@ double BoxIou(const BoxPx& a, const BoxPx& b) {
 }
 
 double NormalisedCentreDistance(const BoxPx& a, const BoxPx& b) {
-  // sqrt of the sum of squares, not std::hypot: box sides and centres are far from
-  // overflow, and hypot was a few percent of a frame's relations.
+  // sqrt of the sum of squares, not std::hypot: box sides and centres are far from overflow,
+  // hypot was a few percent of a frame's relations, and its rounding (glibc 2.36) put some
+  // l of exactly 1 or 0.5 an ulp below it (relations_test, PaperNearbyAndNoneBoundary).
   const auto norm = [](double x, double y) { return std::sqrt(x * x + y * y); };
   const double diag = std::max(norm(a.w, a.h), norm(b.w, b.h));
   if (diag <= 0) return std::numeric_limits<double>::infinity();

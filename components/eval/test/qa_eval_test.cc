@@ -53,7 +53,7 @@ TEST(QaEvalTest, AReportOverDdsNamesNoInProcessSetting) {
   const std::string json = ToJson(a);
   EXPECT_THAT(json, HasSubstr("\"over_dds\": \"deploy/launch/local.yaml\""));
   for (const char* key : {"\"perception\"", "\"planner\"", "\"relations\"", "\"alignment\"",
-                          "\"learned_stop\"", "\"drop_refuted\""}) {
+                          "\"learned_stop\"", "\"learned_push\"", "\"drop_refuted\""}) {
     EXPECT_THAT(json, ::testing::Not(HasSubstr(key))) << key;
   }
   EXPECT_THAT(ToMarkdown(a), ::testing::Not(HasSubstr("relations")));

@@ -107,6 +107,11 @@ TEST(RelationsTest, PaperNearbyAndNoneBoundary) {
   EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {49.9, 0, 30, 40}), PairClass::kNearby);
   EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {50, 0, 30, 40}), PairClass::kNone);
   EXPECT_EQ(ClassifyPaper({0, 0, 30, 40}, {0, 80, 30, 40}), PairClass::kNone);
+  // A centre distance and a larger diagonal both sqrt(3874): l is exactly 1, so none. (With
+  // std::hypot, whose rounding is off by an ulp here on glibc 2.36, l came out just below 1 and
+  // the pair was nearby.)
+  EXPECT_EQ(NormalisedCentreDistance({0, 0, 45, 43}, {25, 57, 45, 43}), 1.0);
+  EXPECT_EQ(ClassifyPaper({0, 0, 45, 43}, {25, 57, 45, 43}), PairClass::kNone);
 }
 
 TEST(RelationsTest, PaperFrameEdgesBothWaysAndNearbyOnce) {
