@@ -16,6 +16,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace mqa::cli {
@@ -57,15 +58,17 @@ void BenchRecordedFrames(const std::vector<std::string>& dirs, nlohmann::json& j
       "| data | relations | frames | detections median / max | median [ms] | p90 [ms] | max "
       "[ms] | median, >= 25 detections [ms] | target | ok |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  std::vector<std::string> modes = {kShippedRelations};
-  for (const char* m : {"learned", "mask", "paper"}) {
-    if (m != modes.front()) modes.push_back(m);
+  // The options of each mode, the shipped one first (the forest loaded once).
+  std::vector<std::pair<std::string, eval::GraphEvalOptions>> modes;
+  for (const char* m : {kShippedRelations, "learned", "mask", "paper"}) {
+    if (modes.size() > 0 && m == modes.front().first) continue;
+    eval::GraphEvalOptions o;
+    graph::UseRelationMode(m, RelationModel(""), &o.graph.relations);
+    o.graph.relations.learned_threshold = kShippedRelationThreshold;
+    modes.emplace_back(m, std::move(o));
   }
   for (const std::string& dir : dirs) {
-    for (const std::string& mode : modes) {
-      eval::GraphEvalOptions o;
-      graph::UseRelationMode(mode, RelationModel(""), &o.graph.relations);
-      o.graph.relations.learned_threshold = kShippedRelationThreshold;
+    for (const auto& [mode, o] : modes) {
       const eval::GraphEvalReport r = eval::RunGraphEval(dir, o);
       if (r.update_ms.empty()) throw std::invalid_argument("--data " + dir + ": no frames");
       std::vector<double> dets(r.update_detections.begin(), r.update_detections.end());
