@@ -52,6 +52,8 @@ expect eval-qa-forest-threshold 0 "relations learned (threshold $forest_threshol
   "$mqa" eval qa --data "$toy/data" --quiet --relation-threshold -1
 expect eval-over-dds-excludes-relation-threshold 2 "--relation-threshold excludes --over-dds" -- \
   "$mqa" eval qa --data "$toy/data" --over-dds --relation-threshold 0.3
+expect eval-over-dds-excludes-threads 2 "--threads excludes --over-dds" -- \
+  "$mqa" eval qa --data "$toy/data" --over-dds --threads 2
 expect eval-over-dds-excludes-relation-model 2 "--relation-model excludes --over-dds" -- \
   "$mqa" eval qa --data "$toy/data" --over-dds --relation-model deploy/models/relations.forest
 # bench graph --data times the update on recorded frames, the shipped relations first; a

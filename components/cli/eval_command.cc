@@ -113,7 +113,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
   for (const char* in_process :
        {"--perception", "--model", "--planner", "--planner-model", "--learned-stop",
         "--learned-push", "--alignment", "--relations", "--relation-model", "--relation-threshold",
-        "--keep-refuted", "--trace", "--symmetries"}) {
+        "--keep-refuted", "--trace", "--symmetries", "--threads"}) {
     over_dds_flag->excludes(qa->get_option(in_process));
   }
 
