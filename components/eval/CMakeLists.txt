@@ -1,8 +1,12 @@
 # Evaluation: the system's cores in one process over dataset episodes (reads the sim's truth;
 # nothing below it may). Front-end: `mqa eval qa` (components/cli).
+# Why a closed-loop answer was wrong, judged from the truth (`mqa eval qa`'s error causes).
+mqa_cc_library(NAME mqa_answer_errors SRCS answer_errors.cc HDRS answer_errors.h
+  DEPS mqa_scene_graph mqa_question)
+mqa_cc_test(NAME answer_errors_test SRCS test/answer_errors_test.cc DEPS mqa_answer_errors)
 mqa_cc_library(NAME mqa_qa_eval SRCS qa_eval.cc HDRS qa_eval.h
   DEPS mqa_dynamic_graph mqa_question mqa_learned_planner
-  PRIVATE_DEPS mqa_torch_threads mqa_detector_backends mqa_graph_planner mqa_answerer mqa_question_parser
+  PRIVATE_DEPS mqa_answer_errors mqa_instance_matching mqa_torch_threads mqa_detector_backends mqa_graph_planner mqa_answerer mqa_question_parser
   mqa_catalogue mqa_dataset_format mqa_make_episode_world mqa_oracle mqa_answerability
   mqa_question_templates mqa_deploy_path mqa_percentile mqa_graph_picture mqa::opencv
   nlohmann_json::nlohmann_json)

@@ -18,7 +18,9 @@
 #include "components/common/scene_graph/graph_picture.h"
 #include "components/common/stats/percentile.h"
 #include "components/common/torch/torch_threads.h"
+#include "components/eval/answer_errors.h"
 #include "components/perception/backends/backend_registry.h"
+#include "components/perception/core/instance_matching.h"
 #include "components/planner/core/graph_planner.h"
 #include "components/planner/learned/learned_planner.h"
 #include "components/qa/core/answerer.h"
@@ -65,6 +67,29 @@ perception::SimTruth ToSimTruth(const dataset::Frame& f, const sim::FrameTruth& 
                reinterpret_cast<const uint16_t*>(f.ids.dataend));
   for (const auto& o : t.objects) s.objects.push_back({o.id, o.category, o.visible_fraction});
   return s;
+}
+
+// What the evaluation needs of one step to say later why an answer was wrong: each object's
+// true visible fraction, and which truth object each detection's mask matched (IoU >= 0.5).
+StepEvidence EvidenceOf(const graph::FrameDetections& d, const graph_store::DynamicGraph& graph,
+                        const sim::FrameTruth& truth, const dataset::Frame& f) {
+  StepEvidence e;
+  std::vector<int> truth_ids;
+  for (const sim::ObjectTruth& o : truth.objects) {
+    e.visible[o.id] = o.visible_fraction;
+    if (o.visible_pixels > 0) truth_ids.push_back(o.id);
+  }
+  std::vector<const graph::Mask*> masks;
+  for (const graph::Detection& x : d.detections) masks.push_back(&x.mask);
+  const perception::InstanceMatch m = perception::MatchInstances(
+      masks, reinterpret_cast<const uint16_t*>(f.ids.data), f.ids.cols, f.ids.rows, truth_ids);
+  for (size_t k = 0; k < d.detections.size(); ++k) {
+    const auto node = graph.last_assignment().find(d.detections[k].id);
+    const int t = m.truth_of_detection[k];
+    e.matches.push_back({node == graph.last_assignment().end() ? 0 : node->second,
+                         t >= 0 ? truth_ids[static_cast<size_t>(t)] : 0});
+  }
+  return e;
 }
 
 double Ratio(int num, int den) { return den > 0 ? static_cast<double>(num) / den : 0.0; }
@@ -257,6 +282,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     graph_store::DynamicGraph graph(options.graph);
     int step = 0;
     json trace_steps = json::array();
+    std::vector<StepEvidence> evidence;
     const auto perceive = [&](const std::optional<graph_store::PushCore>& push) {
       const dataset::Frame& f = world->LastFrame();
       const perception::RgbdFrame frame = ToRgbdFrame(f, step);
@@ -265,6 +291,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
           detector->Detect(frame, detector->needs_truth() ? &truth : nullptr);
       d.episode_id = id;
       graph.Update(d, frame.depth, push);
+      evidence.push_back(EvidenceOf(d, graph, obs.truth, f));
       // The trace: this step's detections and nodes, and the graph drawn over the frame.
       if (!options.trace_dir.empty()) {
         trace_steps.push_back(TraceStep(d, graph, obs.truth, push));
@@ -342,8 +369,9 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     }
 
     // Answer from the final graph, from the question as a person would type it.
+    questions::Program program = question.program;
     try {
-      const questions::Program program = parser.Parse(question.text);
+      program = parser.Parse(question.text);
       const qa::AnswerResult a = qa::AnswerQuestion(program, graph.graph());
       r.answer = a.answer;
       r.evidence = a.evidence_ids;
@@ -351,6 +379,10 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
       r.error = e.what();
     }
     r.correct = r.error.empty() && r.answer == r.truth;
+    // Why it is wrong, from the truth (the dataset's program: what the truth's answer means).
+    r.error_cause = std::string(AnswerErrorName(
+        ClassifyAnswerError({question.program, r.truth, r.answer, r.error, r.evidence}, initial,
+                            evidence, graph.graph(), questions::kDefaultSeenThreshold)));
     r.answerable = questions::IsAnswerable(question.program, initial, seen);
     if (!options.trace_dir.empty()) {
       const json t = {{"id", id},
@@ -408,6 +440,17 @@ EpisodeResult ResultOf(const QaEpisodeSpec& spec) {
   return r;
 }
 
+std::map<std::string, std::map<std::string, int>> ErrorCausesByType(
+    const std::vector<EpisodeResult>& results) {
+  std::map<std::string, std::map<std::string, int>> out;
+  for (const EpisodeResult& r : results) {
+    if (r.error_cause.empty()) continue;
+    ++out[r.type][r.error_cause];
+    ++out["ALL"][r.error_cause];
+  }
+  return out;
+}
+
 void ScoreReport(QaEvalReport& report) {
   report.by_type = ScoreByType(report.episodes);
   std::vector<EpisodeResult> needs;
@@ -445,20 +488,30 @@ std::string ToJson(const QaEvalReport& report) {
   }
   json episodes = json::array();
   for (const auto& e : report.episodes) {
-    episodes.push_back({{"id", e.id},
-                        {"type", e.type},
-                        {"text", e.text},
-                        {"truth", e.truth},
-                        {"answer", e.answer},
-                        {"error", e.error},
-                        {"correct", e.correct},
-                        {"pushes", e.pushes},
-                        {"rejected", e.rejected},
-                        {"needs_manipulation", e.needs_manipulation},
-                        {"answerable", e.answerable ? json(*e.answerable) : json(nullptr)},
-                        {"evidence", e.evidence}});
+    json x = {{"id", e.id},
+              {"type", e.type},
+              {"text", e.text},
+              {"truth", e.truth},
+              {"answer", e.answer},
+              {"error", e.error},
+              {"correct", e.correct},
+              {"pushes", e.pushes},
+              {"rejected", e.rejected},
+              {"needs_manipulation", e.needs_manipulation},
+              {"answerable", e.answerable ? json(*e.answerable) : json(nullptr)},
+              {"evidence", e.evidence}};
+    // In one process only: over DDS the evaluation reads no truth to judge by.
+    if (report.over_dds.empty()) x["error_cause"] = e.error_cause;
+    episodes.push_back(std::move(x));
   }
   j["episodes"] = episodes;
+  if (report.over_dds.empty()) {
+    json causes = json::object();
+    for (const auto& [type, by_cause] : ErrorCausesByType(report.episodes)) {
+      causes[type] = by_cause;
+    }
+    j["error_causes"] = causes;
+  }
   return j.dump(2);
 }
 
@@ -511,6 +564,34 @@ std::string ToMarkdown(const QaEvalReport& report) {
   out << ", max steps " << report.options.max_steps << "\n";
   table(report.by_type, "All episodes:");
   table(report.by_type_needs_manipulation, "Needs manipulation (not answerable at frame 0):");
+  if (report.over_dds.empty()) {
+    // Why the wrong answers are wrong (answer_errors.h), judged from the truth.
+    const auto causes = ErrorCausesByType(report.episodes);
+    out << "\nWrong answers by cause (the first stage that lost the evidence; from the truth):\n\n"
+        << "| type | wrong |";
+    for (const AnswerError c : AnswerErrorCauses()) out << " " << AnswerErrorName(c) << " |";
+    out << "\n|---|---|";
+    for (size_t k = 0; k < AnswerErrorCauses().size(); ++k) out << "---|";
+    out << "\n";
+    for (const std::string t : {"EXIST", "COUNT", "SPATIAL_YESNO", "SPATIAL_WHAT", "ALL"}) {
+      const auto it = causes.find(t);
+      int wrong = 0;
+      if (it != causes.end()) {
+        for (const auto& [cause, n] : it->second) wrong += n;
+      }
+      if (report.by_type.count(t) == 0) continue;
+      out << "| " << t << " | " << wrong << " |";
+      for (const AnswerError c : AnswerErrorCauses()) {
+        int count = 0;
+        if (it != causes.end()) {
+          const auto k = it->second.find(std::string(AnswerErrorName(c)));
+          if (k != it->second.end()) count = k->second;
+        }
+        out << " " << count << " |";
+      }
+      out << "\n";
+    }
+  }
   return out.str();
 }
 

@@ -74,6 +74,9 @@ struct EpisodeResult {
   // of a planner). Unknown over DDS (the evaluation reads no truth there).
   std::optional<bool> answerable;
   std::vector<int> evidence;
+  // In one process, for a wrong answer: why (answer_errors.h, AnswerErrorName: the first stage
+  // that lost the evidence, judged from the truth). "" when right, or over DDS (no truth).
+  std::string error_cause;
 };
 
 struct Scores {
@@ -123,6 +126,10 @@ std::vector<QaEpisodeSpec> ReadQaEpisodes(const std::string& data_dir, int limit
 
 // An EpisodeResult of `spec` before it is answered (id, type, text, truth, the subset).
 EpisodeResult ResultOf(const QaEpisodeSpec& spec);
+
+// Wrong answers per question type (and "ALL") and cause (EpisodeResult::error_cause).
+std::map<std::string, std::map<std::string, int>> ErrorCausesByType(
+    const std::vector<EpisodeResult>& results);
 
 // Fills by_type and by_type_needs_manipulation from report.episodes.
 void ScoreReport(QaEvalReport& report);

@@ -70,6 +70,40 @@ TEST(QaEvalTest, SameSplitSameOptionsSameJson) {
   EXPECT_EQ(a.by_type.at("ALL").episodes, 8);
 }
 
+// Every wrong answer gets one cause, and only wrong answers do; the JSON counts them per type.
+// Here the relation rule never stacks two objects (the paper's rule with thresholds no pair
+// meets), and the ground-truth backend detects and names every visible object: so the wrong
+// answers are SPATIAL ones, and each is charged to the relation.
+TEST(QaEvalTest, EveryWrongAnswerHasACauseAndHereItIsTheRelation) {
+  QaEvalOptions o;
+  o.planner = "none";
+  o.max_steps = 0;
+  o.graph.relations.mode = graph::RelationMode::kPaper;
+  o.graph.relations.stacked_iou = 2;
+  o.graph.relations.stacked_l = 0;
+  const QaEvalReport r = RunQaEval(ToySplit(), o);
+  int wrong = 0;
+  for (const EpisodeResult& e : r.episodes) {
+    EXPECT_EQ(e.error_cause.empty(), e.correct) << e.id;
+    if (e.correct) continue;
+    ++wrong;
+    EXPECT_THAT(e.type, HasSubstr("SPATIAL")) << e.id;
+    EXPECT_EQ(e.error_cause, "relation") << e.id << " " << e.text;
+  }
+  ASSERT_GT(wrong, 0) << "without stacks some SPATIAL answer of the toy split should be wrong";
+  const nlohmann::json j = nlohmann::json::parse(ToJson(r));
+  int counted = 0;
+  for (const auto& [cause, n] : j.at("error_causes").at("ALL").items()) counted += n.get<int>();
+  EXPECT_EQ(counted, wrong);
+  EXPECT_EQ(j.at("error_causes").at("ALL").at("relation").get<int>(), wrong);
+  EXPECT_THAT(ToMarkdown(r), HasSubstr("Wrong answers by cause"));
+  // Over DDS there is no truth to judge by: no cause is written.
+  QaEvalReport dds = r;
+  dds.over_dds = "deploy/launch/local.yaml";
+  EXPECT_THAT(ToJson(dds), ::testing::Not(HasSubstr("error_cause")));
+  EXPECT_THAT(ToMarkdown(dds), ::testing::Not(HasSubstr("Wrong answers by cause")));
+}
+
 // The trace: per episode, its steps (each push, the detections with their nodes, the truth's
 // objects) and the final graph as JSON, and the graph over each frame as a picture; the answers
 // are those without it.
