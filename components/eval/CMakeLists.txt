@@ -27,8 +27,10 @@ mqa_cc_library(NAME mqa_relation_training SRCS relation_training.cc HDRS relatio
 mqa_cc_test(NAME relation_training_test SRCS test/relation_training_test.cc
   DEPS mqa_relation_training mqa_dataset_generator mqa_question_templates mqa_deploy_path)
 mqa_cc_library(NAME mqa_results_report SRCS results_report.cc HDRS results_report.h
-  DEPS mqa_qa_eval PRIVATE_DEPS mqa::opencv nlohmann_json::nlohmann_json)
-mqa_cc_test(NAME results_report_test SRCS test/results_report_test.cc DEPS mqa_results_report)
+  DEPS mqa_qa_eval PRIVATE_DEPS mqa_answer_errors mqa::opencv nlohmann_json::nlohmann_json)
+mqa_cc_test(NAME results_report_test SRCS test/results_report_test.cc
+  DEPS mqa_results_report mqa_dataset_generator mqa_question_templates mqa_deploy_path
+  nlohmann_json::nlohmann_json)
 # `mqa eval perception`: a detector against the exact truth of a dataset's frames.
 mqa_cc_library(NAME mqa_perception_eval SRCS perception_eval.cc HDRS perception_eval.h
   PRIVATE_DEPS mqa_torch_threads mqa_learned_detector mqa_segmenter mqa_frame_dataset mqa_instance_matching

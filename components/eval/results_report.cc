@@ -1,5 +1,7 @@
 #include "components/eval/results_report.h"
 
+#include "components/eval/answer_errors.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -352,12 +354,52 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
         per_type += (ts ? F3(ts->accuracy) : "-") + std::string(t[0] == 'S' ? "" : " / ");
       }
       per_type += " |";
+      const auto causes = ErrorCausesByType(r.report.episodes);
+      const auto all = causes.find("ALL");
       js[d]["ablation"][perception + " " + planner + " " + std::to_string(steps)] = {
           {"accuracy", s ? s->accuracy : 0},
           {"needs_manipulation_accuracy", n ? n->accuracy : 0},
-          {"mean_pushes", s ? s->mean_pushes : 0}};
+          {"mean_pushes", s ? s->mean_pushes : 0},
+          {"error_causes",
+           all != causes.end() ? nlohmann::json(all->second) : nlohmann::json::object()}};
     }
     md << per_type << "\n";
+  }
+
+  // Why the wrong answers of each ablation row are wrong (answer_errors.h).
+  md << "\n### Why the wrong answers are wrong (max steps 5)\n\n"
+        "Each wrong answer is charged to the first stage that lost what the question needed, "
+        "judged from the truth (README, \"Why the wrong answers are wrong\"): `not_uncovered` "
+        "(a needed object never showed half of itself), `not_detected`, `misnamed`, `spurious` "
+        "(a node that matched no object of its category), `duplicate`, `relation` (every needed "
+        "object detected and named; the SPATIAL relation wrong), `other`, `error`.\n\n"
+        "| perception | planner | split | wrong |";
+  for (const AnswerError c : AnswerErrorCauses()) md << " " << AnswerErrorName(c) << " |";
+  md << "\n|---|---|---|---|";
+  for (size_t k = 0; k < AnswerErrorCauses().size(); ++k) md << "---|";
+  md << "\n";
+  for (const auto& [perception, planner, steps, label] : rows) {
+    if (steps != 5) continue;
+    for (const std::string d : {"easy", "hard"}) {
+      if (!dirs.count(d)) continue;
+      const Run& r = run_with(d, perception, planner, steps);
+      const auto causes = ErrorCausesByType(r.report.episodes);
+      const auto all = causes.find("ALL");
+      int wrong = 0;
+      if (all != causes.end()) {
+        for (const auto& [cause, count] : all->second) wrong += count;
+      }
+      md << "| " << perception << " | " << label << " | " << d << " | " << wrong << " |";
+      for (const AnswerError c : AnswerErrorCauses()) {
+        int count = 0;
+        if (all != causes.end()) {
+          const auto k = all->second.find(std::string(AnswerErrorName(c)));
+          if (k != all->second.end()) count = k->second;
+        }
+        md << " " << count << " |";
+      }
+      md << "\n";
+    }
   }
 
   std::ofstream(o.out_dir + ".md") << md.str();

@@ -7,6 +7,8 @@
 //   Table II  accuracy at max steps 0, 1 and 5, paper beside ours;
 //   ablation  where the error comes from: ground-truth perception with the oracle planner (the
 //             ceiling), with our graph planner (the shipped system today), with no pushes;
+//   causes    why the wrong answers of each ablation row at max steps 5 are wrong
+//             (answer_errors.h), counted per cause;
 //   blind     the answer a guesser gives knowing only the question type (the most frequent
 //             answer of that type in the same split: an upper bound of any blind baseline);
 // and every table also on the needs-manipulation subset (not answerable at frame 0).

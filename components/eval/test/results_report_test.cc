@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "simulation/dataset/test/write_split.h"
+
 namespace mqa::eval {
 namespace {
 
@@ -56,6 +62,35 @@ TEST(ResultsReportTest, RefusesMissingInputs) {
   EXPECT_THROW(RunAllEvaluations(o), std::invalid_argument);  // no split
   o.easy_dir = "/nonexistent/dataset";
   EXPECT_ANY_THROW(RunAllEvaluations(o));
+}
+
+// The whole document from a toy split (ground truth only): every table, and the causes of the
+// wrong answers per ablation row, which add up to the row's wrong answers.
+TEST(ResultsReportTest, WritesEveryTableAndTheCausesOfTheWrongAnswers) {
+  const std::string root = ::testing::TempDir() + "/mqa_results_toy";
+  std::filesystem::remove_all(root);
+  dataset::testing::WriteSplit(root + "/easy", dataset::Split::kTest, dataset::Difficulty::kEasy, 4,
+                               2, 5);
+  ResultsOptions o;
+  o.easy_dir = root + "/easy";
+  o.out_dir = root + "/results";
+  o.learned = false;
+  o.progress = false;
+  const std::string md = RunAllEvaluations(o);
+  for (const char* title :
+       {"## Table I, easy", "## Table II", "## Ablation", "### Why the wrong answers are wrong"}) {
+    EXPECT_NE(md.find(title), std::string::npos) << title;
+  }
+  std::ifstream in(o.out_dir + "/results.json");
+  ASSERT_TRUE(in);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const auto& [row, figures] : j.at("easy").at("ablation").items()) {
+    ASSERT_TRUE(figures.contains("error_causes")) << row;
+    int wrong = 0;
+    for (const auto& [cause, n] : figures.at("error_causes").items()) wrong += n.get<int>();
+    // accuracy = right / episodes (8 episodes in the toy split).
+    EXPECT_NEAR(figures.at("accuracy").get<double>(), (8 - wrong) / 8.0, 1e-9) << row;
+  }
 }
 
 }  // namespace
