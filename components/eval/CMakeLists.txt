@@ -27,7 +27,7 @@ mqa_cc_library(NAME mqa_relation_training SRCS relation_training.cc HDRS relatio
 mqa_cc_test(NAME relation_training_test SRCS test/relation_training_test.cc
   DEPS mqa_relation_training mqa_dataset_generator mqa_question_templates mqa_deploy_path)
 mqa_cc_library(NAME mqa_results_report SRCS results_report.cc HDRS results_report.h
-  DEPS mqa_qa_eval PRIVATE_DEPS mqa_answer_errors mqa::opencv nlohmann_json::nlohmann_json)
+  DEPS mqa_qa_eval PRIVATE_DEPS mqa::opencv nlohmann_json::nlohmann_json)
 mqa_cc_test(NAME results_report_test SRCS test/results_report_test.cc
   DEPS mqa_results_report mqa_dataset_generator mqa_question_templates mqa_deploy_path
   nlohmann_json::nlohmann_json)

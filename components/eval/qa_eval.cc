@@ -451,6 +451,37 @@ std::map<std::string, std::map<std::string, int>> ErrorCausesByType(
   return out;
 }
 
+std::string ErrorCauseHeaderCells() {
+  std::string out = " wrong |";
+  for (const AnswerError c : AnswerErrorCauses())
+    out += " " + std::string(AnswerErrorName(c)) + " |";
+  return out;
+}
+
+std::string ErrorCauseSeparatorCells() {
+  std::string out = "---|";
+  for (size_t k = 0; k < AnswerErrorCauses().size(); ++k) out += "---|";
+  return out;
+}
+
+std::string ErrorCauseCells(const std::map<std::string, std::map<std::string, int>>& causes,
+                            const std::string& type) {
+  const auto it = causes.find(type);
+  const auto count = [&](const std::string& cause) {
+    if (it == causes.end()) return 0;
+    const auto k = it->second.find(cause);
+    return k == it->second.end() ? 0 : k->second;
+  };
+  int wrong = 0;
+  std::string cells;
+  for (const AnswerError c : AnswerErrorCauses()) {
+    const int n = count(std::string(AnswerErrorName(c)));
+    wrong += n;
+    cells += " " + std::to_string(n) + " |";
+  }
+  return " " + std::to_string(wrong) + " |" + cells;
+}
+
 void ScoreReport(QaEvalReport& report) {
   report.by_type = ScoreByType(report.episodes);
   std::vector<EpisodeResult> needs;
@@ -568,28 +599,10 @@ std::string ToMarkdown(const QaEvalReport& report) {
     // Why the wrong answers are wrong (answer_errors.h), judged from the truth.
     const auto causes = ErrorCausesByType(report.episodes);
     out << "\nWrong answers by cause (the first stage that lost the evidence; from the truth):\n\n"
-        << "| type | wrong |";
-    for (const AnswerError c : AnswerErrorCauses()) out << " " << AnswerErrorName(c) << " |";
-    out << "\n|---|---|";
-    for (size_t k = 0; k < AnswerErrorCauses().size(); ++k) out << "---|";
-    out << "\n";
+        << "| type |" << ErrorCauseHeaderCells() << "\n|---|" << ErrorCauseSeparatorCells() << "\n";
     for (const std::string t : {"EXIST", "COUNT", "SPATIAL_YESNO", "SPATIAL_WHAT", "ALL"}) {
-      const auto it = causes.find(t);
-      int wrong = 0;
-      if (it != causes.end()) {
-        for (const auto& [cause, n] : it->second) wrong += n;
-      }
       if (report.by_type.count(t) == 0) continue;
-      out << "| " << t << " | " << wrong << " |";
-      for (const AnswerError c : AnswerErrorCauses()) {
-        int count = 0;
-        if (it != causes.end()) {
-          const auto k = it->second.find(std::string(AnswerErrorName(c)));
-          if (k != it->second.end()) count = k->second;
-        }
-        out << " " << count << " |";
-      }
-      out << "\n";
+      out << "| " << t << " |" << ErrorCauseCells(causes, t) << "\n";
     }
   }
   return out.str();

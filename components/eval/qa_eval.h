@@ -131,6 +131,14 @@ EpisodeResult ResultOf(const QaEpisodeSpec& spec);
 std::map<std::string, std::map<std::string, int>> ErrorCausesByType(
     const std::vector<EpisodeResult>& results);
 
+// Markdown cells of the cause tables: the header " wrong | not_uncovered | ... |" with its
+// separator "---|---|...|" (without the leading columns), and a row of counts for `type` of
+// ErrorCausesByType: " <wrong> | <count per cause, AnswerErrorCauses() order> |".
+std::string ErrorCauseHeaderCells();
+std::string ErrorCauseSeparatorCells();
+std::string ErrorCauseCells(const std::map<std::string, std::map<std::string, int>>& causes,
+                            const std::string& type);
+
 // Fills by_type and by_type_needs_manipulation from report.episodes.
 void ScoreReport(QaEvalReport& report);
 

@@ -1,7 +1,5 @@
 #include "components/eval/results_report.h"
 
-#include "components/eval/answer_errors.h"
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -373,32 +371,15 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
         "(a needed object never showed half of itself), `not_detected`, `misnamed`, `spurious` "
         "(a node that matched no object of its category), `duplicate`, `relation` (every needed "
         "object detected and named; the SPATIAL relation wrong), `other`, `error`.\n\n"
-        "| perception | planner | split | wrong |";
-  for (const AnswerError c : AnswerErrorCauses()) md << " " << AnswerErrorName(c) << " |";
-  md << "\n|---|---|---|---|";
-  for (size_t k = 0; k < AnswerErrorCauses().size(); ++k) md << "---|";
-  md << "\n";
+        "| perception | planner | split |"
+     << ErrorCauseHeaderCells() << "\n|---|---|---|" << ErrorCauseSeparatorCells() << "\n";
   for (const auto& [perception, planner, steps, label] : rows) {
     if (steps != 5) continue;
     for (const std::string d : {"easy", "hard"}) {
       if (!dirs.count(d)) continue;
       const Run& r = run_with(d, perception, planner, steps);
-      const auto causes = ErrorCausesByType(r.report.episodes);
-      const auto all = causes.find("ALL");
-      int wrong = 0;
-      if (all != causes.end()) {
-        for (const auto& [cause, count] : all->second) wrong += count;
-      }
-      md << "| " << perception << " | " << label << " | " << d << " | " << wrong << " |";
-      for (const AnswerError c : AnswerErrorCauses()) {
-        int count = 0;
-        if (all != causes.end()) {
-          const auto k = all->second.find(std::string(AnswerErrorName(c)));
-          if (k != all->second.end()) count = k->second;
-        }
-        md << " " << count << " |";
-      }
-      md << "\n";
+      md << "| " << perception << " | " << label << " | " << d << " |"
+         << ErrorCauseCells(ErrorCausesByType(r.report.episodes), "ALL") << "\n";
     }
   }
 
