@@ -37,9 +37,10 @@ CLI::Option* AddLearnedStopOption(CLI::App* app, std::string& value) {
 // --relation-model of eval qa, graph and all.
 constexpr const char* kRelationModelHelp =
     "relations learned: the forest (default deploy/models/relations.forest)";
-constexpr const char* kRelationThresholdHelp =
-    "relations learned: stacked when the forest's score reaches this (default 0.25, the graph "
-    "store's as shipped; negative, e.g. -1: the forest file's own)";
+const std::string kRelationThresholdHelp =
+    "relations learned: stacked when the forest's score reaches this (default " +
+    graph::ThresholdText(kShippedRelationThreshold) +
+    ", the graph store's as shipped; negative, e.g. -1: the forest file's own)";
 
 }  // namespace
 
@@ -249,6 +250,7 @@ int RunEvalCommand(const std::vector<std::string>& args) {
     ro.learned_stop = planner::learned::ParseStopRule(all_learned_stop);
     try {
       graph::UseRelationMode(all_relations, RelationModel(all_relation_model), &ro.graph.relations);
+      ro.relation_model = all_relation_model;
       std::printf("%s", eval::RunAllEvaluations(ro).c_str());
       std::printf("written: %s.md, %s/\n", ro.out_dir.c_str(), ro.out_dir.c_str());
     } catch (const std::exception& e) {

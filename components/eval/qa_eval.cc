@@ -585,9 +585,7 @@ std::string ToMarkdown(const QaEvalReport& report) {
     }
     out << ", relations " << graph::RelationModeName(report.options.graph.relations.mode);
     if (const double t = graph::AppliedLearnedThreshold(report.options.graph.relations); t >= 0) {
-      char threshold[32];
-      std::snprintf(threshold, sizeof(threshold), "%g", t);
-      out << " (threshold " << threshold << ")";
+      out << " (threshold " << graph::ThresholdText(t) << ")";
     }
     out << ", alignment " << graph_store::AlignmentModeName(report.options.graph.alignment)
         << (report.options.graph.drop_refuted ? "" : ", refuted detections kept");

@@ -183,9 +183,7 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
   // The relations' threshold as applied (mode learned only), as an option of the command.
   std::string relation_threshold_option;
   if (const double t = graph::AppliedLearnedThreshold(o.graph.relations); t >= 0) {
-    char text[48];
-    std::snprintf(text, sizeof text, " --relation-threshold %g", t);
-    relation_threshold_option = text;
+    relation_threshold_option = " --relation-threshold " + graph::ThresholdText(t);
   }
   std::ostringstream md;
   nlohmann::json js;
@@ -193,8 +191,14 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
      << (o.easy_dir.empty() ? std::string() : " --easy " + o.easy_dir)
      << (o.hard_dir.empty() ? std::string() : " --hard " + o.hard_dir) << " --out " << o.out_dir
      << (o.limit > 0 ? " --limit " + std::to_string(o.limit) : std::string())
-     << (o.learned ? "" : " --no-learned") << (o.graph.drop_refuted ? "" : " --keep-refuted")
-     << " --relations " << graph::RelationModeName(o.graph.relations.mode)
+     << (o.learned ? "" : " --no-learned")
+     << (o.learned && !o.perception_model.empty() ? " --model " + o.perception_model : "")
+     << (o.learned && !o.planner_model.empty() ? " --planner-model " + o.planner_model : "")
+     << (o.graph.drop_refuted ? "" : " --keep-refuted") << " --relations "
+     << graph::RelationModeName(o.graph.relations.mode)
+     << (o.graph.relations.mode == graph::RelationMode::kLearned && !o.relation_model.empty()
+             ? " --relation-model " + o.relation_model
+             : "")
      << relation_threshold_option << " --alignment "
      << graph_store::AlignmentModeName(o.graph.alignment)
      << (o.learned

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,12 @@ RelationMode ParseRelationMode(std::string_view name) {
   if (name == "learned") return RelationMode::kLearned;
   throw std::invalid_argument("relations: expected paper|mask|learned, got '" + std::string(name) +
                               "'");
+}
+
+std::string ThresholdText(double threshold) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", threshold);
+  return text;
 }
 
 double AppliedLearnedThreshold(const RelationOptions& options) {
