@@ -183,6 +183,12 @@ AnswerError ClassifyAnswerError(const AnsweredEpisode& e, const sim::FrameTruth&
         const AnswerError over = OverAnswer(e.evidence, "", initial, steps, graph);
         return over == AnswerError::kSpurious ? over : AnswerError::kRelation;
       }
+      // Another category than the truth's: from a node of it that is not there, or else as an
+      // answer too low.
+      if (p.type == QuestionType::kSpatialWhat && e.answer != questions::kAnswerNothing &&
+          OverAnswer(e.evidence, e.answer, initial, steps, graph) == AnswerError::kSpurious) {
+        return AnswerError::kSpurious;
+      }
       const Stage s = least(needed);
       return s == kNamed ? AnswerError::kRelation : ErrorOf(s);
     }

@@ -26,8 +26,10 @@
 //   SPATIAL_WHAT(A)       the instances of A, and the objects directly under one.
 // An answer too high (EXIST "yes" for "no", a COUNT above the truth, a SPATIAL "yes" or
 // category where the truth has none) is spurious or duplicate when its evidence shows it,
-// else relation (SPATIAL) or other. An answer too low is charged to the needed object that
-// got least far (not_uncovered < not_detected < misnamed), else relation (SPATIAL) or other.
+// else relation (SPATIAL) or other. A SPATIAL_WHAT answer naming another category than the
+// truth's is spurious when a node of the answered category in its evidence is. An answer too low is
+// charged to the needed object that got least far (not_uncovered < not_detected < misnamed), else
+// relation (SPATIAL) or other.
 
 #include <map>
 #include <string>

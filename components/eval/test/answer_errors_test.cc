@@ -133,5 +133,21 @@ TEST(AnswerErrorsTest, SpatialWithEverythingNamedIsARelationError) {
             AnswerError::kSpurious);
 }
 
+TEST(AnswerErrorsTest, AWrongCategoryFromANodeThatIsNotThereIsSpurious) {
+  // "What is under the notebook?" pen, answered "cup" from node 12, which matched the can.
+  const auto what = Episode(QuestionType::kSpatialWhat, "notebook", "", "pen", "cup", {9, 12});
+  const graph::SceneGraph g = Graph({{8, "pen"}, {9, "notebook"}, {12, "cup"}});
+  EXPECT_EQ(ClassifyAnswerError(what, Scene(), Steps(1, 0.9, {{8, 1}, {9, 2}, {12, 4}}), g),
+            AnswerError::kSpurious);
+  // Node 12 was a real cup (another scene's object 5): then the relation is to blame.
+  sim::FrameTruth scene = Scene();
+  sim::ObjectTruth cup;
+  cup.id = 5;
+  cup.category = "cup";
+  scene.objects.push_back(cup);
+  EXPECT_EQ(ClassifyAnswerError(what, scene, Steps(1, 0.9, {{8, 1}, {9, 2}, {12, 5}}), g),
+            AnswerError::kRelation);
+}
+
 }  // namespace
 }  // namespace mqa::eval
