@@ -369,9 +369,8 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     }
 
     // Answer from the final graph, from the question as a person would type it.
-    questions::Program program = question.program;
     try {
-      program = parser.Parse(question.text);
+      const questions::Program program = parser.Parse(question.text);
       const qa::AnswerResult a = qa::AnswerQuestion(program, graph.graph());
       r.answer = a.answer;
       r.evidence = a.evidence_ids;
