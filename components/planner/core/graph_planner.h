@@ -20,8 +20,10 @@
 //      largest unexplored pile (a visible node lying on others, most below it first,
 //      then the largest box); then the largest unexplored visible object (it may hide one);
 //   4. nothing left: stop ("nothing left to uncover").
-// A push that the driver refused, or that did not move anything, is recorded in the
-// memory as (node, direction) and never proposed again.
+// A push that the driver refused is recorded in the memory as (node, direction) and never
+// proposed again; an accepted one marks its node pushed (the callers, `mqa eval qa` and the
+// planner node, keep the memory). A push that was accepted but moved nothing is not told
+// apart: its node counts as pushed.
 
 #include <set>
 #include <string>
@@ -42,7 +44,7 @@ struct GraphPlannerOptions {
 
 // What the planner remembers over one exploration.
 struct PlannerMemory {
-  std::set<std::pair<int, int>> failed;  // (node id, direction) refused or without effect
+  std::set<std::pair<int, int>> failed;  // (node id, direction) the driver refused
   std::set<int> pushed;                  // nodes pushed off already
 };
 
