@@ -37,7 +37,8 @@ const sim::ObjectTruth* FindObject(const sim::FrameTruth& truth, int id) {
 
 Stage StageOf(int id, const sim::FrameTruth& initial, const std::vector<StepEvidence>& steps,
               const graph::SceneGraph& graph, double seen_threshold) {
-  // Seen at some step, and matched at a step where it showed itself at all.
+  // Seen at some step, and matched at some step (matching takes only objects with visible
+  // pixels, so a match is at a step where it showed itself).
   bool seen = false, matched = false;
   std::set<int> nodes;
   for (const StepEvidence& s : steps) {

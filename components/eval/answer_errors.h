@@ -12,8 +12,9 @@
 //                  with its category;
 //   spurious       the answer rests on a node that never matched an object of its category
 //                  (the detector saw something that is not there, or named a neighbour so);
-//   duplicate      two nodes the answer counts matched one and the same object (a split
-//                  instance, or an object that was not re-identified);
+//   duplicate      two nodes the answer counts matched one and the same object at different
+//                  steps (an object the graph did not re-identify; the halves of an object split
+//                  within one frame match nothing at IoU >= 0.5, so they are spurious);
 //   relation       every object the question needed was detected and named, and the answer
 //                  is still wrong: the relation (SPATIAL) was wrong or missing;
 //   other          none of the above (e.g. two objects merged into one node);
@@ -24,12 +25,19 @@
 //                         cause is that of the instance that got furthest);
 //   SPATIAL_YESNO(A, B)   the instances of B, and the instances of A directly under one;
 //   SPATIAL_WHAT(A)       the instances of A, and the objects directly under one.
-// An answer too high (EXIST "yes" for "no", a COUNT above the truth, a SPATIAL "yes" or
-// category where the truth has none) is spurious or duplicate when its evidence shows it,
-// else relation (SPATIAL) or other. A SPATIAL_WHAT answer naming another category than the
-// truth's is spurious when a node of the answered category in its evidence is. An answer too low is
-// charged to the needed object that got least far (not_uncovered < not_detected < misnamed), else
-// relation (SPATIAL) or other.
+// An answer too high (EXIST "yes" for "no", a COUNT above the truth) is spurious or duplicate
+// when its evidence shows it, else other; a SPATIAL "yes", or a category where the truth has
+// nothing, is spurious when a node of its evidence is, else relation. A SPATIAL_WHAT answer
+// naming another category than the truth's is spurious when a node of the answered category in
+// its evidence is. An answer too low is charged to the needed object that got least far
+// (not_uncovered < not_detected < misnamed), else relation (SPATIAL) or other.
+//
+// Known limits (README, "Why the wrong answers are wrong"): a node that matched the right object
+// under its category and was later dropped by the graph (a refuted detection) leaves that object
+// `misnamed`; for SPATIAL every needed object counts, though one reference with its lower object
+// would have answered "yes"; a node that matched an object of another category is `spurious`,
+// not `misnamed`; the answer is judged by the dataset's program, so a misparsed question shows as
+// the stage its wrong program failed at, not as `error`.
 
 #include <map>
 #include <string>

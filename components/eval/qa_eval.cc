@@ -282,7 +282,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     graph_store::DynamicGraph graph(options.graph);
     int step = 0;
     json trace_steps = json::array();
-    std::vector<StepEvidence> evidence;
+    std::vector<StepEvidence> step_evidence;
     const auto perceive = [&](const std::optional<graph_store::PushCore>& push) {
       const dataset::Frame& f = world->LastFrame();
       const perception::RgbdFrame frame = ToRgbdFrame(f, step);
@@ -291,7 +291,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
           detector->Detect(frame, detector->needs_truth() ? &truth : nullptr);
       d.episode_id = id;
       graph.Update(d, frame.depth, push);
-      evidence.push_back(EvidenceOf(d, graph, obs.truth, f));
+      step_evidence.push_back(EvidenceOf(d, graph, obs.truth, f));
       // The trace: this step's detections and nodes, and the graph drawn over the frame.
       if (!options.trace_dir.empty()) {
         trace_steps.push_back(TraceStep(d, graph, obs.truth, push));
@@ -381,7 +381,7 @@ QaEvalReport RunQaEval(const std::string& data_dir, const QaEvalOptions& options
     // Why it is wrong, from the truth (the dataset's program: what the truth's answer means).
     r.error_cause = std::string(AnswerErrorName(
         ClassifyAnswerError({question.program, r.truth, r.answer, r.error, r.evidence}, initial,
-                            evidence, graph.graph(), questions::kDefaultSeenThreshold)));
+                            step_evidence, graph.graph(), questions::kDefaultSeenThreshold)));
     r.answerable = questions::IsAnswerable(question.program, initial, seen);
     if (!options.trace_dir.empty()) {
       const json t = {{"id", id},

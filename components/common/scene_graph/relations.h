@@ -141,7 +141,8 @@ struct RelationOptions {
 // Mode `learned`'s threshold as CalcFrameRelations applies it: learned_threshold when >= 0,
 // else the scorer's own; -1 in the other modes, or in mode learned without a scorer.
 double AppliedLearnedThreshold(const RelationOptions& options);
-// A threshold as reports, help texts and command lines print it: the shortest form (%g, "0.25").
+// A threshold as reports, help texts and command lines print it: %g ("0.25"; 6 significant
+// digits, enough for the thresholds people type, not an exact round trip of every double).
 std::string ThresholdText(double threshold);
 
 // Area of the intersection of two boxes (px^2; 0 when they do not overlap).
