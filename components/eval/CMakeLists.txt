@@ -2,7 +2,7 @@
 # nothing below it may). Front-end: `mqa eval qa` (components/cli).
 # Why a closed-loop answer was wrong, judged from the truth (`mqa eval qa`'s error causes).
 mqa_cc_library(NAME mqa_answer_errors SRCS answer_errors.cc HDRS answer_errors.h
-  DEPS mqa_scene_graph mqa_question)
+  DEPS mqa_scene_graph mqa_question mqa_ground_truth)
 mqa_cc_test(NAME answer_errors_test SRCS test/answer_errors_test.cc DEPS mqa_answer_errors)
 mqa_cc_library(NAME mqa_qa_eval SRCS qa_eval.cc HDRS qa_eval.h
   DEPS mqa_dynamic_graph mqa_question mqa_learned_planner

@@ -28,13 +28,6 @@ AnswerError ErrorOf(Stage s) {
   return AnswerError::kOther;
 }
 
-const sim::ObjectTruth* FindObject(const sim::FrameTruth& truth, int id) {
-  for (const sim::ObjectTruth& o : truth.objects) {
-    if (o.id == id) return &o;
-  }
-  return nullptr;
-}
-
 Stage StageOf(int id, const sim::FrameTruth& initial, const std::vector<StepEvidence>& steps,
               const graph::SceneGraph& graph, double seen_threshold) {
   // Seen at some step, and matched at some step (matching takes only objects with visible
@@ -52,7 +45,7 @@ Stage StageOf(int id, const sim::FrameTruth& initial, const std::vector<StepEvid
   }
   if (!seen && !matched) return kHidden;
   if (!matched) return kUndetected;
-  const sim::ObjectTruth* o = FindObject(initial, id);
+  const sim::ObjectTruth* o = initial.FindObject(id);
   for (const int n : nodes) {
     const graph::Node* node = graph.FindNode(n);
     if (node != nullptr && o != nullptr && node->category == o->category) return kNamed;
@@ -84,7 +77,7 @@ AnswerError OverAnswer(const std::vector<int>& evidence, const std::string& cate
     const auto it = truth_of.find(n);
     if (it != truth_of.end()) {
       for (const int id : it->second) {
-        const sim::ObjectTruth* o = FindObject(initial, id);
+        const sim::ObjectTruth* o = initial.FindObject(id);
         if (o != nullptr && o->category == node->category) {
           real = true;
           ++nodes_per_object[id];
@@ -169,7 +162,7 @@ AnswerError ClassifyAnswerError(const AnsweredEpisode& e, const sim::FrameTruth&
       std::vector<int> needed = refs;
       for (const int r : refs) {
         for (const int under : questions::ObjectsUnder(initial, r)) {
-          const sim::ObjectTruth* o = FindObject(initial, under);
+          const sim::ObjectTruth* o = initial.FindObject(under);
           if (p.type == QuestionType::kSpatialWhat || (o != nullptr && o->category == p.a)) {
             needed.push_back(under);
           }

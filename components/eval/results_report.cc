@@ -337,6 +337,7 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
     rows.push_back({"ground-truth", "gru", 5, gru});
     rows.push_back({"learned", "gru", 5, gru});
   }
+  std::ostringstream causes_md;  // the rows of the causes table below, filled alongside
   for (const auto& [perception, planner, steps, label] : rows) {
     md << "| " << perception << " | " << label << " |";
     std::string per_type;
@@ -358,6 +359,10 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
       per_type += " |";
       const auto causes = ErrorCausesByType(r.report.episodes);
       const auto all = causes.find("ALL");
+      if (steps == 5) {
+        causes_md << "| " << perception << " | " << label << " | " << d << " |"
+                  << ErrorCauseCells(causes, "ALL") << "\n";
+      }
       js[d]["ablation"][perception + " " + planner + " " + std::to_string(steps)] = {
           {"accuracy", s ? s->accuracy : 0},
           {"needs_manipulation_accuracy", n ? n->accuracy : 0},
@@ -377,15 +382,7 @@ std::string RunAllEvaluations(const ResultsOptions& o) {
         "object detected and named; the SPATIAL relation wrong), `other`, `error`.\n\n"
         "| perception | planner | split |"
      << ErrorCauseHeaderCells() << "\n|---|---|---|" << ErrorCauseSeparatorCells() << "\n";
-  for (const auto& [perception, planner, steps, label] : rows) {
-    if (steps != 5) continue;
-    for (const std::string d : {"easy", "hard"}) {
-      if (!dirs.count(d)) continue;
-      const Run& r = run_with(d, perception, planner, steps);
-      md << "| " << perception << " | " << label << " | " << d << " |"
-         << ErrorCauseCells(ErrorCausesByType(r.report.episodes), "ALL") << "\n";
-    }
-  }
+  md << causes_md.str();
 
   std::ofstream(o.out_dir + ".md") << md.str();
   std::ofstream(o.out_dir + "/results.json") << js.dump(2) << "\n";
